@@ -1,0 +1,59 @@
+"""The base laser (SICK TiM571): 666 beams over ±1.9199 rad, 0.05-25 m, by PyBullet ray casting.
+
+Rays start at ``range_min`` from the laser origin and only hit world bodies (the robot's own links are in
+another collision group), so the base's hull never shadows the scan. A beam without a hit reads +inf (REP 117).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import pybullet as pb
+
+from .world_builder import WORLD_GROUP
+
+
+@dataclass(frozen=True)
+class LaserSpec:
+    angle_min: float = -1.9199     # rad, in base_laser_link (x forward, counter-clockwise positive)
+    angle_max: float = 1.9199
+    beams: int = 666
+    range_min: float = 0.05        # m
+    range_max: float = 25.0
+
+    @property
+    def angle_increment(self) -> float:
+        return (self.angle_max - self.angle_min) / (self.beams - 1)
+
+    def angles(self) -> np.ndarray:
+        return self.angle_min + self.angle_increment * np.arange(self.beams)
+
+
+class Laser:
+    """Ray-cast scans from a pose; ``noise`` is the Gaussian σ (m) added to hit ranges, drawn from ``rng``."""
+
+    def __init__(self, cid: int, spec: LaserSpec = LaserSpec(), noise: float = 0.0,
+                 rng: np.random.Generator | None = None):
+        if noise < 0:
+            raise ValueError(f"laser noise must be >= 0, got {noise}")
+        self.cid, self.spec, self.noise = cid, spec, noise
+        self.rng = rng or np.random.default_rng(0)
+        a = spec.angles()
+        self._dirs = np.stack([np.cos(a), np.sin(a), np.zeros_like(a)], axis=1)
+
+    def scan(self, position, quaternion) -> np.ndarray:
+        """Ranges (m) of one scan from the laser at world ``position``/``quaternion`` (x, y, z, w)."""
+        rot = np.array(pb.getMatrixFromQuaternion(quaternion)).reshape(3, 3)
+        dirs = self._dirs @ rot.T
+        origin = np.asarray(position)
+        starts = origin + dirs * self.spec.range_min
+        ends = origin + dirs * self.spec.range_max
+        hits = pb.rayTestBatch(starts.tolist(), ends.tolist(), numThreads=1, collisionFilterMask=WORLD_GROUP,
+                               physicsClientId=self.cid)
+        frac = np.array([h[2] if h[0] >= 0 else np.inf for h in hits])
+        ranges = self.spec.range_min + frac * (self.spec.range_max - self.spec.range_min)
+        if self.noise > 0:
+            hit = np.isfinite(ranges)
+            ranges[hit] += self.rng.normal(0.0, self.noise, hit.sum())
+            ranges[hit] = np.clip(ranges[hit], self.spec.range_min, self.spec.range_max)
+        return ranges

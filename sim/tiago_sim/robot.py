@@ -1,0 +1,106 @@
+"""The TIAGo body in PyBullet: loaded from the URDF with a fixed base that the base drive moves kinematically.
+
+Joints are position-controlled with the URDF's effort and velocity limits; :meth:`Robot.set_targets` sets the
+set-points the physics tracks. Names are the URDF's; positions in rad / m, poses in the world frame.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import pybullet as pb
+
+from .paths import URDF_PATH
+
+ROBOT_GROUP = 4                # collision filter group of the robot's links (not hit by the laser's rays)
+POSITION_GAIN = 0.6            # PyBullet position-control gains (dimensionless, per step)
+VELOCITY_GAIN = 1.0
+# Start-up configuration: arm tucked ("home" motion of facts/tiago.md), head straight, gripper open.
+HOME = {"torso_lift_joint": 0.15, "arm_1_joint": 0.20, "arm_2_joint": -1.34, "arm_3_joint": -0.20,
+        "arm_4_joint": 1.94, "arm_5_joint": -1.57, "arm_6_joint": 1.37, "arm_7_joint": 0.0,
+        "head_1_joint": 0.0, "head_2_joint": 0.0,
+        "gripper_left_finger_joint": 0.044, "gripper_right_finger_joint": 0.044}
+
+
+@dataclass(frozen=True)
+class JointLimit:
+    lower: float
+    upper: float
+    velocity: float
+    effort: float
+
+
+class Robot:
+    """TIAGo in client ``cid`` at world pose (x, y, yaw) with the :data:`HOME` configuration."""
+
+    def __init__(self, cid: int, x: float, y: float, yaw: float):
+        self.cid = cid
+        self.body = pb.loadURDF(str(URDF_PATH), [x, y, 0], pb.getQuaternionFromEuler([0, 0, yaw]),
+                                useFixedBase=True, flags=pb.URDF_USE_INERTIA_FROM_FILE, physicsClientId=cid)
+        self.link_index = {"base_footprint": -1}
+        self.joint_index: dict = {}
+        self.limits: dict = {}
+        for i in range(pb.getNumJoints(self.body, physicsClientId=cid)):
+            info = pb.getJointInfo(self.body, i, physicsClientId=cid)
+            self.link_index[info[12].decode()] = i
+            if info[2] != pb.JOINT_FIXED:
+                name = info[1].decode()
+                self.joint_index[name] = i
+                self.limits[name] = JointLimit(info[8], info[9], info[11], info[10])
+        self.link_name = {i: n for n, i in self.link_index.items()}
+        self.joint_names = list(self.joint_index)          # URDF order
+        self._indices = [self.joint_index[n] for n in self.joint_names]
+        self._forces = [self.limits[n].effort for n in self.joint_names]
+        for link in range(-1, pb.getNumJoints(self.body, physicsClientId=cid)):
+            pb.setCollisionFilterGroupMask(self.body, link, ROBOT_GROUP, 0xFFFF, physicsClientId=cid)
+        self.targets = dict(HOME)
+        self.target_velocities = {n: 0.0 for n in self.joint_names}
+        self.reset_joints(HOME)
+
+    def reset_joints(self, positions: dict) -> None:
+        """Teleport joints to ``positions`` (zero velocity) and hold them there."""
+        for name, q in positions.items():
+            pb.resetJointState(self.body, self.joint_index[name], q, 0.0, physicsClientId=self.cid)
+        self.targets.update(positions)
+        self.target_velocities = {n: 0.0 for n in self.joint_names}
+        self.apply_targets()
+
+    def set_targets(self, positions: dict, velocities: dict | None = None) -> None:
+        """Set position (and feed-forward velocity) set-points for the named joints, clipped to their limits."""
+        for name, q in positions.items():
+            lim = self.limits[name]
+            self.targets[name] = min(max(q, lim.lower), lim.upper)
+            self.target_velocities[name] = (velocities or {}).get(name, 0.0)
+        self.apply_targets()
+
+    def apply_targets(self) -> None:
+        pb.setJointMotorControlArray(
+            self.body, self._indices, pb.POSITION_CONTROL,
+            targetPositions=[self.targets[n] for n in self.joint_names],
+            targetVelocities=[self.target_velocities[n] for n in self.joint_names],
+            forces=self._forces, positionGains=[POSITION_GAIN] * len(self._indices),
+            velocityGains=[VELOCITY_GAIN] * len(self._indices), physicsClientId=self.cid)
+
+    def joint_state(self) -> tuple[list, np.ndarray, np.ndarray, np.ndarray]:
+        """(names, positions, velocities, applied efforts) of the movable joints in URDF order."""
+        st = pb.getJointStates(self.body, self._indices, physicsClientId=self.cid)
+        return (self.joint_names, np.array([s[0] for s in st]), np.array([s[1] for s in st]),
+                np.array([s[3] for s in st]))
+
+    def joint_positions(self) -> dict:
+        names, q, _, _ = self.joint_state()
+        return dict(zip(names, q))
+
+    def link_pose(self, link: str) -> tuple[np.ndarray, np.ndarray]:
+        """World position (m) and quaternion (x, y, z, w) of ``link``."""
+        idx = self.link_index[link]
+        if idx == -1:
+            p, q = pb.getBasePositionAndOrientation(self.body, physicsClientId=self.cid)
+        else:
+            st = pb.getLinkState(self.body, idx, computeForwardKinematics=True, physicsClientId=self.cid)
+            p, q = st[4], st[5]
+        return np.array(p), np.array(q)
+
+    def set_base_pose(self, x: float, y: float, yaw: float) -> None:
+        pb.resetBasePositionAndOrientation(self.body, [x, y, 0], pb.getQuaternionFromEuler([0, 0, yaw]),
+                                           physicsClientId=self.cid)

@@ -1,0 +1,278 @@
+"""`Simulation`: the course world with TIAGo in PyBullet, stepped at 240 Hz in sim time.
+
+Owns one PyBullet client and must be used from a single thread. Composes the world builder, the robot,
+the base drive (kinematic, refusing steps into static obstacles), joint set-points, attachments, the camera,
+the laser and the contact monitor. All poses in the Gazebo world frame (m, rad, quaternions x y z w); time in
+sim seconds from start (monotonic, also across :meth:`reset`).
+"""
+from __future__ import annotations
+
+import logging
+import math
+import shutil
+import tempfile
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import pybullet as pb
+
+from .attachments import Attachments
+from .base_drive import BaseDrive, BaseLimits, integrate
+from .camera import Camera, CameraSpec
+from .contacts import ContactEvent, ContactMonitor
+from .laser import Laser, LaserSpec
+from .robot import HOME, Robot
+from .world_builder import build_world
+from .world_model import World, load_world
+
+log = logging.getLogger(__name__)
+
+TIMESTEP = 1.0 / 240.0
+ROBOT_MODEL = "tiago"
+# Links rigid with the base: the kinematic base drive checks these against static obstacles (the arm and
+# head are dynamic links; their contacts are resolved by the physics and reported by the monitor).
+BASE_RIGID_LINKS = ("base_footprint", "base_link", "base_laser_link", "torso_fixed_link", "torso_lift_link")
+GRASP_LINKS = ("gripper_link", "gripper_left_finger_link", "gripper_right_finger_link")
+# Names reported in model states (the course world's models), in this order.
+MODEL_STATE_NAMES = ("tiago", "pick_table", "Hexagon", "Triangle", "cube", "Obstacle0", "Obstacle1", "Obstacle2",
+                     "Obstacle3", "place_table_r", "place_table_g", "place_table_b", "construction_cone_1",
+                     "construction_cone_4")
+
+
+@dataclass(frozen=True)
+class ModelState:
+    """Pose (world) and twist (world frame, m/s and rad/s) of one model."""
+    name: str
+    position: tuple
+    orientation: tuple
+    linear: tuple
+    angular: tuple
+
+
+class Simulation:
+    """The simulated world.
+
+    :param world: the world description (default: ``data/world.yaml`` perturbed by ``seed``)
+    :param seed: 0 = the course layout; N > 0 perturbs object spawn poses reproducibly (see world.yaml)
+    :param gui: open the PyBullet window
+    :param laser_noise: Gaussian σ (m) added to laser ranges (0 = exact)
+    """
+
+    def __init__(self, world: World | None = None, seed: int = 0, gui: bool = False, laser_noise: float = 0.0):
+        self.world = world or load_world(seed=seed)
+        self.cid = pb.connect(pb.GUI if gui else pb.DIRECT)
+        if gui:
+            pb.configureDebugVisualizer(pb.COV_ENABLE_GUI, 0, physicsClientId=self.cid)
+            x, y, _ = self.world.robot_spawn
+            pb.resetDebugVisualizerCamera(4.0, 30, -45, [x + 1.5, y, 0.5], physicsClientId=self.cid)
+        pb.setGravity(0, 0, -9.81, physicsClientId=self.cid)
+        pb.setPhysicsEngineParameter(fixedTimeStep=TIMESTEP, numSolverIterations=50, physicsClientId=self.cid)
+        self._tag_dir = Path(tempfile.mkdtemp(prefix="tiago_sim_tags_"))
+        self.bodies = build_world(self.world, self.cid, self._tag_dir)
+        sx, sy, syaw = self.world.robot_spawn
+        self.robot = Robot(self.cid, sx, sy, syaw)
+        self.bodies.add(ROBOT_MODEL, self.robot.body, dict(self.robot.link_name))
+        self.base_pose = (sx, sy, syaw)
+        self.drive = BaseDrive(BaseLimits())
+        self.attachments = Attachments(self.cid)
+        self.camera = Camera(self.cid, CameraSpec())
+        self.laser = Laser(self.cid, LaserSpec(), laser_noise, np.random.default_rng(seed))
+        self.contacts = ContactMonitor(self.cid, self.robot.body, self.bodies)
+        self.contacts.robot_links = dict(self.robot.link_name)
+        self._static_ids = {self.bodies.ids[n] for n in self.bodies.static}
+        self._object_ids = {self.bodies.ids[n] for n in self.bodies.objects}
+        self._rigid_links = [self.robot.link_index[n] for n in BASE_RIGID_LINKS]
+        self._grasp_links = {self.robot.link_index[n] for n in GRASP_LINKS}
+        self._events: list = []
+        self.time = 0.0
+        self.steps = 0
+
+    # ------------------------------------------------------------------ stepping
+    def step(self, n: int = 1) -> None:
+        """Advance the physics by ``n`` steps of :data:`TIMESTEP` s."""
+        for _ in range(n):
+            self._drive_base()
+            pb.stepSimulation(physicsClientId=self.cid)
+            self.steps += 1
+            self.time = self.steps * TIMESTEP
+            ignore = {self.bodies.ids["ground_plane"]} | {self.bodies.ids[o] for o in self.attachments.attached()}
+            self._events += self.contacts.update(self.time, ignore, self._grasp_links, self._object_ids)
+
+    def run(self, seconds: float) -> None:
+        """Advance the physics by ``seconds`` of sim time."""
+        self.step(int(round(seconds / TIMESTEP)))
+
+    def _drive_base(self) -> None:
+        v, w = self.drive.update(self.time, TIMESTEP)
+        if v == 0.0 and w == 0.0:
+            return
+        old = self.base_pose
+        new = integrate(*old, v, w, TIMESTEP)
+        self.robot.set_base_pose(*new)
+        hit = self._base_collision()
+        if hit is None:
+            self.base_pose = new
+            return
+        self.robot.set_base_pose(*old)
+        self.drive.stop()
+        body, link_r, link_o, pos = hit
+        log.info("base step refused: %s would touch %s", self.robot.link_name[link_r], self.bodies.name_of(body))
+        self._events.append(ContactEvent(ROBOT_MODEL, self.robot.link_name[link_r], self.bodies.name_of(body),
+                                         self.bodies.link_name(body, link_o), tuple(pos), self.time))
+
+    def _base_collision(self):
+        """First (body, robot link, other link, position) where a base-rigid link penetrates a static obstacle."""
+        lo, hi = pb.getAABB(self.robot.body, -1, physicsClientId=self.cid)
+        lo, hi = np.array(lo), np.array(hi)
+        for link in self._rigid_links[1:]:
+            a, b = pb.getAABB(self.robot.body, link, physicsClientId=self.cid)
+            lo, hi = np.minimum(lo, a), np.maximum(hi, b)
+        near = {b for b, _ in (pb.getOverlappingObjects(lo.tolist(), hi.tolist(), physicsClientId=self.cid) or [])}
+        for body in near & self._static_ids:
+            for link in self._rigid_links:
+                pts = pb.getClosestPoints(self.robot.body, body, 0.0, linkIndexA=link, physicsClientId=self.cid)
+                for p in pts:
+                    if p[8] < 0.0:
+                        return body, link, p[4], p[5]
+        return None
+
+    # ------------------------------------------------------------------ commands
+    def command_base(self, v: float, w: float) -> tuple[float, float]:
+        """Velocity command (m/s, rad/s, base frame) at the current sim time; returns it clipped to the limits."""
+        return self.drive.command(v, w, self.time)
+
+    def set_joint_targets(self, positions: dict, velocities: dict | None = None) -> None:
+        """Position set-points (rad / m) for the named joints; unknown names raise KeyError."""
+        unknown = set(positions) - set(self.robot.joint_index)
+        if unknown:
+            raise KeyError(f"unknown joints: {sorted(unknown)}")
+        self.robot.set_targets(positions, velocities)
+
+    def attach(self, model_1: str, link_1: str, model_2: str, link_2: str) -> tuple[bool, str]:
+        """Fix ``model_2``/``link_2`` to ``model_1``/``link_1`` (either order of robot and object); (ok, reason)."""
+        if model_2 == ROBOT_MODEL and model_1 != ROBOT_MODEL:
+            model_1, link_1, model_2, link_2 = model_2, link_2, model_1, link_1
+        problem = self._check_pair(model_1, link_1, model_2, link_2)
+        if problem:
+            return False, problem
+        if model_2 in self.attachments.attached():
+            return False, f"{model_2} is already attached"
+        self.attachments.attach(self.robot.body, self.robot.link_index[link_1], model_2, self.bodies.ids[model_2])
+        return True, f"attached {model_2}/{link_2} to {model_1}/{link_1}"
+
+    def detach(self, model_1: str, link_1: str, model_2: str, link_2: str) -> tuple[bool, str]:
+        """Remove the attachment made by :meth:`attach` with the same names; (ok, reason)."""
+        if model_2 == ROBOT_MODEL and model_1 != ROBOT_MODEL:
+            model_1, link_1, model_2, link_2 = model_2, link_2, model_1, link_1
+        problem = self._check_pair(model_1, link_1, model_2, link_2)
+        if problem:
+            return False, problem
+        if model_2 not in self.attachments.attached():
+            return False, f"{model_2} is not attached"
+        self.attachments.detach(model_2)
+        return True, f"detached {model_2}"
+
+    def _check_pair(self, model_1, link_1, model_2, link_2) -> str:
+        if model_1 != ROBOT_MODEL:
+            return f"one model must be '{ROBOT_MODEL}', got '{model_1}' and '{model_2}'"
+        if link_1 not in self.robot.link_index:
+            return f"'{ROBOT_MODEL}' has no link '{link_1}'"
+        if model_2 not in self.bodies.objects:
+            return f"unknown model '{model_2}' (attachable: {sorted(self.bodies.objects)})"
+        expected = self.world.object(model_2).link
+        if link_2 not in (expected, "link"):
+            return f"model '{model_2}' has no link '{link_2}' (it has '{expected}')"
+        return ""
+
+    # ------------------------------------------------------------------ sensors
+    def render_camera(self) -> np.ndarray:
+        """RGB image (480 x 640 x 3, uint8) from xtion_rgb_optical_frame."""
+        return self.camera.render(*self.robot.link_pose("xtion_rgb_optical_frame"))
+
+    def scan(self) -> np.ndarray:
+        """Laser ranges (m, +inf = no return) from base_laser_link, angles ``self.laser.spec.angles()``."""
+        return self.laser.scan(*self.robot.link_pose("base_laser_link"))
+
+    def pop_contacts(self) -> list:
+        """Contact events since the last call (oldest first)."""
+        events, self._events = self._events, []
+        return events
+
+    # ------------------------------------------------------------------ ground truth and test hooks
+    def odometry(self) -> tuple[tuple, tuple]:
+        """((x, y, yaw) of base_footprint in odom = the spawn pose, (v, w) in the base frame)."""
+        sx, sy, syaw = self.world.robot_spawn
+        x, y, yaw = self.base_pose
+        c, s = math.cos(-syaw), math.sin(-syaw)
+        dx, dy = x - sx, y - sy
+        return (c * dx - s * dy, s * dx + c * dy, math.atan2(math.sin(yaw - syaw), math.cos(yaw - syaw))), \
+            (self.drive.v, self.drive.w)
+
+    def model_states(self) -> list:
+        """Ground truth of the course models (:data:`MODEL_STATE_NAMES`)."""
+        out = []
+        for name in MODEL_STATE_NAMES:
+            if name == ROBOT_MODEL:
+                x, y, yaw = self.base_pose
+                v, w = self.drive.v, self.drive.w
+                out.append(ModelState(name, (x, y, 0.0), tuple(pb.getQuaternionFromEuler([0, 0, yaw])),
+                                      (v * math.cos(yaw), v * math.sin(yaw), 0.0), (0.0, 0.0, w)))
+                continue
+            body = self.bodies.ids[name]
+            p, q = pb.getBasePositionAndOrientation(body, physicsClientId=self.cid)
+            if name in self.bodies.objects:
+                lin, ang = pb.getBaseVelocity(body, physicsClientId=self.cid)
+            else:
+                lin, ang = (0.0, 0.0, 0.0), (0.0, 0.0, 0.0)
+                # static models: report the model origin (the part bodies are offset from it)
+                m = next(s for s in self.world.static_models if s.name == name)
+                p, q = (m.x, m.y, 0.0), tuple(pb.getQuaternionFromEuler([0, 0, m.yaw]))
+            out.append(ModelState(name, tuple(p), tuple(q), tuple(lin), tuple(ang)))
+        return out
+
+    def set_model_state(self, name: str, position, orientation, linear=(0, 0, 0), angular=(0, 0, 0)) -> None:
+        """Teleport ``name`` (the robot: its base on the floor, yaw from ``orientation``; or an object).
+
+        Raises ValueError for static or unknown models, or a robot pose in collision.
+        """
+        if name == ROBOT_MODEL:
+            yaw = pb.getEulerFromQuaternion(orientation)[2]
+            old = self.base_pose
+            self.robot.set_base_pose(position[0], position[1], yaw)
+            if self._base_collision() is not None:
+                self.robot.set_base_pose(*old)
+                raise ValueError(f"robot pose ({position[0]:.3f}, {position[1]:.3f}) is in collision")
+            self.base_pose = (position[0], position[1], yaw)
+            self.drive.stop()
+            return
+        if name not in self.bodies.objects:
+            raise ValueError(f"cannot set state of '{name}' (movable: {ROBOT_MODEL}, {sorted(self.bodies.objects)})")
+        body = self.bodies.ids[name]
+        pb.resetBasePositionAndOrientation(body, list(position), list(orientation), physicsClientId=self.cid)
+        pb.resetBaseVelocity(body, list(linear), list(angular), physicsClientId=self.cid)
+
+    def reset(self) -> None:
+        """Objects back to their spawn poses, robot to the spawn pose in the home configuration, no attachments."""
+        self.attachments.detach_all()
+        for o in self.world.objects:
+            self.set_model_state(o.name, (o.x, o.y, o.z), pb.getQuaternionFromEuler([0, 0, o.yaw]))
+        sx, sy, syaw = self.world.robot_spawn
+        self.robot.set_base_pose(sx, sy, syaw)
+        self.base_pose = (sx, sy, syaw)
+        self.drive.stop()
+        self.robot.reset_joints(HOME)
+        self.contacts.clear()
+        self._events.clear()
+
+    def close(self) -> None:
+        if self.cid is not None and pb.isConnected(self.cid):
+            pb.disconnect(self.cid)
+        shutil.rmtree(self._tag_dir, ignore_errors=True)
+        self.cid = None
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()

@@ -1,0 +1,238 @@
+"""Collision checking on a private PyBullet DIRECT client: the robot from the URDF plus the scene's shapes.
+
+One broad-phase pass (``performCollisionDetection``) per state, then the contact list: no per-pair loop.
+Who is checked against whom is set up once with Bullet's collision groups and pair filters:
+
+- robot links vs world objects, inflated by ``world_padding`` (m) so the arm keeps a clearance;
+- robot links vs robot links, minus the model's disabled pairs (adjacent and never-colliding links);
+- attached objects vs world objects (exact size) and vs robot links, minus their touch links.
+
+World objects are static bodies and robot links / attached objects dynamic ones (never stepped), so Bullet
+never reports world-vs-world contacts. A contact counts as a collision when the penetration is deeper than
+``allowed_penetration`` (m): an object resting on the table touches it at distance 0.
+
+Frames: the robot root (base_footprint) sits at the client's origin, so every pose here is in the planning
+frame. Poses are 4x4 numpy arrays.
+"""
+import os
+import tempfile
+
+import numpy as np
+import pybullet as pb
+from tf import transformations as tft
+
+ROBOT_GROUP, ATTACHED_GROUP, WORLD_PADDED_GROUP, WORLD_EXACT_GROUP = 1, 2, 4, 8
+
+BOX, SPHERE, CYLINDER = 1, 2, 3   # shape_msgs/SolidPrimitive codes, as in CollisionObject.msg
+
+
+def pose_to_pb(T):
+    """4x4 -> (position, quaternion xyzw) as PyBullet wants them."""
+    return list(T[:3, 3]), list(tft.quaternion_from_matrix(T))
+
+
+def pb_to_pose(pos, quat):
+    T = tft.quaternion_matrix(quat)
+    T[:3, 3] = pos
+    return T
+
+
+class CollisionWorld:
+    """The robot and the scene's shapes in a PyBullet DIRECT client owned by this object."""
+
+    def __init__(self, model, world_padding=0.01, allowed_penetration=0.002):
+        self.model = model
+        self.world_padding = float(world_padding)
+        self.allowed_penetration = float(allowed_penetration)
+        self.client = pb.connect(pb.DIRECT)
+        fd, path = tempfile.mkstemp(suffix=".urdf")
+        with os.fdopen(fd, "w") as f:
+            f.write(model.urdf_xml)
+        try:
+            self.robot = pb.loadURDF(path, useFixedBase=True, flags=pb.URDF_USE_SELF_COLLISION,
+                                     physicsClientId=self.client)
+        finally:
+            os.unlink(path)
+        self.link_index = {model.root_link: -1}
+        self.joint_index = {}
+        for i in range(pb.getNumJoints(self.robot, physicsClientId=self.client)):
+            info = pb.getJointInfo(self.robot, i, physicsClientId=self.client)
+            self.joint_index[info[1].decode()] = i
+            self.link_index[info[12].decode()] = i
+        self.link_name = {i: n for n, i in self.link_index.items()}
+        for i in self.link_name:
+            pb.setCollisionFilterGroupMask(self.robot, i, ROBOT_GROUP,
+                                           ROBOT_GROUP | ATTACHED_GROUP | WORLD_PADDED_GROUP,
+                                           physicsClientId=self.client)
+        for pair in model.disabled_pairs:
+            a, b = tuple(pair)
+            if a in self.link_index and b in self.link_index:
+                pb.setCollisionFilterPair(self.robot, self.robot, self.link_index[a], self.link_index[b], 0,
+                                          physicsClientId=self.client)
+        self.world = {}      # id -> (exact body, padded body or None)
+        self.attached = {}   # id -> (body, link index, link->object transform 4x4)
+        self.body_name = {self.robot: "robot"}
+
+    def close(self):
+        if pb.isConnected(self.client):
+            pb.disconnect(self.client)
+
+    # ---- shapes
+    def _body(self, shape, dims, T, pad, group, mask, mass):
+        c = self.client
+        if shape == BOX:
+            cs = pb.createCollisionShape(pb.GEOM_BOX, halfExtents=[d / 2.0 + pad for d in dims], physicsClientId=c)
+        elif shape == SPHERE:
+            cs = pb.createCollisionShape(pb.GEOM_SPHERE, radius=dims[0] + pad, physicsClientId=c)
+        elif shape == CYLINDER:
+            cs = pb.createCollisionShape(pb.GEOM_CYLINDER, radius=dims[1] + pad, height=dims[0] + 2 * pad,
+                                         physicsClientId=c)
+        else:
+            raise ValueError("unknown shape type %r (1 box, 2 sphere, 3 cylinder)" % shape)
+        pos, quat = pose_to_pb(T)
+        body = pb.createMultiBody(mass, cs, basePosition=pos, baseOrientation=quat, physicsClientId=c)
+        pb.setCollisionFilterGroupMask(body, -1, group, mask, physicsClientId=c)
+        return body
+
+    def _remove_body(self, body):
+        pb.removeBody(body, physicsClientId=self.client)
+        self.body_name.pop(body, None)
+
+    def set_world_object(self, obj_id, shape, dims, T):
+        """Add or replace world object ``obj_id`` (shape code, dimensions as SolidPrimitive, pose 4x4)."""
+        self.remove_object(obj_id)
+        if self.world_padding > 0:
+            exact = self._body(shape, dims, T, 0.0, WORLD_EXACT_GROUP, ATTACHED_GROUP, 0)
+            padded = self._body(shape, dims, T, self.world_padding, WORLD_PADDED_GROUP, ROBOT_GROUP, 0)
+            self.body_name[padded] = obj_id
+        else:
+            exact = self._body(shape, dims, T, 0.0, WORLD_EXACT_GROUP | WORLD_PADDED_GROUP,
+                               ATTACHED_GROUP | ROBOT_GROUP, 0)
+            padded = None
+        self.body_name[exact] = obj_id
+        self.world[obj_id] = (exact, padded)
+
+    def set_attached_object(self, obj_id, shape, dims, link, link_T_object, touch_links):
+        """Attach ``obj_id`` to robot ``link`` at ``link_T_object`` (4x4); it may touch ``touch_links``."""
+        self.remove_object(obj_id)
+        body = self._body(shape, dims, np.eye(4), 0.0, ATTACHED_GROUP, ROBOT_GROUP | ATTACHED_GROUP | WORLD_EXACT_GROUP, 1.0)
+        for name in set(touch_links) | {link}:
+            if name in self.link_index:
+                pb.setCollisionFilterPair(body, self.robot, -1, self.link_index[name], 0, physicsClientId=self.client)
+        self.body_name[body] = obj_id
+        self.attached[obj_id] = (body, self.link_index[link], link_T_object)
+
+    def remove_object(self, obj_id):
+        if obj_id in self.world:
+            for body in self.world.pop(obj_id):
+                if body is not None:
+                    self._remove_body(body)
+        if obj_id in self.attached:
+            self._remove_body(self.attached.pop(obj_id)[0])
+
+    # ---- state
+    def set_joint_positions(self, values):
+        """Set robot joints from a dict name -> value (rad / m); unknown names are ignored."""
+        idx = [self.joint_index[n] for n in values if n in self.joint_index]
+        vals = [[float(values[n])] for n in values if n in self.joint_index]
+        if idx:
+            pb.resetJointStatesMultiDof(self.robot, idx, vals, physicsClientId=self.client)
+        self._place_attached()
+
+    def _place_attached(self):
+        for body, link, link_T_obj in self.attached.values():
+            state = pb.getLinkState(self.robot, link, computeForwardKinematics=True, physicsClientId=self.client)
+            pos, quat = pb.multiplyTransforms(state[4], state[5], *pose_to_pb(link_T_obj), physicsClientId=self.client)
+            pb.resetBasePositionAndOrientation(body, pos, quat, physicsClientId=self.client)
+
+    def link_pose(self, link):
+        """Pose (4x4) of robot ``link`` in the planning frame at the current client state."""
+        i = self.link_index[link]
+        if i == -1:
+            return np.eye(4)
+        state = pb.getLinkState(self.robot, i, computeForwardKinematics=True, physicsClientId=self.client)
+        return pb_to_pose(state[4], state[5])
+
+    def _colliding_contacts(self):
+        pb.performCollisionDetection(physicsClientId=self.client)
+        return [cp for cp in pb.getContactPoints(physicsClientId=self.client) if cp[8] < -self.allowed_penetration]
+
+    def in_collision(self):
+        """True when the current client state has a contact deeper than the allowed penetration."""
+        return bool(self._colliding_contacts())
+
+    def collisions(self):
+        """Colliding pairs at the current state as sorted unique 'A - B' strings (robot links by name)."""
+        out = set()
+        for cp in self._colliding_contacts():
+            names = []
+            for body, link in ((cp[1], cp[3]), (cp[2], cp[4])):
+                names.append(self.link_name[link] if body == self.robot else "object '%s'" % self.body_name.get(body, body))
+            out.add(" - ".join(sorted(names)))
+        return sorted(out)
+
+    def make_collision_fn(self, joint_names, fixed_values=None):
+        """Build once, call many times: ``fn(q) -> True if in collision`` for values of ``joint_names``.
+
+        ``fixed_values`` (dict) sets the other joints (the rest of the current state) once at build time.
+        """
+        if fixed_values:
+            self.set_joint_positions(fixed_values)
+        idx = [self.joint_index[n] for n in joint_names]
+        robot, client = self.robot, self.client
+        attached = list(self.attached.values())
+        penetration = -self.allowed_penetration
+
+        def collision_fn(q):
+            pb.resetJointStatesMultiDof(robot, idx, [[float(v)] for v in q], physicsClientId=client)
+            for body, link, link_T_obj in attached:
+                state = pb.getLinkState(robot, link, computeForwardKinematics=True, physicsClientId=client)
+                pos, quat = pb.multiplyTransforms(state[4], state[5], *pose_to_pb(link_T_obj), physicsClientId=client)
+                pb.resetBasePositionAndOrientation(body, pos, quat, physicsClientId=client)
+            pb.performCollisionDetection(physicsClientId=client)
+            for cp in pb.getContactPoints(physicsClientId=client):
+                if cp[8] < penetration:
+                    return True
+            return False
+
+        return collision_fn
+
+
+def sample_disabled_pairs(world, joint_names, samples=5000, default_values=None, rng=None):
+    """Self-collision pairs to disable, found the way MoveIt's setup assistant finds them.
+
+    ``world`` is a CollisionWorld with no scene objects. Returns {pair (sorted tuple): reason} with reasons
+    'default' (colliding in ``default_values``, the tucked pose), 'always' (colliding in >= 95 % of random
+    states) and 'never' (never colliding in ``samples`` random states of ``joint_names``).
+    """
+    rng = rng or np.random.default_rng(0)
+    model = world.model
+    links = [n for n in model.collision_links if n in world.link_index]
+    all_pairs = {tuple(sorted((a, b))) for i, a in enumerate(links) for b in links[i + 1:]}
+    all_pairs -= {tuple(sorted(p)) for p in model.disabled_pairs}
+    for a, b in all_pairs:
+        pb.setCollisionFilterPair(world.robot, world.robot, world.link_index[a], world.link_index[b], 1,
+                                  physicsClientId=world.client)
+    counts = dict.fromkeys(all_pairs, 0)
+    reasons = {}
+    if default_values:
+        world.set_joint_positions(default_values)
+        for pair in world.collisions():
+            key = tuple(sorted(pair.split(" - ")))
+            if key in counts:
+                reasons[key] = "default"
+    lo, hi, _, _ = model.limits(joint_names)
+    for _ in range(samples):
+        world.set_joint_positions(dict(zip(joint_names, rng.uniform(lo, hi))))
+        for pair in world.collisions():
+            key = tuple(sorted(pair.split(" - ")))
+            if key in counts:
+                counts[key] += 1
+    for pair, n in counts.items():
+        if pair in reasons:
+            continue
+        if n == 0:
+            reasons[pair] = "never"
+        elif n >= 0.95 * samples:
+            reasons[pair] = "always"
+    return reasons

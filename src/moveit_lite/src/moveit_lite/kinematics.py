@@ -1,0 +1,169 @@
+"""Forward and inverse kinematics of a planning group: a PyKDL chain built from the URDF joints.
+
+IK is KDL's Levenberg-Marquardt solver (ChainIkSolverPos_LMA; its weights give the position-only mode) with
+random restarts inside the joint limits until a time budget runs out, like MoveIt's KDL plugin with attempts.
+Poses are 4x4 numpy arrays in the planning frame (base_footprint); metres and radians.
+"""
+import time
+
+import numpy as np
+import PyKDL as kdl
+from tf import transformations as tft
+
+from moveit_lite.exceptions import MoveItCommanderException
+
+
+def _kdl_frame(T):
+    rot = kdl.Rotation(*[float(v) for v in T[:3, :3].flatten()])
+    return kdl.Frame(rot, kdl.Vector(*[float(v) for v in T[:3, 3]]))
+
+
+def _numpy_frame(frame):
+    T = np.eye(4)
+    for i in range(3):
+        for j in range(3):
+            T[i, j] = frame.M[i, j]
+        T[i, 3] = frame.p[i]
+    return T
+
+
+def pose_error(T_a, T_b):
+    """(position error m, orientation error rad) between two 4x4 poses."""
+    dp = float(np.linalg.norm(T_a[:3, 3] - T_b[:3, 3]))
+    R = T_a[:3, :3].T @ T_b[:3, :3]
+    angle = float(np.arccos(np.clip((np.trace(R) - 1.0) / 2.0, -1.0, 1.0)))
+    return dp, angle
+
+
+class IKResult:
+    """Outcome of an IK query: ``values`` (group joint order) or None, ``exact`` within tolerance, errors."""
+
+    def __init__(self, values=None, exact=False, position_error=np.inf, orientation_error=np.inf, message=""):
+        self.values = values
+        self.exact = exact
+        self.position_error = position_error
+        self.orientation_error = orientation_error
+        self.message = message
+
+
+class GroupKinematics:
+    """FK/IK of the chain from the parent link of the group's first joint to ``tip`` (any link below it)."""
+
+    def __init__(self, model, group_name, tip=None):
+        group = model.group(group_name)
+        self.model = model
+        self.joint_names = list(group.joints)
+        self.tip = tip or group.end_effector_link
+        if not self.tip:
+            raise MoveItCommanderException("group '%s' has no end effector link" % group_name)
+        self.base = model.joints[self.joint_names[0]].parent
+        chain_joints = model.chain(self.tip, self.base)
+        movable = [j.name for j in chain_joints if j.movable]
+        if movable != self.joint_names:
+            raise MoveItCommanderException("link '%s' is not at the end of group '%s' (chain joints %s)"
+                                           % (self.tip, group_name, movable))
+        self.chain = kdl.Chain()
+        for j in chain_joints:
+            origin = _kdl_frame(j.origin)
+            if j.type in ("revolute", "continuous"):
+                axis = origin.M * kdl.Vector(*j.axis)
+                kj = kdl.Joint(j.name, origin.p, axis, kdl.Joint.RotAxis)
+            elif j.type == "prismatic":
+                axis = origin.M * kdl.Vector(*j.axis)
+                kj = kdl.Joint(j.name, origin.p, axis, kdl.Joint.TransAxis)
+            else:
+                kj = kdl.Joint(j.name, kdl.Joint.Fixed) if hasattr(kdl.Joint, "Fixed") else kdl.Joint(j.name)
+            self.chain.addSegment(kdl.Segment(j.child, kj, origin))
+        self.n = self.chain.getNrOfJoints()
+        self.lower, self.upper, _, _ = model.limits(self.joint_names)
+        self._fk = kdl.ChainFkSolverPos_recursive(self.chain)
+        self._ik_full = kdl.ChainIkSolverPos_LMA(self.chain, 1e-6, 300)
+        # position-only: orientation weights ~0 (LMA's weight vector is [x y z rx ry rz])
+        self._ik_pos = kdl.ChainIkSolverPos_LMA(self.chain, np.array([1.0, 1.0, 1.0, 1e-5, 1e-5, 1e-5]), 1e-9, 300)
+        self._revolute = np.array([model.joints[n].type in ("revolute", "continuous") for n in self.joint_names])
+
+    def _jnt(self, values):
+        q = kdl.JntArray(self.n)
+        for i, v in enumerate(values):
+            q[i] = float(v)
+        return q
+
+    def base_transform(self, joint_values):
+        """Planning frame -> chain base (4x4) for the full robot state ``joint_values`` (dict)."""
+        return self.model.frame_transform(self.base, joint_values)
+
+    def fk(self, values):
+        """Pose (4x4) of the tip in the chain base for group joint ``values``."""
+        frame = kdl.Frame()
+        self._fk.JntToCart(self._jnt(values), frame)
+        return _numpy_frame(frame)
+
+    def _wrap_into_limits(self, q):
+        """Shift revolute values by multiples of 2 pi into the limits where possible."""
+        q = np.array(q)
+        for i in np.nonzero(self._revolute)[0]:
+            while q[i] > self.upper[i] + 1e-9 and q[i] - 2 * np.pi >= self.lower[i] - 1e-9:
+                q[i] -= 2 * np.pi
+            while q[i] < self.lower[i] - 1e-9 and q[i] + 2 * np.pi <= self.upper[i] + 1e-9:
+                q[i] += 2 * np.pi
+        return q
+
+    def solve(self, target_in_base, seed, timeout=0.05, position_only=False, approximate=False,
+              position_tolerance=5e-4, orientation_tolerance=5e-3, is_valid=None, rng=None, max_solutions=1,
+              distinct=0.1):
+        """IK for the tip pose ``target_in_base`` (4x4, chain base frame).
+
+        Restarts from ``seed`` then from random states inside the limits until ``max_solutions`` exact,
+        in-limit solutions that pass ``is_valid(values)`` (collision check) are found or ``timeout`` (wall s)
+        runs out. Returns a list of IKResult, nearest to ``seed`` first; with ``approximate`` and no exact one,
+        the single closest valid solution (exact=False). Empty list: none.
+        """
+        rng = rng or np.random.default_rng()
+        target = _kdl_frame(target_in_base)
+        solver = self._ik_pos if position_only else self._ik_full
+        seed = np.clip(np.asarray(seed, dtype=float), self.lower, self.upper)
+        deadline = time.perf_counter() + timeout
+        found, best = [], None
+        rejected = {"limits": 0, "collision": 0, "tolerance": 0}
+        attempt = 0
+        while True:
+            start = seed if attempt == 0 else rng.uniform(self.lower, self.upper)
+            attempt += 1
+            out = kdl.JntArray(self.n)
+            solver.CartToJnt(self._jnt(start), target, out)
+            q = self._wrap_into_limits([out[i] for i in range(self.n)])
+            if np.all(q >= self.lower - 1e-9) and np.all(q <= self.upper + 1e-9):
+                q = np.clip(q, self.lower, self.upper)
+                dp, da = pose_error(self.fk(q), target_in_base)
+                if position_only:
+                    da = 0.0
+                exact = dp <= position_tolerance and da <= orientation_tolerance
+                if is_valid is not None and not is_valid(q):
+                    rejected["collision"] += 1
+                elif exact:
+                    if all(np.max(np.abs(q - r.values)) > distinct for r in found):
+                        found.append(IKResult(q, True, dp, da))
+                else:
+                    rejected["tolerance"] += 1
+                    if approximate and (best is None or dp + 0.1 * da < best.position_error + 0.1 * best.orientation_error):
+                        best = IKResult(q, False, dp, da, "approximate solution")
+            else:
+                rejected["limits"] += 1
+            if len(found) >= max_solutions or time.perf_counter() > deadline:
+                break
+        if found:
+            found.sort(key=lambda r: float(np.linalg.norm(r.values - seed)))
+            return found
+        if approximate and best is not None:
+            return [best]
+        self.last_failure = ("no IK solution in %.3f s after %d attempts (out of joint limits %d, in collision %d, "
+                             "not converged %d)" % (timeout, attempt, rejected["limits"], rejected["collision"],
+                                                    rejected["tolerance"]))
+        return []
+
+
+def matrix_from_xyz_quat(xyz, quat_xyzw):
+    """4x4 pose from a position (m) and a quaternion (x, y, z, w)."""
+    T = tft.quaternion_matrix(quat_xyzw)
+    T[:3, 3] = xyz
+    return T

@@ -1,0 +1,1 @@
+"""Node A of the original group 06 solution: the pick-and-place mission."""

@@ -1,0 +1,17 @@
+<?xml version="1.0"?>
+<package format="2">
+  <name>node_c_manipulation</name>
+  <version>0.1.0</version>
+  <description>Node C of the original: the Manipulation action server on /manipulation (collision objects, pick and place through moveit_lite)</description>
+  <maintainer email="team@example.org">TIAGo PyBullet port team</maintainer>
+  <license>BSD</license>
+  <buildtool_depend>catkin</buildtool_depend>
+  <exec_depend>rospy</exec_depend>
+  <exec_depend>actionlib</exec_depend>
+  <exec_depend>tf2_ros</exec_depend>
+  <exec_depend>tf2_geometry_msgs</exec_depend>
+  <exec_depend>geometry_msgs</exec_depend>
+  <exec_depend>moveit_lite</exec_depend>
+  <exec_depend>gazebo_ros_link_attacher</exec_depend>
+  <exec_depend>pick_place_msgs</exec_depend>
+</package>

@@ -1,0 +1,7 @@
+cmake_minimum_required(VERSION 3.0.2)
+project(tiago_iaslab_simulation)
+find_package(catkin REQUIRED COMPONENTS message_generation std_msgs)
+catkin_python_setup()
+add_service_files(FILES Objs.srv)
+generate_messages(DEPENDENCIES std_msgs)
+catkin_package(CATKIN_DEPENDS message_runtime std_msgs)

@@ -1,0 +1,1 @@
+"""The course package's interface (Objs.srv) and the human node's logic."""
