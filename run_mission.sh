@@ -5,10 +5,13 @@
 set -euo pipefail
 cd "$(dirname "$(readlink -f "$0")")"
 bash catkin_ws_setup.sh >&2
+# ROS's setup files read unset variables: source them with -u off.
+set +u
 # shellcheck disable=SC1091
 source .venv/bin/activate
 # shellcheck disable=SC1091
 source devel/setup.bash
+set -u
 if [ -x src/node_a_mission/scripts/run_mission ]; then
   exec rosrun node_a_mission run_mission "$@"
 fi

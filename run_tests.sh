@@ -5,10 +5,13 @@
 set -euo pipefail
 cd "$(dirname "$(readlink -f "$0")")"
 bash catkin_ws_setup.sh
+# ROS's setup files read unset variables: source them with -u off.
+set +u
 # shellcheck disable=SC1091
 source .venv/bin/activate
 # shellcheck disable=SC1091
 source devel/setup.bash
+set -u
 export PYTHONUNBUFFERED=1
 mkdir -p artifacts
 exec python -m pytest -rfE --timeout=1800 "$@"
