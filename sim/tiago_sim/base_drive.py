@@ -54,8 +54,12 @@ class BaseDrive:
         self.w = _approach(self.w, tw, self.limits.a_ang * dt)
         return self.v, self.w
 
+    def halt(self) -> None:
+        """Zero the velocities but keep the command (a refused step: the base keeps pressing, standing still)."""
+        self.v = self.w = 0.0
+
     def stop(self) -> None:
-        """Zero the velocities and drop the command (after a refused step or a reset)."""
+        """Zero the velocities and drop the command (a teleport or a reset)."""
         self.v = self.w = 0.0
         self._cmd, self._cmd_time = (0.0, 0.0), -math.inf
 

@@ -1,7 +1,7 @@
 """The head's RGB camera (simulated Xtion): 640 x 480 with the K of facts/tiago.md, rendered by TinyRenderer.
 
-The projection reproduces the pinhole K exactly (ROS convention: pixel i's centre at coordinate i), so a
-point X in xtion_rgb_optical_frame lands at u = fx X/Z + cx, v = fy Y/Z + cy. Rendering costs tens of ms:
+The projection reproduces the pinhole K (ROS convention: pixel i's centre at coordinate i), so a point X in
+xtion_rgb_optical_frame lands at column u = fx X/Z + cx, row v = fy Y/Z + cy. Rendering costs tens of ms:
 the caller renders only on demand.
 """
 from __future__ import annotations
@@ -29,7 +29,9 @@ class CameraSpec:
     def projection(self) -> list:
         """OpenGL projection (column-major, 16 floats) equivalent to K."""
         w, h, n, f = self.width, self.height, self.near, self.far
-        cx_gl, cy_gl = self.cx + 0.5, self.cy + 0.5      # pixel-centre convention of ROS -> OpenGL
+        # TinyRenderer puts pixel centres on integer coordinates and flips rows as row = H - 1 - y (measured by
+        # tests/unit/sim/test_camera.py): these offsets make row/column indices follow K exactly.
+        cx_gl, cy_gl = self.cx, self.cy + 1.0
         m = np.array([
             [2 * self.fx / w, 0, (w - 2 * cx_gl) / w, 0],
             [0, 2 * self.fy / h, (2 * cy_gl - h) / h, 0],

@@ -39,6 +39,8 @@ class ContactMonitor:
         seen = set()
         for c in pb.getContactPoints(bodyA=self.robot_body, physicsClientId=self.cid):
             other, link_r, link_o = c[2], c[3], c[4]
+            if c[8] > 0.0:        # within the contact margin but not touching
+                continue
             if other == self.robot_body or other in ignore_bodies:
                 continue
             if link_r in grasp_links and other in graspable:
@@ -54,6 +56,12 @@ class ContactMonitor:
                                            tuple(c[6]), now))
             self._last_seen[key] = now
         return events
+
+    def report(self, now: float, key, event: ContactEvent) -> list:
+        """A contact found outside the physics (a refused base step): ``[event]`` if it begins now, else []."""
+        last = self._last_seen.get(key)
+        self._last_seen[key] = now
+        return [event] if last is None or now - last > self.gap else []
 
     def clear(self) -> None:
         self._last_seen.clear()

@@ -2,6 +2,11 @@
 
 Joints are position-controlled with the URDF's effort and velocity limits; :meth:`Robot.set_targets` sets the
 set-points the physics tracks. Names are the URDF's; positions in rad / m, poses in the world frame.
+
+Fixed links are merged into their moving parent when loading (3x faster stepping): the PyBullet bodies are
+``body_links`` (base_footprint, torso_lift_link, arm_1..7_link, fingers, head_1/2_link); every other URDF
+frame (base_laser_link, gripper_link, xtion_rgb_optical_frame, ...) is posed by :meth:`Robot.link_pose` as its
+body link's pose times the fixed URDF transform. ``body_link_of`` maps any URDF link to the body link it rides on.
 """
 from __future__ import annotations
 
@@ -9,7 +14,9 @@ from dataclasses import dataclass
 
 import numpy as np
 import pybullet as pb
+from scipy.spatial.transform import Rotation
 
+from .kinematics import UrdfKinematics
 from .paths import URDF_PATH
 
 ROBOT_GROUP = 4                # collision filter group of the robot's links (not hit by the laser's rays)
@@ -36,8 +43,10 @@ class Robot:
     def __init__(self, cid: int, x: float, y: float, yaw: float):
         self.cid = cid
         self.body = pb.loadURDF(str(URDF_PATH), [x, y, 0], pb.getQuaternionFromEuler([0, 0, yaw]),
-                                useFixedBase=True, flags=pb.URDF_USE_INERTIA_FROM_FILE, physicsClientId=cid)
-        self.link_index = {"base_footprint": -1}
+                                useFixedBase=True,
+                                flags=pb.URDF_USE_INERTIA_FROM_FILE | pb.URDF_MERGE_FIXED_LINKS,
+                                physicsClientId=cid)
+        self.link_index = {"base_footprint": -1}          # body links only
         self.joint_index: dict = {}
         self.limits: dict = {}
         for i in range(pb.getNumJoints(self.body, physicsClientId=cid)):
@@ -48,6 +57,18 @@ class Robot:
                 self.joint_index[name] = i
                 self.limits[name] = JointLimit(info[8], info[9], info[11], info[10])
         self.link_name = {i: n for n, i in self.link_index.items()}
+        kin = UrdfKinematics()
+        # every URDF link -> (body link it rides on, fixed 4x4 transform from that body link)
+        self._frames = {n: (n, None, None) for n in self.link_index}
+        for child in kin.by_child:
+            anc = child
+            while anc not in self.link_index:
+                anc = kin.by_child[anc].parent
+            T = kin.pose(anc, child, {})
+            self._frames[child] = (anc, T[:3, 3].tolist(), Rotation.from_matrix(T[:3, :3]).as_quat().tolist())
+        self.body_link_of = {n: a for n, (a, _, _) in self._frames.items()}
+        dyn = pb.getDynamicsInfo(self.body, -1, physicsClientId=cid)
+        self._base_inertial = (dyn[3], dyn[4])              # base COM frame in base_footprint
         self.joint_names = list(self.joint_index)          # URDF order
         self._indices = [self.joint_index[n] for n in self.joint_names]
         self._forces = [self.limits[n].effort for n in self.joint_names]
@@ -92,15 +113,21 @@ class Robot:
         return dict(zip(names, q))
 
     def link_pose(self, link: str) -> tuple[np.ndarray, np.ndarray]:
-        """World position (m) and quaternion (x, y, z, w) of ``link``."""
-        idx = self.link_index[link]
+        """World position (m) and quaternion (x, y, z, w) of URDF link ``link``."""
+        body_link, offset_p, offset_q = self._frames[link]
+        idx = self.link_index[body_link]
         if idx == -1:
-            p, q = pb.getBasePositionAndOrientation(self.body, physicsClientId=self.cid)
+            com = pb.getBasePositionAndOrientation(self.body, physicsClientId=self.cid)
+            p, q = pb.multiplyTransforms(*com, *pb.invertTransform(*self._base_inertial))
         else:
             st = pb.getLinkState(self.body, idx, computeForwardKinematics=True, physicsClientId=self.cid)
             p, q = st[4], st[5]
+        if body_link != link:
+            p, q = pb.multiplyTransforms(p, q, offset_p, offset_q)
         return np.array(p), np.array(q)
 
     def set_base_pose(self, x: float, y: float, yaw: float) -> None:
-        pb.resetBasePositionAndOrientation(self.body, [x, y, 0], pb.getQuaternionFromEuler([0, 0, yaw]),
-                                           physicsClientId=self.cid)
+        """Put base_footprint at world (x, y, 0) with heading ``yaw``."""
+        com = pb.multiplyTransforms([x, y, 0], pb.getQuaternionFromEuler([0, 0, yaw]), *self._base_inertial)
+        pb.resetBasePositionAndOrientation(self.body, *com, physicsClientId=self.cid)
+

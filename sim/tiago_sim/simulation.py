@@ -7,7 +7,6 @@ sim seconds from start (monotonic, also across :meth:`reset`).
 """
 from __future__ import annotations
 
-import logging
 import math
 import shutil
 import tempfile
@@ -26,13 +25,12 @@ from .robot import HOME, Robot
 from .world_builder import build_world
 from .world_model import World, load_world
 
-log = logging.getLogger(__name__)
 
 TIMESTEP = 1.0 / 240.0
 ROBOT_MODEL = "tiago"
 # Links rigid with the base: the kinematic base drive checks these against static obstacles (the arm and
 # head are dynamic links; their contacts are resolved by the physics and reported by the monitor).
-BASE_RIGID_LINKS = ("base_footprint", "base_link", "base_laser_link", "torso_fixed_link", "torso_lift_link")
+BASE_RIGID_LINKS = ("base_footprint", "torso_lift_link")   # body links (the fixed ones are merged in)
 GRASP_LINKS = ("gripper_link", "gripper_left_finger_link", "gripper_right_finger_link")
 # Names reported in model states (the course world's models), in this order.
 MODEL_STATE_NAMES = ("tiago", "pick_table", "Hexagon", "Triangle", "cube", "Obstacle0", "Obstacle1", "Obstacle2",
@@ -64,14 +62,16 @@ class Simulation:
         self.cid = pb.connect(pb.GUI if gui else pb.DIRECT)
         if gui:
             pb.configureDebugVisualizer(pb.COV_ENABLE_GUI, 0, physicsClientId=self.cid)
+            # shadows cost the GUI thread most of its frame time, and every API call waits for that thread
+            pb.configureDebugVisualizer(pb.COV_ENABLE_SHADOWS, 0, physicsClientId=self.cid)
             x, y, _ = self.world.robot_spawn
             pb.resetDebugVisualizerCamera(4.0, 30, -45, [x + 1.5, y, 0.5], physicsClientId=self.cid)
         pb.setGravity(0, 0, -9.81, physicsClientId=self.cid)
-        pb.setPhysicsEngineParameter(fixedTimeStep=TIMESTEP, numSolverIterations=50, physicsClientId=self.cid)
+        pb.setPhysicsEngineParameter(fixedTimeStep=TIMESTEP, numSolverIterations=30, physicsClientId=self.cid)
         self._tag_dir = Path(tempfile.mkdtemp(prefix="tiago_sim_tags_"))
-        self.bodies = build_world(self.world, self.cid, self._tag_dir)
         sx, sy, syaw = self.world.robot_spawn
-        self.robot = Robot(self.cid, sx, sy, syaw)
+        self.robot = Robot(self.cid, sx, sy, syaw)   # before the world: TinyRenderer draws in creation order
+        self.bodies = build_world(self.world, self.cid, self._tag_dir)
         self.bodies.add(ROBOT_MODEL, self.robot.body, dict(self.robot.link_name))
         self.base_pose = (sx, sy, syaw)
         self.drive = BaseDrive(BaseLimits())
@@ -83,7 +83,7 @@ class Simulation:
         self._static_ids = {self.bodies.ids[n] for n in self.bodies.static}
         self._object_ids = {self.bodies.ids[n] for n in self.bodies.objects}
         self._rigid_links = [self.robot.link_index[n] for n in BASE_RIGID_LINKS]
-        self._grasp_links = {self.robot.link_index[n] for n in GRASP_LINKS}
+        self._grasp_links = {self.robot.link_index[self.robot.body_link_of[n]] for n in GRASP_LINKS}
         self._events: list = []
         self.time = 0.0
         self.steps = 0
@@ -115,11 +115,11 @@ class Simulation:
             self.base_pose = new
             return
         self.robot.set_base_pose(*old)
-        self.drive.stop()
+        self.drive.halt()
         body, link_r, link_o, pos = hit
-        log.info("base step refused: %s would touch %s", self.robot.link_name[link_r], self.bodies.name_of(body))
-        self._events.append(ContactEvent(ROBOT_MODEL, self.robot.link_name[link_r], self.bodies.name_of(body),
-                                         self.bodies.link_name(body, link_o), tuple(pos), self.time))
+        ev = ContactEvent(ROBOT_MODEL, self.robot.link_name[link_r], self.bodies.name_of(body),
+                          self.bodies.link_name(body, link_o), tuple(pos), self.time)
+        self._events += self.contacts.report(self.time, ("base", link_r, body, link_o), ev)
 
     def _base_collision(self):
         """First (body, robot link, other link, position) where a base-rigid link penetrates a static obstacle."""
@@ -158,7 +158,9 @@ class Simulation:
             return False, problem
         if model_2 in self.attachments.attached():
             return False, f"{model_2} is already attached"
-        self.attachments.attach(self.robot.body, self.robot.link_index[link_1], model_2, self.bodies.ids[model_2])
+        self._wake(self.bodies.ids[model_2])
+        self.attachments.attach(self.robot.body, self.robot.link_index[self.robot.body_link_of[link_1]], model_2,
+                                self.bodies.ids[model_2])
         return True, f"attached {model_2}/{link_2} to {model_1}/{link_1}"
 
     def detach(self, model_1: str, link_1: str, model_2: str, link_2: str) -> tuple[bool, str]:
@@ -171,12 +173,13 @@ class Simulation:
         if model_2 not in self.attachments.attached():
             return False, f"{model_2} is not attached"
         self.attachments.detach(model_2)
+        self._wake(self.bodies.ids[model_2])
         return True, f"detached {model_2}"
 
     def _check_pair(self, model_1, link_1, model_2, link_2) -> str:
         if model_1 != ROBOT_MODEL:
             return f"one model must be '{ROBOT_MODEL}', got '{model_1}' and '{model_2}'"
-        if link_1 not in self.robot.link_index:
+        if link_1 not in self.robot.body_link_of:
             return f"'{ROBOT_MODEL}' has no link '{link_1}'"
         if model_2 not in self.bodies.objects:
             return f"unknown model '{model_2}' (attachable: {sorted(self.bodies.objects)})"
@@ -193,6 +196,15 @@ class Simulation:
     def scan(self) -> np.ndarray:
         """Laser ranges (m, +inf = no return) from base_laser_link, angles ``self.laser.spec.angles()``."""
         return self.laser.scan(*self.robot.link_pose("base_laser_link"))
+
+    def finger_contacts(self) -> set:
+        """Names of the objects touched by both gripper fingers (what a closing gripper holds)."""
+        touched = []
+        for finger in ("gripper_left_finger_link", "gripper_right_finger_link"):
+            pts = pb.getContactPoints(bodyA=self.robot.body, linkIndexA=self.robot.link_index[finger],
+                                      physicsClientId=self.cid)
+            touched.append({p[2] for p in pts} & self._object_ids)
+        return {self.bodies.name_of(b) for b in touched[0] & touched[1]}
 
     def pop_contacts(self) -> list:
         """Contact events since the last call (oldest first)."""
@@ -251,6 +263,11 @@ class Simulation:
         body = self.bodies.ids[name]
         pb.resetBasePositionAndOrientation(body, list(position), list(orientation), physicsClientId=self.cid)
         pb.resetBaseVelocity(body, list(linear), list(angular), physicsClientId=self.cid)
+        self._wake(body)
+
+    def _wake(self, body: int) -> None:
+        """Wake a (possibly sleeping) object: a teleport or a constraint change does not do it by itself."""
+        pb.changeDynamics(body, -1, activationState=pb.ACTIVATION_STATE_WAKE_UP, physicsClientId=self.cid)
 
     def reset(self) -> None:
         """Objects back to their spawn poses, robot to the spawn pose in the home configuration, no attachments."""

@@ -16,6 +16,7 @@ from .world_model import World, WorldObject
 OBJECT_FRICTION = 0.9          # rubber-like grip for the objects (floor/table keep PyBullet's 0.5)
 TAG_STANDOFF = 0.0005          # m: the tag quad floats this far off the face to avoid z-fighting
 WORLD_GROUP = 1                # collision filter group of world bodies (the laser's rays hit only this group)
+FLOOR_GROUP = 8                # the floor: collides with everything, but the horizontal laser rays skip it
 
 
 @dataclass
@@ -40,9 +41,9 @@ class BodyRegistry:
         return self.links.get(body, {}).get(link, str(link))
 
 
-def _world_filter(body: int, cid: int) -> None:
+def _world_filter(body: int, cid: int, group: int = WORLD_GROUP) -> None:
     for link in range(-1, pb.getNumJoints(body, physicsClientId=cid)):
-        pb.setCollisionFilterGroupMask(body, link, WORLD_GROUP, 0xFFFF, physicsClientId=cid)
+        pb.setCollisionFilterGroupMask(body, link, group, 0xFFFF, physicsClientId=cid)
 
 
 def build_floor(reg: BodyRegistry, cid: int) -> None:
@@ -50,7 +51,7 @@ def build_floor(reg: BodyRegistry, cid: int) -> None:
     vis = pb.createVisualShape(pb.GEOM_BOX, halfExtents=[12, 6, 0.0005], visualFramePosition=[0, 0, -0.0005],
                                rgbaColor=[0.75, 0.75, 0.72, 1], physicsClientId=cid)
     body = pb.createMultiBody(0, col, vis, [0, 0, 0], physicsClientId=cid)
-    _world_filter(body, cid)
+    _world_filter(body, cid, FLOOR_GROUP)
     reg.add("ground_plane", body, {-1: "link"})
 
 
@@ -107,8 +108,9 @@ def build_object(obj: WorldObject, reg: BodyRegistry, cid: int, tag_dir: Path) -
         linkJointAxis=[[0, 0, 1]], physicsClientId=cid)
     tex = pb.loadTexture(str(png_path), physicsClientId=cid)
     pb.changeVisualShape(body, 0, textureUniqueId=tex, physicsClientId=cid)
+    # resting objects go to sleep (halves the cost of a step); contacts, teleports and constraints wake them
     pb.changeDynamics(body, -1, lateralFriction=OBJECT_FRICTION, spinningFriction=0.001, rollingFriction=0.0,
-                      physicsClientId=cid)
+                      activationState=pb.ACTIVATION_STATE_ENABLE_SLEEPING, physicsClientId=cid)
     _world_filter(body, cid)
     reg.add(obj.name, body, {-1: obj.link, 0: f"tag_{obj.tag.id}"})
     reg.objects.add(obj.name)
@@ -118,9 +120,11 @@ def build_object(obj: WorldObject, reg: BodyRegistry, cid: int, tag_dir: Path) -
 def build_world(world: World, cid: int, tag_dir: Path) -> BodyRegistry:
     """Create every body of ``world`` in client ``cid`` (tag files written to ``tag_dir``)."""
     reg = BodyRegistry()
-    build_floor(reg, cid)
-    build_walls(world, reg, cid)
-    build_static_models(world, reg, cid)
+    # TinyRenderer draws bodies in creation order and shades every pixel that passes the depth test: near,
+    # small bodies first and the floor last keeps the overdraw (the cost of a frame) low.
     for obj in world.objects:
         build_object(obj, reg, cid, tag_dir)
+    build_static_models(world, reg, cid)
+    build_walls(world, reg, cid)
+    build_floor(reg, cid)
     return reg

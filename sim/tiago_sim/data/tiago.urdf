@@ -66,7 +66,7 @@
     <dynamics damping="0.5" friction="0.0"/>
   </joint>
   <link name="arm_1_link">
-    <inertial><origin xyz="0.075 0 -0.03" rpy="0 0 0"/><mass value="1.7"/><inertia ixx="0.00345667" ixy="0" ixz="0" iyy="0.00708333" iyz="0" izz="0.00770667"/></inertial>
+    <inertial><origin xyz="0.075 0 -0.03" rpy="0 0 0"/><mass value="1.5"/><inertia ixx="0.00305" ixy="0" ixz="0" iyy="0.00625" iyz="0" izz="0.0068"/></inertial>
     <visual><origin xyz="0.075 0 -0.03" rpy="0 0 0"/><geometry><box size="0.2 0.12 0.1"/></geometry><material name="white"/></visual>
     <collision><origin xyz="0.075 0 -0.03" rpy="0 0 0"/><geometry><box size="0.2 0.12 0.1"/></geometry></collision>
   </link>
@@ -78,7 +78,7 @@
     <dynamics damping="0.5" friction="0.0"/>
   </joint>
   <link name="arm_2_link">
-    <inertial><origin xyz="0.045 0 0" rpy="0 0 0"/><mass value="1.8"/><inertia ixx="0.003315" ixy="0" ixz="0" iyy="0.00435" iyz="0" izz="0.004035"/></inertial>
+    <inertial><origin xyz="0.045 0 0" rpy="0 0 0"/><mass value="1.2"/><inertia ixx="0.00221" ixy="0" ixz="0" iyy="0.0029" iyz="0" izz="0.00269"/></inertial>
     <visual><origin xyz="0.045 0 0" rpy="0 0 0"/><geometry><box size="0.13 0.1 0.11"/></geometry><material name="white"/></visual>
     <collision><origin xyz="0.045 0 0" rpy="0 0 0"/><geometry><box size="0.13 0.1 0.11"/></geometry></collision>
   </link>
@@ -90,7 +90,7 @@
     <dynamics damping="0.5" friction="0.0"/>
   </joint>
   <link name="arm_3_link">
-    <inertial><origin xyz="0 0 -0.12" rpy="0 0 0"/><mass value="2.3"/><inertia ixx="0.0127794" ixy="0" ixz="0" iyy="0.0127794" iyz="0" izz="0.00347875"/></inertial>
+    <inertial><origin xyz="0 0 -0.12" rpy="0 0 0"/><mass value="1.2"/><inertia ixx="0.0066675" ixy="0" ixz="0" iyy="0.0066675" iyz="0" izz="0.001815"/></inertial>
     <visual><origin xyz="0 0 -0.12" rpy="0 0 0"/><geometry><cylinder radius="0.055" length="0.24"/></geometry><material name="grey"/></visual>
     <collision><origin xyz="0 0 -0.12" rpy="0 0 0"/><geometry><cylinder radius="0.055" length="0.24"/></geometry></collision>
   </link>
@@ -102,7 +102,7 @@
     <dynamics damping="0.5" friction="0.0"/>
   </joint>
   <link name="arm_4_link">
-    <inertial><origin xyz="-0.09 0.01 0.02" rpy="0 0 0"/><mass value="1.4"/><inertia ixx="0.00233333" ixy="0" ixz="0" iyy="0.00583333" iyz="0" izz="0.00583333"/></inertial>
+    <inertial><origin xyz="-0.09 0.01 0.02" rpy="0 0 0"/><mass value="0.9"/><inertia ixx="0.0015" ixy="0" ixz="0" iyy="0.00375" iyz="0" izz="0.00375"/></inertial>
     <visual><origin xyz="-0.09 0.01 0.02" rpy="0 0 0"/><geometry><box size="0.2 0.1 0.1"/></geometry><material name="white"/></visual>
     <collision><origin xyz="-0.09 0.01 0.02" rpy="0 0 0"/><geometry><box size="0.2 0.1 0.1"/></geometry></collision>
   </link>
@@ -114,7 +114,7 @@
     <dynamics damping="0.5" friction="0.0"/>
   </joint>
   <link name="arm_5_link">
-    <inertial><origin xyz="0 0 0.07" rpy="0 0 0"/><mass value="1.7"/><inertia ixx="0.00447312" ixy="0" ixz="0" iyy="0.00447312" iyz="0" izz="0.00257125"/></inertial>
+    <inertial><origin xyz="0 0 0.07" rpy="0 0 0"/><mass value="0.8"/><inertia ixx="0.002105" ixy="0" ixz="0" iyy="0.002105" iyz="0" izz="0.00121"/></inertial>
     <visual><origin xyz="0 0 0.07" rpy="0 0 0"/><geometry><cylinder radius="0.055" length="0.15"/></geometry><material name="grey"/></visual>
     <collision><origin xyz="0 0 0.07" rpy="0 0 0"/><geometry><cylinder radius="0.055" length="0.15"/></geometry></collision>
   </link>
@@ -173,7 +173,7 @@
   </joint>
   <!-- PAL gripper body, z -0.098..0.018 -->
   <link name="gripper_link">
-    <inertial><origin xyz="0 0 -0.04" rpy="0 0 0"/><mass value="0.6"/><inertia ixx="0.000977" ixy="0" ixz="0" iyy="0.00120325" iyz="0" izz="0.00083465"/></inertial>
+    <inertial><origin xyz="0 0 -0.04" rpy="0 0 0"/><mass value="0.5"/><inertia ixx="0.000814167" ixy="0" ixz="0" iyy="0.00100271" iyz="0" izz="0.000695542"/></inertial>
     <visual><origin xyz="0 0 -0.04" rpy="0 0 0"/><geometry><box size="0.103 0.078 0.116"/></geometry><material name="white"/></visual>
     <collision><origin xyz="0 0 -0.04" rpy="0 0 0"/><geometry><box size="0.103 0.078 0.116"/></geometry></collision>
   </link>
@@ -186,7 +186,7 @@
   </joint>
   <!-- finger value 0 = closed (touching the other finger at x 0), positive opens -->
   <link name="gripper_right_finger_link">
-    <inertial><origin xyz="0.005 0 -0.165" rpy="0 0 0"/><mass value="0.1"/><inertia ixx="0.000121667" ixy="0" ixz="0" iyy="0.000101667" iyz="0" izz="2.16667e-05"/></inertial>
+    <inertial><origin xyz="0.005 0 -0.165" rpy="0 0 0"/><mass value="0.05"/><inertia ixx="6.08333e-05" ixy="0" ixz="0" iyy="5.08333e-05" iyz="0" izz="1.08333e-05"/></inertial>
     <visual><origin xyz="0.005 0 -0.165" rpy="0 0 0"/><geometry><box size="0.01 0.05 0.11"/></geometry><material name="dark"/></visual>
     <collision><origin xyz="0.005 0 -0.165" rpy="0 0 0"/><geometry><box size="0.01 0.05 0.11"/></geometry></collision>
   </link>
@@ -198,7 +198,7 @@
     <dynamics damping="0.5" friction="0.0"/>
   </joint>
   <link name="gripper_left_finger_link">
-    <inertial><origin xyz="-0.005 0 -0.165" rpy="0 0 0"/><mass value="0.1"/><inertia ixx="0.000121667" ixy="0" ixz="0" iyy="0.000101667" iyz="0" izz="2.16667e-05"/></inertial>
+    <inertial><origin xyz="-0.005 0 -0.165" rpy="0 0 0"/><mass value="0.05"/><inertia ixx="6.08333e-05" ixy="0" ixz="0" iyy="5.08333e-05" iyz="0" izz="1.08333e-05"/></inertial>
     <visual><origin xyz="-0.005 0 -0.165" rpy="0 0 0"/><geometry><box size="0.01 0.05 0.11"/></geometry><material name="dark"/></visual>
     <collision><origin xyz="-0.005 0 -0.165" rpy="0 0 0"/><geometry><box size="0.01 0.05 0.11"/></geometry></collision>
   </link>

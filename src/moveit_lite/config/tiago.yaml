@@ -56,20 +56,28 @@ controllers:
   torso_controller:   [torso_lift_joint]
   gripper_controller: [gripper_left_finger_joint, gripper_right_finger_joint]
 
+execution:
+  allowed_start_tolerance: 0.01       # rad / m: a trajectory must start this close to the current state (MoveIt's)
+  goal_tolerance: 0.003               # rad / m per joint at the trajectory's end (sent to the controllers)
+  goal_time_tolerance: 2.0            # s of sim time the controllers may take to settle after the end
+
 planning:
   default_planner_id: RRTConnect      # any OMPL geometric planner: RRTConnect, RRT, RRTstar, PRM, KPIECE1, ...
   planning_time: 5.0                  # s, default allowed planning time (MoveIt's default)
   num_planning_attempts: 1
   max_velocity_scaling_factor: 1.0    # defaults of the commander's scaling factors
   max_acceleration_scaling_factor: 1.0
-  # Joint-space segment checking step (rad, max-norm): 0.03 rad moves the tool <= ~3 cm at full reach.
-  check_resolution: 0.03
-  # Straight joint-space connection tried before sampling: most mission motions are free straight lines,
-  # this answers them in a few ms (the benchmark compares with stock RRTConnect).
+  # Joint-space segment checking step (rad, max-norm): 0.015 rad moves the tool <= ~1.5 cm at full reach
+  # (0.03 let grazing self-contacts of the wrist slip between checks in the dense replay tests).
+  check_resolution: 0.015
+  # Before sampling, try the straight joint-space segment start -> goal, then start -> via -> goal through
+  # each named target below (a sparse roadmap of the poses the mission passes): most mission motions are
+  # answered so in a few ms (tests/bench/planning.py compares with stock RRTConnect).
   try_direct_connection: true
+  via_named_targets: [prepare_grasp, unfold_arm]
+  experience_size: 8                  # interior waypoints of the last sampled plans, tried as vias too
   rrt_range: 0.0                      # RRTConnect step (0: OMPL's default, 20 % of the space extent)
-  simplify: true                      # OMPL PathSimplifier (shortcutting), bounded by simplify_time
-  simplify_time: 0.1                  # s
+  simplify: true                      # OMPL PathSimplifier: reduceVertices + partialShortcutPath
   goal_ik_solutions: 4                # IK solutions gathered for a pose goal; the nearest collision-free ones are tried first
   trajectory_sample_time: 0.05        # s between trajectory points
 
@@ -89,8 +97,10 @@ collision:
   # default = colliding in the tucked 'home' pose (primitive shapes overlap there), never = no contact in 10000
   # random states, as MoveIt's setup assistant does.
   disabled_pairs:
+    - [arm_1_link, torso_fixed_link]   # default
     - [arm_5_link, arm_7_link]   # default
     - [arm_5_link, wrist_ft_link]   # default
+    - [arm_6_link, wrist_ft_link]   # adjacent across the 3 cm arm_7 link: only the primitive box corners graze
     - [arm_1_link, arm_3_link]   # never
     - [arm_1_link, arm_4_link]   # never
     - [arm_1_link, arm_5_link]   # never

@@ -2,8 +2,8 @@
 import numpy as np
 import pytest
 
-from navigation_server.circles import (CircleParams, estimate_noise, find_circles, fit_circle, split_clusters,
-                                       window_points)
+from navigation_server.circles import (CircleParams, average_scans, estimate_noise, find_circles, fit_circle,
+                                       split_clusters, window_points)
 
 N_BEAMS = 666
 ANGLE_MIN, ANGLE_MAX = -1.9199, 1.9199
@@ -34,6 +34,11 @@ def cast(circles=(), segments=(), noise=0.0, seed=0, max_range=25.0):
     ranges = best + rng.normal(0.0, noise, N_BEAMS) * np.isfinite(best)
     ranges[~np.isfinite(best) | (best > max_range)] = np.inf
     return ranges
+
+
+def averaged(circles=(), segments=(), noise=0.06, seed=0, scans=20):
+    """The per-beam mean of ``scans`` noisy scans, as the server takes them on arrival."""
+    return average_scans([cast(circles, segments, noise, seed * 1000 + k) for k in range(scans)])
 
 
 def circles_of(ranges, window=(0.0, 0.0)):
@@ -68,26 +73,40 @@ def test_three_cylinders_without_noise():
 
 @pytest.mark.parametrize("seed", range(5))
 def test_three_cylinders_with_tim571_noise(seed):
-    found = match(circles_of(cast(THREE, noise=0.06, seed=seed)), THREE, 0.03)
+    found = match(circles_of(averaged(THREE, seed=seed)), THREE, 0.03)
     assert all(abs(c.radius - 0.21) < 0.02 for c in found), [c.radius for c in found]
+
+
+def test_one_noisy_scan_still_finds_three_but_biased():
+    """Why the server averages: one scan at sigma 0.06 finds the cylinders but fits radii several cm low."""
+    found = match(circles_of(cast(THREE, noise=0.06, seed=7)), THREE, 0.12)
+    assert np.mean([c.radius for c in found]) < 0.2
+
+
+def test_average_scans_keeps_beams_seen_half_the_time():
+    mean = average_scans([[1.0, np.inf, 2.0], [3.0, np.inf, np.inf]])
+    assert mean[0] == 2.0 and np.isinf(mean[1]) and mean[2] == 2.0
+    with pytest.raises(ValueError):
+        average_scans([])
 
 
 def test_walls_and_a_corner_are_not_circles():
     walls = [((3.0, -3.0), (3.0, 3.0)), ((3.0, 3.0), (-1.0, 3.0)), ((1.0, -1.5), (2.0, -0.8))]
-    for noise in (0.0, 0.06):
-        assert circles_of(cast(segments=walls, noise=noise)) == []
+    assert circles_of(cast(segments=walls)) == []
+    assert circles_of(averaged(segments=walls)) == []
+    assert circles_of(cast(segments=walls, noise=0.06)) == []
 
 
 def test_cylinders_in_front_of_a_wall():
     walls = [((2.6, -3.0), (2.6, 3.0))]
-    match(circles_of(cast(THREE, walls, noise=0.06, seed=3)), THREE, 0.03)
+    match(circles_of(averaged(THREE, walls, seed=3)), THREE, 0.03)
 
 
 def test_two_touching_cylinders_are_two():
     touching = [(1.5, 0.21, 0.21), (1.5, -0.21, 0.21)]
-    for noise, tol in ((0.0, 0.01), (0.06, 0.04)):
-        found = match(circles_of(cast(touching, noise=noise, seed=1)), touching, tol)
-        assert all(abs(c.radius - 0.21) < 0.03 for c in found)
+    for ranges, tol in ((cast(touching), 0.01), (averaged(touching, seed=1), 0.03)):
+        found = match(circles_of(ranges), touching, tol)
+        assert all(abs(c.radius - 0.21) < 0.02 for c in found)
 
 
 def test_window_keeps_only_its_beams():

@@ -69,7 +69,8 @@ class TagDetector:
             # The library puts pixel centres at +0.5 (its origin is the image's top-left corner); OpenCV and
             # the camera model put them at integers: shift, or every pose is off by half a pixel.
             corners = np.asarray(raw["lb-rb-rt-lt"], dtype=float) - PIXEL_CENTRE_OFFSET
+            center = np.asarray(raw["center"], dtype=float) - PIXEL_CENTRE_OFFSET
             R, t = estimate_tag_pose(corners, tag.size, K, dist_coeffs)
-            observations.append(TagObservation(tag.tag_id, tag.size, tag.name, corners,
-                                               np.asarray(raw["center"], float) - PIXEL_CENTRE_OFFSET, int(raw["hamming"]), R, t))
+            observations.append(TagObservation(tag.tag_id, tag.size, tag.name, corners, center, int(raw["hamming"]),
+                                               R, t))
         return sorted(observations, key=lambda obs: obs.tag_id)

@@ -71,6 +71,7 @@ class CollisionWorld:
                                           physicsClientId=self.client)
         self.world = {}      # id -> (exact body, padded body or None)
         self.attached = {}   # id -> (body, link index, link->object transform 4x4)
+        self.touch_links = {}  # id -> link indices the attached object may touch
         self.body_name = {self.robot: "robot"}
 
     def close(self):
@@ -116,9 +117,9 @@ class CollisionWorld:
         """Attach ``obj_id`` to robot ``link`` at ``link_T_object`` (4x4); it may touch ``touch_links``."""
         self.remove_object(obj_id)
         body = self._body(shape, dims, np.eye(4), 0.0, ATTACHED_GROUP, ROBOT_GROUP | ATTACHED_GROUP | WORLD_EXACT_GROUP, 1.0)
-        for name in set(touch_links) | {link}:
-            if name in self.link_index:
-                pb.setCollisionFilterPair(body, self.robot, -1, self.link_index[name], 0, physicsClientId=self.client)
+        self.touch_links[obj_id] = {self.link_index[n] for n in set(touch_links) | {link} if n in self.link_index}
+        for i in self.touch_links[obj_id]:
+            pb.setCollisionFilterPair(body, self.robot, -1, i, 0, physicsClientId=self.client)
         self.body_name[body] = obj_id
         self.attached[obj_id] = (body, self.link_index[link], link_T_object)
 
@@ -129,6 +130,7 @@ class CollisionWorld:
                     self._remove_body(body)
         if obj_id in self.attached:
             self._remove_body(self.attached.pop(obj_id)[0])
+            self.touch_links.pop(obj_id, None)
 
     # ---- state
     def set_joint_positions(self, values):

@@ -63,6 +63,7 @@ class GroupKinematics:
             raise MoveItCommanderException("link '%s' is not at the end of group '%s' (chain joints %s)"
                                            % (self.tip, group_name, movable))
         self.chain = kdl.Chain()
+        segments = []
         for j in chain_joints:
             origin = _kdl_frame(j.origin)
             if j.type in ("revolute", "continuous"):
@@ -73,8 +74,18 @@ class GroupKinematics:
                 kj = kdl.Joint(j.name, origin.p, axis, kdl.Joint.TransAxis)
             else:
                 kj = kdl.Joint(j.name, kdl.Joint.Fixed) if hasattr(kdl.Joint, "Fixed") else kdl.Joint(j.name)
-            self.chain.addSegment(kdl.Segment(j.child, kj, origin))
+            segments.append(kdl.Segment(j.child, kj, origin))
+            self.chain.addSegment(segments[-1])
         self.n = self.chain.getNrOfJoints()
+        # A leading prismatic joint (the torso lift) is sampled, not solved: LMA treats it as cheap and drives it
+        # out of its 0.35 m range in most descents. Each attempt fixes it and solves the rest of the chain.
+        self._lead = None
+        if chain_joints[0].type == "prismatic" and self.n > 1:
+            sub = kdl.Chain()
+            for seg in segments[1:]:
+                sub.addSegment(seg)
+            self._lead = (segments[0], sub, kdl.ChainIkSolverPos_LMA(sub, 1e-6, 300),
+                          kdl.ChainIkSolverPos_LMA(sub, np.array([1.0, 1.0, 1.0, 1e-5, 1e-5, 1e-5]), 1e-9, 300))
         self.lower, self.upper, _, _ = model.limits(self.joint_names)
         self._fk = kdl.ChainFkSolverPos_recursive(self.chain)
         self._ik_full = kdl.ChainIkSolverPos_LMA(self.chain, 1e-6, 300)
@@ -110,28 +121,28 @@ class GroupKinematics:
 
     def solve(self, target_in_base, seed, timeout=0.05, position_only=False, approximate=False,
               position_tolerance=5e-4, orientation_tolerance=5e-3, is_valid=None, rng=None, max_solutions=1,
-              distinct=0.1):
+              distinct=0.1, soft_timeout=None):
         """IK for the tip pose ``target_in_base`` (4x4, chain base frame).
 
         Restarts from ``seed`` then from random states inside the limits until ``max_solutions`` exact,
         in-limit solutions that pass ``is_valid(values)`` (collision check) are found or ``timeout`` (wall s)
-        runs out. Returns a list of IKResult, nearest to ``seed`` first; with ``approximate`` and no exact one,
-        the single closest valid solution (exact=False). Empty list: none.
+        runs out; once one is found the search also ends at ``soft_timeout`` (s). Returns a list of IKResult,
+        nearest to ``seed`` first; with ``approximate`` and no exact one, the single closest valid solution
+        (exact=False). Empty list: none.
         """
         rng = rng or np.random.default_rng()
         target = _kdl_frame(target_in_base)
-        solver = self._ik_pos if position_only else self._ik_full
         seed = np.clip(np.asarray(seed, dtype=float), self.lower, self.upper)
-        deadline = time.perf_counter() + timeout
+        now = time.perf_counter()
+        deadline = now + timeout
+        soft_deadline = now + min(timeout, soft_timeout if soft_timeout is not None else timeout)
         found, best = [], None
         rejected = {"limits": 0, "collision": 0, "tolerance": 0}
         attempt = 0
         while True:
             start = seed if attempt == 0 else rng.uniform(self.lower, self.upper)
             attempt += 1
-            out = kdl.JntArray(self.n)
-            solver.CartToJnt(self._jnt(start), target, out)
-            q = self._wrap_into_limits([out[i] for i in range(self.n)])
+            q = self._descend(target, start, position_only)
             if np.all(q >= self.lower - 1e-9) and np.all(q <= self.upper + 1e-9):
                 q = np.clip(q, self.lower, self.upper)
                 dp, da = pose_error(self.fk(q), target_in_base)
@@ -149,7 +160,8 @@ class GroupKinematics:
                         best = IKResult(q, False, dp, da, "approximate solution")
             else:
                 rejected["limits"] += 1
-            if len(found) >= max_solutions or time.perf_counter() > deadline:
+            now = time.perf_counter()
+            if len(found) >= max_solutions or now > deadline or (found and now > soft_deadline):
                 break
         if found:
             found.sort(key=lambda r: float(np.linalg.norm(r.values - seed)))
@@ -160,6 +172,42 @@ class GroupKinematics:
                              "not converged %d)" % (timeout, attempt, rejected["limits"], rejected["collision"],
                                                     rejected["tolerance"]))
         return []
+
+    def _descend(self, target, start, position_only=False):
+        """One LMA descent from ``start`` (group values) to the KDL frame ``target``; leading prismatic joint fixed."""
+        if self._lead is None:
+            out = kdl.JntArray(self.n)
+            (self._ik_pos if position_only else self._ik_full).CartToJnt(self._jnt(start), target, out)
+            return self._wrap_into_limits([out[i] for i in range(self.n)])
+        first, sub, full_solver, pos_solver = self._lead
+        lead = float(start[0])
+        sub_target = first.pose(lead).Inverse() * target
+        out = kdl.JntArray(self.n - 1)
+        sub_seed = kdl.JntArray(self.n - 1)
+        for i, v in enumerate(start[1:]):
+            sub_seed[i] = float(v)
+        (pos_solver if position_only else full_solver).CartToJnt(sub_seed, sub_target, out)
+        return self._wrap_into_limits([lead] + [out[i] for i in range(self.n - 1)])
+
+    def solve_near(self, target_in_base, seed, position_tolerance=5e-4, orientation_tolerance=5e-3):
+        """One IK descent from ``seed`` (no restarts, so the solution stays on the seed's branch): values or None.
+
+        All joints are solved together first; when that leaves the limits (the torso at its end stop), the
+        leading prismatic joint is held at the seed's value and the rest solved.
+        """
+        frame = _kdl_frame(target_in_base)
+        out = kdl.JntArray(self.n)
+        self._ik_full.CartToJnt(self._jnt(seed), frame, out)
+        candidates = [self._wrap_into_limits([out[i] for i in range(self.n)])]
+        if self._lead is not None:
+            candidates.append(self._descend(frame, seed))
+        for q in candidates:
+            if np.any(q < self.lower - 1e-9) or np.any(q > self.upper + 1e-9):
+                continue
+            dp, da = pose_error(self.fk(q), target_in_base)
+            if dp <= position_tolerance and da <= orientation_tolerance:
+                return q
+        return None
 
 
 def matrix_from_xyz_quat(xyz, quat_xyzw):

@@ -88,34 +88,43 @@ def split_clusters(angles, ranges, params=CircleParams(), noise=0.0):
 def fit_circle(angles, ranges):
     """Least-squares circle through the beams (``angles`` rad, ``ranges`` m), laser at the origin.
 
-    Algebraic (Kasa) start, then a fit of the measured ranges to the ranges the circle predicts along each
-    ray: the laser's noise is along the ray, and at the arc's silhouette a point-to-circle distance would
-    let it slide along the tangent (which biases the radius low). Rays the circle misses add their miss
-    distance instead.
+    Algebraic (Kasa) fit as the start, then the geometric fit (point-to-circle distances, scipy
+    ``least_squares``). With the TiM571's sigma of 0.06 m a single scan biases the radius low by ~5 cm
+    on a 0.21 m cylinder; averaging scans (:func:`average_scans`) first removes that (measured in the tests).
 
-    :returns: ``(cx, cy, r, rms)``: centre and radius (m) and the RMS range residual (m).
+    :returns: ``(cx, cy, r, rms)``: centre and radius (m) and the RMS distance of the points to the circle (m).
     """
-    angles = np.asarray(angles, dtype=float)
     ranges = np.asarray(ranges, dtype=float)
-    d = np.column_stack([np.cos(angles), np.sin(angles)])
-    pts = d * ranges[:, None]
+    pts = np.column_stack([np.cos(angles), np.sin(angles)]) * ranges[:, None]
     A = np.column_stack([2.0 * pts, np.ones(len(pts))])
     b = (pts ** 2).sum(axis=1)
     (cx, cy, c), *_ = np.linalg.lstsq(A, b, rcond=None)
     r0 = np.sqrt(max(c + cx * cx + cy * cy, 1e-12))
 
     def residuals(p):
-        along = d @ p[:2]                       # ray parameter of the closest approach to the centre
-        off2 = p[0] ** 2 + p[1] ** 2 - along ** 2  # squared distance centre - ray
-        disc = np.maximum(p[2] ** 2 - off2, 0.0)
-        predicted = along - np.sqrt(disc)
-        miss = np.maximum(np.sqrt(np.maximum(off2, 0.0)) - abs(p[2]), 0.0)
-        return np.concatenate([ranges - predicted, miss])
+        return np.hypot(pts[:, 0] - p[0], pts[:, 1] - p[1]) - p[2]
 
-    sol = least_squares(residuals, [cx, cy, r0], method="trf", x_scale=0.1)
+    sol = least_squares(residuals, [cx, cy, r0], method="lm")
     cx, cy, r = sol.x
-    res = sol.fun[:ranges.size] + sol.fun[ranges.size:]
-    return float(cx), float(cy), float(abs(r)), float(np.sqrt(np.mean(res ** 2)))
+    return float(cx), float(cy), float(abs(r)), float(np.sqrt(np.mean(sol.fun ** 2)))
+
+
+def average_scans(scans):
+    """Per-beam mean of several scans' ranges (same beams), taken while the robot stands still.
+
+    A beam is kept (finite) when it is finite in at least half of the scans; its value is the mean of those.
+    Averaging N scans divides the range noise by sqrt(N), which is what makes a 2 cm radius possible.
+    """
+    stack = np.asarray([np.asarray(s, dtype=float) for s in scans])
+    if stack.ndim != 2 or stack.shape[0] == 0:
+        raise ValueError("average_scans needs a non-empty list of equal-length range arrays")
+    finite = np.isfinite(stack)
+    counts = finite.sum(axis=0)
+    sums = np.where(finite, stack, 0.0).sum(axis=0)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        mean = sums / counts
+    mean[counts * 2 < stack.shape[0]] = np.inf
+    return mean
 
 
 def _accept(angles, ranges, fit, params, noise):

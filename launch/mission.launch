@@ -1,0 +1,42 @@
+<launch>
+  <!-- The whole assignment: simulation + drivers, move_group, the navigation server and Nodes A, B, C.
+       Node A is required, so roslaunch ends when the mission does. roslaunch itself exits 0 even when Node A
+       failed: use `rosrun node_a_mission run_mission` for an exit status that says how the mission ended. -->
+  <arg name="gui" default="false"/>            <!-- PyBullet window -->
+  <arg name="rviz" default="false"/>           <!-- rviz with launch/mission.rviz -->
+  <arg name="seed" default="0"/>               <!-- 0 = course layout; N > 0 perturbs objects, fixes the human's order -->
+  <arg name="place_mode" default="laser"/>     <!-- fixed: hard-coded cylinders; laser: cylinders found by laser -->
+  <arg name="rtf" default="$(eval 1 if arg('gui') else 0)"/>   <!-- real-time factor cap, 0 = as fast as possible -->
+  <arg name="record" default="false"/>         <!-- rosbag of the main topics -->
+  <arg name="report" default="$(env HOME)/.ros/mission_report"/>   <!-- report path (.json + .png) -->
+  <!-- Node A required (roslaunch ends with the mission); the mission tests set false to examine the world after. -->
+  <arg name="node_a_required" default="true"/>
+
+  <include file="$(dirname)/sim.launch">
+    <arg name="gui" value="$(arg gui)"/>
+    <arg name="seed" value="$(arg seed)"/>
+    <arg name="rtf" value="$(arg rtf)"/>
+  </include>
+  <include file="$(dirname)/move_group.launch"/>
+
+  <node name="navigation_server" pkg="navigation_server" type="navigation_server" output="screen"/>
+
+  <node name="node_b" pkg="node_b_detection" type="node_b" output="screen">
+    <rosparam command="load" file="$(find node_b_detection)/config/detection.yaml"/>
+  </node>
+  <node name="node_c" pkg="node_c_manipulation" type="node_c" output="screen">
+    <param name="config" value="$(find node_c_manipulation)/config/manipulation.yaml"/>
+  </node>
+  <node name="node_a" pkg="node_a_mission" type="node_a" output="screen" required="$(arg node_a_required)">
+    <param name="config" value="$(find node_a_mission)/config/mission.yaml"/>
+    <param name="place_mode" value="$(arg place_mode)"/>
+    <param name="report" value="$(arg report)"/>
+    <param name="seed" value="$(arg seed)"/>
+  </node>
+
+  <include if="$(arg rviz)" file="$(dirname)/rviz.launch"/>
+  <node if="$(arg record)" name="mission_record" pkg="rosbag" type="record" output="log"
+        args="-o $(arg report) /tf /tf_static /joint_states /scan /map /tag_detections
+              /move_group/planning_scene_markers /move_group/display_planned_path /mobile_base_controller/odom
+              /sim/contacts /rosout"/>
+</launch>

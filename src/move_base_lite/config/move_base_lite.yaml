@@ -1,0 +1,30 @@
+# move_base_lite parameters (private namespace of the node). Limits from facts/tiago.md, kept below TIAGo's
+# (1.0 m/s, 2.09 rad/s) so that a command held for a few sim-time steps at a high real-time factor stays safe.
+global_frame: map
+robot_frame: base_footprint
+controller_frequency: 20.0     # Hz, sim time
+stall_timeout: 20.0            # s sim without progress -> aborted
+blocked_timeout: 8.0           # s sim stopped for an obstacle in front -> aborted
+replan_deviation: 0.5          # m off the path -> replan
+tf_timeout: 1.0                # s
+costmap:
+  robot_radius: 0.27           # m, TIAGo footprint radius
+  inflation_margin: 0.05       # m beyond the footprint; the 1.07 m corridor leaves the centre about +-0.2 m
+  cost_scale: 10.0             # cost at the lethal edge over the base cost of 1
+  cost_decay: 0.15             # m, e-folding of the cost with clearance
+  occupied_threshold: 65
+  unknown_is_obstacle: false
+laser_marks:
+  explained_distance: 0.2      # m: points this close to a map obstacle are that obstacle
+  max_range: 4.0               # m
+  min_hits: 2                  # scans that must see a cell
+  median_beams: 5
+controller:
+  max_vel_x: 0.5
+  max_vel_theta: 1.0
+  acc_lim_x: 0.8
+  acc_lim_theta: 1.5
+  lookahead: 0.45
+  rotate_threshold: 0.9
+  xy_goal_tolerance: 0.05      # m
+  yaw_goal_tolerance: 0.05     # rad

@@ -1,0 +1,27 @@
+"""Error codes with the values of moveit_msgs/MoveItErrorCodes (and of moveit_lite/MoveItErrorCodes.msg)."""
+
+
+class ErrorCode:
+    SUCCESS = 1
+    FAILURE = 99999
+    PLANNING_FAILED = -1
+    INVALID_MOTION_PLAN = -2
+    CONTROL_FAILED = -4
+    TIMED_OUT = -6
+    PREEMPTED = -7
+    START_STATE_IN_COLLISION = -10
+    GOAL_IN_COLLISION = -12
+    INVALID_GROUP_NAME = -15
+    INVALID_GOAL_CONSTRAINTS = -16
+    INVALID_ROBOT_STATE = -17
+    INVALID_LINK_NAME = -18
+    INVALID_OBJECT_NAME = -19
+    FRAME_TRANSFORM_FAILURE = -21
+    NO_IK_SOLUTION = -31
+
+    @classmethod
+    def name(cls, code):
+        for k, v in vars(cls).items():
+            if k.isupper() and v == code:
+                return k
+        return str(code)

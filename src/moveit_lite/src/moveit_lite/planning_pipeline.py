@@ -1,0 +1,283 @@
+"""The planning pipeline of move_group, on plain values: scene + IK + OMPL + time parameterisation.
+
+Used by the move_group node (which converts messages) and by the tests and the benchmark directly. Robot
+states are dicts joint name -> value (rad / m); poses 4x4 arrays in the planning frame (base_footprint).
+"""
+import time
+from collections import deque
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from moveit_lite.cartesian import cartesian_path
+from moveit_lite.collision import CollisionWorld
+from moveit_lite.errors import ErrorCode
+from moveit_lite.kinematics import GroupKinematics
+from moveit_lite.planner import JointSpacePlanner, PlannerSettings
+from moveit_lite.planning_scene import PlanningScene
+from moveit_lite.time_parameterization import parameterize
+
+
+@dataclass
+class Trajectory:
+    """A timed joint trajectory: times (s from start), positions / velocities / accelerations (M, D)."""
+    joint_names: list
+    times: np.ndarray
+    positions: np.ndarray
+    velocities: np.ndarray
+    accelerations: np.ndarray
+
+
+@dataclass
+class Outcome:
+    """Result of a pipeline request; ``trajectory`` is None on failure, ``message`` says why."""
+    error_code: int
+    message: str = ""
+    trajectory: Trajectory = None
+    planning_time: float = 0.0
+    path: np.ndarray = None
+    fraction: float = 0.0
+    solution: dict = field(default_factory=dict)
+
+    @property
+    def success(self):
+        return self.error_code == ErrorCode.SUCCESS
+
+
+@dataclass
+class MotionRequest:
+    """Options of one request (None fields take the config defaults)."""
+    planner_id: str = None
+    planning_time: float = None
+    num_attempts: int = None
+    velocity_scaling: float = None
+    acceleration_scaling: float = None
+    position_only: bool = False
+    approximate: bool = False
+    link: str = None
+
+
+class PlanningPipeline:
+    """Owns the collision world and the planning scene; answers planning, IK and Cartesian requests."""
+
+    def __init__(self, model, config):
+        self.model = model
+        self.config = config
+        col = config.get("collision", {})
+        self.collision = CollisionWorld(model, col.get("world_padding", 0.01), col.get("allowed_penetration", 0.002))
+        self.scene = PlanningScene(self.collision)
+        p = config.get("planning", {})
+        self.defaults = PlannerSettings(
+            planner_id=p.get("default_planner_id", "RRTConnect"), planning_time=p.get("planning_time", 5.0),
+            num_attempts=p.get("num_planning_attempts", 1), check_resolution=p.get("check_resolution", 0.03),
+            try_direct_connection=p.get("try_direct_connection", True), rrt_range=p.get("rrt_range", 0.0),
+            simplify=p.get("simplify", True))
+        self.via_named_targets = list(p.get("via_named_targets", []))
+        # interior waypoints of recent sampled plans, tried as vias like the named targets (planning with
+        # experience: the mission repeats the same few motions, ~10 plans per object)
+        self.experience_size = int(p.get("experience_size", 0))
+        self._experience = {}
+        self.velocity_scaling = p.get("max_velocity_scaling_factor", 1.0)
+        self.acceleration_scaling = p.get("max_acceleration_scaling_factor", 1.0)
+        self.goal_ik_solutions = int(p.get("goal_ik_solutions", 4))
+        self.sample_time = p.get("trajectory_sample_time", 0.05)
+        k = config.get("kinematics", {})
+        self.ik_timeout = k.get("timeout", 0.05)
+        self.position_tolerance = k.get("position_tolerance", 5e-4)
+        self.orientation_tolerance = k.get("orientation_tolerance", 5e-3)
+        self._kinematics = {}
+        self.rng = np.random.default_rng(0)
+
+    # ---- helpers
+    def kinematics(self, group, link=None):
+        key = (group, link or self.model.group(group).end_effector_link)
+        if key not in self._kinematics:
+            self._kinematics[key] = GroupKinematics(self.model, group, key[1])
+        return self._kinematics[key]
+
+    def settings(self, req):
+        s = PlannerSettings(**vars(self.defaults))
+        if req.planner_id:
+            s.planner_id = req.planner_id
+        if req.planning_time:
+            s.planning_time = req.planning_time
+        if req.num_attempts:
+            s.num_attempts = req.num_attempts
+        return s
+
+    def via_states(self, group):
+        targets = self.model.group(group).named_targets
+        named = [targets[n] for n in self.via_named_targets if n in targets]
+        return tuple(named) + tuple(self._experience.get(group, ()))
+
+    def _remember(self, group, path):
+        if self.experience_size > 0 and len(path) > 2:
+            memory = self._experience.setdefault(group, deque(maxlen=self.experience_size))
+            for q in path[1:-1]:
+                memory.appendleft(np.array(q))
+
+    def full_state(self, state):
+        """Every movable joint: ``state`` values, 0 for the rest (clamped into the limits)."""
+        out = {}
+        for name in self.model.movable_joint_names():
+            j = self.model.joints[name]
+            out[name] = float(np.clip(state.get(name, 0.0), j.lower, j.upper))
+        return out
+
+    def collision_fn(self, group, state):
+        """Collision function over the group's joints with the rest of the robot fixed at ``state``."""
+        return self.collision.make_collision_fn(self.model.group(group).joints, self.full_state(state))
+
+    def state_collisions(self, state):
+        """Colliding pairs ('A - B') of a full robot state (dict) in the current scene."""
+        self.collision.set_joint_positions(self.full_state(state))
+        return self.collision.collisions()
+
+    def link_pose(self, link, state):
+        """Pose (4x4, planning frame) of ``link`` in ``state``."""
+        return self.model.frame_transform(link, self.full_state(state))
+
+    def _start(self, group, state, check_collision=True):
+        """(clamped start vector, None) or (None, failure Outcome) for ``state`` (dict)."""
+        joints = self.model.group(group).joints
+        missing = [j for j in joints if j not in state]
+        if missing:
+            return None, Outcome(ErrorCode.INVALID_ROBOT_STATE, "start state lacks joints %s" % missing)
+        q = np.array([state[j] for j in joints])
+        if not self.model.within_limits(joints, q, tol=1e-3):
+            lo, hi, _, _ = self.model.limits(joints)
+            bad = [j for j, v, a, b in zip(joints, q, lo, hi) if v < a - 1e-3 or v > b + 1e-3]
+            return None, Outcome(ErrorCode.INVALID_ROBOT_STATE, "start state outside the joint limits of %s" % bad)
+        pairs = self.state_collisions(state) if check_collision else []
+        if pairs:
+            return None, Outcome(ErrorCode.START_STATE_IN_COLLISION,
+                                 "start state in collision: %s" % "; ".join(pairs))
+        lo, hi, _, _ = self.model.limits(joints)
+        return np.clip(q, lo, hi), None
+
+    def time_path(self, group, path, req):
+        joints = self.model.group(group).joints
+        _, _, vmax, amax = self.model.limits(joints)
+        vs = req.velocity_scaling or self.velocity_scaling
+        accs = req.acceleration_scaling or self.acceleration_scaling
+        t, p, v, a = parameterize(path, vmax, amax, vs, accs, self.sample_time)
+        return Trajectory(list(joints), t, p, v, a)
+
+    # ---- requests
+    def plan_to_joints(self, group, start_state, goal, req=None):
+        """Plan ``group`` from ``start_state`` (dict) to ``goal`` (dict of the group's joints)."""
+        req = req or MotionRequest()
+        t0 = time.perf_counter()
+        joints = self.model.group(group).joints
+        q0, fail = self._start(group, start_state)
+        if fail:
+            return fail
+        unknown = [j for j in goal if j not in joints]
+        if unknown:
+            return Outcome(ErrorCode.INVALID_GOAL_CONSTRAINTS, "joints %s are not in group %s" % (unknown, group))
+        q_goal = np.array([goal.get(j, start_state[j]) for j in joints])
+        if not self.model.within_limits(joints, q_goal, tol=1e-6):
+            return Outcome(ErrorCode.INVALID_GOAL_CONSTRAINTS, "joint goal outside the joint limits")
+        fn = self.collision_fn(group, start_state)
+        if fn(q_goal):
+            self.collision.set_joint_positions(dict(zip(joints, q_goal)))
+            return Outcome(ErrorCode.GOAL_IN_COLLISION, "goal state in collision: %s" % "; ".join(self.collision.collisions()))
+        return self._plan(group, q0, [q_goal], fn, req, t0)
+
+    def _plan(self, group, q0, goals, fn, req, t0, budget=None):
+        """Plan within ``budget`` s (default: what is left of the request's planning time since ``t0``)."""
+        lo, hi, _, _ = self.model.limits(self.model.group(group).joints)
+        settings = self.settings(req)
+        settings.via_states = self.via_states(group)
+        left = settings.planning_time - (time.perf_counter() - t0)
+        settings.planning_time = max(1e-3, min(left, budget) if budget is not None else left)
+        result = JointSpacePlanner(lo, hi, fn).plan(q0, goals, settings)
+        dt = time.perf_counter() - t0
+        if not result.success:
+            return Outcome(result.error_code, result.message, planning_time=dt)
+        if result.message != "direct connection":
+            self._remember(group, result.path)
+        return Outcome(ErrorCode.SUCCESS, result.message, self.time_path(group, result.path, req), dt, result.path)
+
+    def ik(self, group, pose, seed_state, req=None, avoid_collisions=True, max_solutions=1, timeout=None):
+        """IK of ``pose`` (4x4, planning frame) for the group's end effector (or ``req.link``).
+
+        Returns an Outcome with ``solution`` (dict of the group's joints) or NO_IK_SOLUTION and the reason.
+        """
+        req = req or MotionRequest()
+        kin = self.kinematics(group, req.link)
+        full = self.full_state(seed_state)
+        target = np.linalg.inv(kin.base_transform(full)) @ pose
+        fn = self.collision_fn(group, full) if avoid_collisions else None
+        seed = [full[j] for j in kin.joint_names]
+        found = kin.solve(target, seed, timeout or self.ik_timeout, req.position_only, req.approximate,
+                          self.position_tolerance, self.orientation_tolerance,
+                          (lambda q: not fn(q)) if fn else None, self.rng, max_solutions,
+                          soft_timeout=self.ik_timeout)
+        if not found:
+            return Outcome(ErrorCode.NO_IK_SOLUTION, kin.last_failure)
+        out = Outcome(ErrorCode.SUCCESS, found[0].message or "IK solved",
+                      solution=dict(zip(kin.joint_names, found[0].values)))
+        out.path = np.array([r.values for r in found])
+        return out
+
+    def plan_to_pose(self, group, start_state, pose, req=None):
+        """Plan ``group`` so that its end effector (or ``req.link``) reaches ``pose`` (4x4, planning frame)."""
+        req = req or MotionRequest()
+        t0 = time.perf_counter()
+        q0, fail = self._start(group, start_state)
+        if fail:
+            return fail
+        settings = self.settings(req)
+        ik_budget = min(settings.planning_time * 0.5, max(self.ik_timeout, settings.planning_time * 0.2))
+        if settings.try_direct_connection:
+            # the IK solution nearest the start, connected straight or through a via: no sampling at all
+            first = self.ik(group, pose, start_state, req, True, 1, ik_budget)
+            if not first.success:
+                first.planning_time = time.perf_counter() - t0
+                return first
+            lo, hi, _, _ = self.model.limits(self.model.group(group).joints)
+            settings.via_states = self.via_states(group)
+            path = JointSpacePlanner(lo, hi, self.collision_fn(group, start_state))._direct(q0, list(first.path), settings)
+            if path is not None:
+                return Outcome(ErrorCode.SUCCESS, "direct connection", self.time_path(group, path, req),
+                               time.perf_counter() - t0, path)
+        ik = self.ik(group, pose, start_state, req, True, self.goal_ik_solutions, ik_budget)
+        if not ik.success:
+            ik.planning_time = time.perf_counter() - t0
+            return ik
+        # Rounds of (IK goal set, bounded planning): an IK solution can sit in a pocket of the configuration
+        # space that is hard to reach; fresh solutions then do better than more time (MoveIt samples goals
+        # lazily for the same reason).
+        round_time = max(0.5, settings.planning_time / 4.0)
+        while True:
+            out = self._plan(group, q0, list(ik.path), self.collision_fn(group, start_state), req, t0, round_time)
+            remaining = settings.planning_time - (time.perf_counter() - t0)
+            if out.success or out.error_code not in (ErrorCode.TIMED_OUT, ErrorCode.PLANNING_FAILED) \
+                    or remaining < 0.1:
+                return out
+            fresh = self.ik(group, pose, start_state, req, True, self.goal_ik_solutions, min(ik_budget, remaining / 2))
+            if fresh.success:
+                ik = fresh
+
+    def cartesian(self, group, start_state, waypoints, eef_step, jump_threshold=0.0, avoid_collisions=True, req=None):
+        """Straight-line path of the end effector through ``waypoints`` (4x4, planning frame).
+
+        As in MoveIt, the start state itself is not collision-checked, only every state after it: a held
+        object resting a few mm into the table can still be lifted off it.
+        """
+        req = req or MotionRequest()
+        t0 = time.perf_counter()
+        _, fail = self._start(group, start_state, check_collision=False)
+        if fail:
+            return fail
+        kin = self.kinematics(group, req.link)
+        full = self.full_state(start_state)
+        q0 = np.array([full[j] for j in kin.joint_names])
+        base_inv = np.linalg.inv(kin.base_transform(full))
+        fn = self.collision_fn(group, full) if avoid_collisions else None
+        path, fraction, reason = cartesian_path(kin, q0, [base_inv @ w for w in waypoints], eef_step, jump_threshold,
+                                                fn, self.defaults.check_resolution)
+        traj = self.time_path(group, path, req) if len(path) > 1 else None
+        msg = "fraction %.3f" % fraction + (" (stopped: %s)" % reason if reason else "")
+        return Outcome(ErrorCode.SUCCESS, msg, traj, time.perf_counter() - t0, path, fraction)

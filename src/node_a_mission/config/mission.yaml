@@ -1,0 +1,81 @@
+# Node A (the mission): every number the report leaves open, with where it comes from.
+# Frames: map = Gazebo world + (6.58, -1.37) (facts/world.md); yaw in degrees here; lengths in metres.
+# Geometry used below (map): pick table top x 7.369..8.281, y -3.440..-2.527 (invisible to the base laser);
+# W7 (west wall of the pick room) face at x ~6.41-6.45; W8 (south) face y -4.846; W17 (east) face x 9.614;
+# cone 4 at (7.381, -0.768) r 0.183; objects on the table: cube 3 (7.519, -2.655) and hexagon 1 (8.098, -2.653)
+# by the north edge, triangle 2 (7.766, -3.338) by the south edge. TIAGo base radius 0.27 m.
+
+# Safe waypoints S0..S3 (x, y, yaw): free of obstacles, and each leg to the next table waypoint is free too.
+# S0 = the end of the corridor, the loop's first and last waypoint (west of cone 4 so the legs clear it).
+safe_waypoints:
+  - [6.75, 0.00, -90]      # S0: corridor end, 0.4 m east of W7's north end
+  - [8.95, -1.85, -90]     # S1: north-east of the table corner (8.28, -2.53), 0.95 m from it
+  - [8.95, -4.15, 180]     # S2: south-east, 0.97 m from the corner (8.28, -3.44), 0.43 m inside W8's clearance
+  - [6.95, -4.20, 90]      # S3: south-west, in the lane along W7 (x 6.95: 0.24 m from the wall, 0.42 m from the top)
+
+# Table waypoints T0..T3 (x, y, yaw): viewpoints facing the table, each with one pickable object straight ahead
+# at ~0.6 m (the arm's comfortable reach), its base centre >= 0.5 m from the table top's edge.
+table_waypoints:
+  - [8.10, -2.01, -90]     # T0 north-east side, facing south: hexagon (ID 1) 0.64 m ahead
+  - [8.92, -2.98, 180]     # T1 east side, facing west: nothing pickable for the course layout (a view for collisions)
+  - [7.77, -3.98, 90]      # T2 south side, facing north: triangle (ID 2) 0.64 m ahead
+  - [6.95, -2.655, 0]      # T3 west side, facing east: cube (ID 3) 0.57 m ahead; the lane by the wall W7
+
+# After a pick at the first `reverse_sides` table sides go back along the safe waypoints in reverse; at the
+# others continue forward (the report's rule with four sides: first two / last two).
+reverse_sides: 2
+
+# The report's cmd_vel manoeuvres at the last table side: the lane between W7 and the table top (0.96 m wide) is
+# where a laser-only planner would cut under the invisible table top, so these legs are driven straight by cmd_vel
+# (rotate, drive, rotate) through the via points; a leg ends with /move_detect when its target is not the last via.
+straight_legs:
+  - {from: S3, to: T3, via: [[6.95, -2.655]]}
+  - {from: T3, to: S0, via: [[6.95, -1.95]]}     # out of the lane north of the table edge (-2.527) first
+  - {from: S3, to: S0, via: [[6.95, -1.95]]}     # after a pick at T2 the forward path passes the lane too
+
+# Head (pan, tilt rad) at a table waypoint: the camera (~1.22 m high) takes in the table top from the near edge to
+# the tops of the 0.21 m gold obstacles next to the target (at -0.75 their tags leave the frame: measured).
+head_table: [0.0, -0.55]
+# Head at the cylinder landmark: the three cylinders (tops 0.69 m high, 1.95 m away) fill the frame's width.
+head_cylinders: [0.0, -0.35]
+
+# Reach box in base_footprint: a detected target outside it is "not seen from here" (go on to the next side).
+reach: {min_x: 0.30, max_x: 0.80, max_abs_y: 0.20}
+
+# Cylinder-viewing landmark (x, y, yaw): north of the cylinders facing south, so the robot's left is map +x and
+# the image's sectors left to right are the cylinders by decreasing map x (the report's order). 1.95 m from the
+# cylinders' axes: the laser sees them at x ~1.75 m (<= the report's 2 m filter) within +-36.67 deg, and the
+# camera's 63 deg field takes in most of all three. 0.5 m south of W12's face.
+cylinder_landmark: [11.588, 1.60, -90]
+
+# place_mode fixed: the cylinders' map coordinates (world (4.007, 1.016), (5.007, 1.016), (6.007, 1.016)).
+fixed_cylinders:
+  - [10.587, -0.354]       # red
+  - [11.587, -0.354]       # green
+  - [12.587, -0.354]       # blue
+
+# place_mode laser: the report's window (+-36.67 deg, a third of the scan) and outlier filter (x <= 2 m).
+laser_half_window_deg: 36.67
+laser_x_max: 2.0
+
+# Object colours (RGB 0..255) compared with the sectors' mean colours: blue hexagon, green triangle, red cube.
+object_colours: {1: [0, 0, 255], 2: [0, 255, 0], 3: [255, 0, 0]}
+
+# Placing: the cylinders are r 0.21, h 0.69 (facts/world.md). The robot docks facing the cylinder from the north
+# (yaw -90) with its centre 0.65 m from the axis (0.27 base radius + 0.21 cylinder + 0.17 clearance to turn).
+cylinder_radius: 0.21
+cylinder_height: 0.69
+docking_standoff: 0.65
+docking_yaw: -90
+# The object's centre is released this far above the top plus its half height (hexagon 0.105 m high,
+# triangle and cube 0.05 m), so it drops a few centimetres flat onto the cylinder.
+place_clearance: 0.03
+object_half_heights: {1: 0.053, 2: 0.025, 3: 0.025}
+
+# Time limits (s, sim time unless said): navigation legs, detection, each manipulation goal.
+timeouts: {move_detect: 180.0, detection: 10.0, manipulation: 400.0, server_wait_wall: 120.0, head: 20.0}
+
+# cmd_vel manoeuvres (closed loop on /mobile_base_controller/odom): speeds well inside TIAGo's limits (1 m/s,
+# 2.09 rad/s) so the 0.25 s cmd_vel timeout and sim time running faster than wall time leave margin.
+base_motion: {linear_speed: 0.25, angular_speed: 0.6, position_tolerance: 0.02, yaw_tolerance: 0.02,
+              timeout: 60.0}

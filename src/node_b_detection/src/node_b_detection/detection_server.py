@@ -1,0 +1,120 @@
+"""The Detection action server (``/detection``, pick_place_msgs/Detection).
+
+On a goal: subscribe to ``/tag_detections`` for the goal only, take the first message newer than the goal that
+shows at least one tag, transform every tag pose from its camera frame (``xtion_rgb_optical_frame``) to
+``base_footprint`` with tf2 at the image's stamp, mark the wanted ID, and return every detection whether or not
+the target is among them. No tag within the timeout: abort with a text that says what was (not) received.
+"""
+import threading
+
+import actionlib
+import rospy
+import tf2_geometry_msgs  # noqa: F401  (registers PoseStamped with tf2's transform)
+import tf2_ros
+from apriltag_ros.msg import AprilTagDetectionArray
+from geometry_msgs.msg import PoseStamped
+from pick_place_msgs.msg import DetectionAction, DetectionFeedback, DetectionResult
+
+TOPIC = "/tag_detections"
+
+
+def target_index(ids, target_id):
+    """Index of ``target_id`` in ``ids`` or -1."""
+    try:
+        return list(ids).index(int(target_id))
+    except ValueError:
+        return -1
+
+
+class DetectionServer:
+    """Serves ``/detection``.
+
+    :param target_frame: frame of the returned poses (base_footprint).
+    :param default_timeout: s (sim time) to wait for a message with a tag when the goal gives 0.
+    :param transform_timeout: s tf2 may wait for the transform at the image's stamp.
+    """
+
+    def __init__(self, target_frame="base_footprint", default_timeout=5.0, transform_timeout=1.0):
+        self.target_frame = target_frame
+        self.default_timeout = float(default_timeout)
+        self.transform_timeout = rospy.Duration(float(transform_timeout))
+        self.tf_buffer = tf2_ros.Buffer(rospy.Duration(30.0))
+        self.tf_listener = tf2_ros.TransformListener(self.tf_buffer)
+        self.server = actionlib.SimpleActionServer("/detection", DetectionAction, execute_cb=self.execute,
+                                                   auto_start=False)
+        self.server.start()
+        rospy.loginfo("node_b: /detection ready (poses in %s)", target_frame)
+
+    def _wait_for_tags(self, since, timeout):
+        """First /tag_detections message stamped at or after ``since`` with a tag: (msg, n_received) or (None, n)."""
+        lock = threading.Lock()
+        state = {"msg": None, "count": 0}
+
+        def callback(msg):
+            with lock:
+                if state["msg"] is None and msg.header.stamp >= since:
+                    state["count"] += 1
+                    if msg.detections:
+                        state["msg"] = msg
+
+        sub = rospy.Subscriber(TOPIC, AprilTagDetectionArray, callback, queue_size=5)
+        try:
+            deadline = rospy.Time.now() + rospy.Duration(timeout)
+            while not rospy.is_shutdown() and rospy.Time.now() < deadline:
+                with lock:
+                    if state["msg"] is not None:
+                        break
+                if self.server.is_preempt_requested():
+                    return None, -1
+                rospy.sleep(0.02)
+        finally:
+            sub.unregister()
+        with lock:
+            return state["msg"], state["count"]
+
+    def execute(self, goal):
+        result = DetectionResult(found=False, target_index=-1)
+        timeout = goal.timeout if goal.timeout > 0 else self.default_timeout
+        self.server.publish_feedback(DetectionFeedback(stage="waiting_for_detections"))
+        msg, count = self._wait_for_tags(rospy.Time.now(), timeout)
+        if count < 0:
+            result.message = "preempted while waiting for detections"
+            self.server.set_preempted(result, result.message)
+            return
+        if msg is None:
+            if count == 0:
+                result.message = ("no %s message within %.1f s (sim): is apriltag_ros continuous_detector running "
+                                  "and the camera publishing?" % (TOPIC, timeout))
+            else:
+                result.message = "no tag in view: %d frames in %.1f s (sim) showed none" % (count, timeout)
+            rospy.logwarn("node_b: goal for ID %d aborted: %s", goal.target_id, result.message)
+            self.server.set_aborted(result, result.message)
+            return
+        self.server.publish_feedback(DetectionFeedback(stage="transforming"))
+        for det in msg.detections:
+            if not det.id or not det.size:
+                continue
+            camera = PoseStamped(header=det.pose.header, pose=det.pose.pose.pose)
+            if not camera.header.frame_id:
+                camera.header.frame_id = msg.header.frame_id
+            if camera.header.stamp.is_zero():
+                camera.header.stamp = msg.header.stamp
+            try:
+                base = self.tf_buffer.transform(camera, self.target_frame, self.transform_timeout)
+            except (tf2_ros.LookupException, tf2_ros.ConnectivityException, tf2_ros.ExtrapolationException,
+                    tf2_ros.TransformException) as err:
+                result.message = ("cannot transform tag %d from %s to %s at the image stamp %.3f: %s"
+                                  % (det.id[0], camera.header.frame_id, self.target_frame,
+                                     camera.header.stamp.to_sec(), err))
+                rospy.logwarn("node_b: %s", result.message)
+                self.server.set_aborted(result, result.message)
+                return
+            result.ids.append(int(det.id[0]))
+            result.sizes.append(float(det.size[0]))
+            result.poses.append(base)
+        result.target_index = target_index(result.ids, goal.target_id)
+        result.found = result.target_index >= 0
+        result.message = "%s ID %d among %d tags %s" % ("found" if result.found else "did not find",
+                                                          goal.target_id, len(result.ids), result.ids)
+        rospy.loginfo("node_b: %s", result.message)
+        self.server.set_succeeded(result, result.message)

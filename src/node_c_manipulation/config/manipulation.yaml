@@ -1,0 +1,62 @@
+# Node C (/manipulation): every number the report leaves open, with where it comes from. Metres, base_footprint
+# unless said.
+
+# The pick table (facts/world.md): centre map (7.825, -2.983) = world (1.245, -1.613) + (6.58, -1.37), top
+# 0.913 x 0.913, surface z 0.775. Over-estimated by 4 cm a side and 5 mm in height ("slightly overestimated").
+table: {centre_map: [7.82514, -2.98317], size: [0.913, 0.913], surface_z: 0.775, margin_xy: 0.04, margin_z: 0.005}
+
+# Width of an object's collision object = tag edge x scale: 0.026 -> 0.065 for IDs 1-3 (hexagon 0.06 across its
+# corners, cube 0.05, triangle 0.05 x 0.07), 0.052 -> 0.13 for the gold obstacles (0.092 across). It stays below the
+# open gripper's 0.088 m so the open fingers straddle the target's collision object during the descent.
+scale_factor: 2.5
+# Height = tag z - table surface, at least this (the triangle's tag is on its slanted face 1 cm above the table).
+min_height: 0.05
+# Collision objects start this far above the table so a resting or lifted object is not "in" the table box.
+bottom_clearance: 0.01
+# The apriltag_ros frame of each tag is turned by this much about its z relative to the object's frame (the tag
+# image is mounted upside down with respect to the object's x axis, as the detector tests measure); the object's
+# yaw is the tag's yaw minus this.
+tag_yaw_offset_deg: 180.0
+# Where the tag sits on the object, in the object's frame (x, y): the triangle's is 1.5 cm off its axis.
+tag_offsets: {2: [0.015, 0.0]}
+# Top grasps: the fingers close along this axis of the object's frame (deg): across the triangle's 0.07 m width
+# (its flat end faces); the cube either way (symmetric: any quarter turn).
+closing_axis_deg: {2: 90.0, 3: 0.0}
+symmetric_ids: [3]
+
+# The report's offsets (m). Tool = arm_tool_link; the fingertips are 0.25 m along its x, the fingers 0.11 long.
+# Top grasp (IDs 2, 3): reference = the object's top. n - m = 0.215 puts the fingertips 3.5 cm below the top and
+# 1.4 cm above the table box; n = 0.315 approaches 10 cm above that.
+top_offsets: {n: 0.315, m: 0.10}
+# Side grasp (other IDs): reference = the object's centre. Approach 0.26 m short of the centre along the approach
+# direction (p) and 0.08 above (n), then 0.06 closer (q) and 0.07 down (m): the object's axis is 0.20 m along the
+# tool x, between the fingers (0.14..0.25), 1 cm above its centre. A horizontal tool closer than ~0.36 m to the base
+# (p = -0.30 for an object 0.64 m ahead) is at the edge of the arm's workspace: IK often fails there (measured).
+side_offsets: {n: 0.08, m: 0.07, p: -0.26, q: 0.06}
+
+# Joint configurations [torso, arm_1..arm_7] (facts/tiago.md): "extended" is unfold_arm, "tucked" is home.
+# For the blue cylinder (ID 1) the extended configuration is bent at arm_4 to keep the arm clear of the wall W17.
+place_extended_id1: [0.30, 0.21, -0.2, -2.2, 1.6, -1.57, 0.2, 0.0]
+# After releasing, the tool backs off this far (up for top grasps, back for side) before the arm folds.
+retreat: 0.08
+
+# Links the held object may touch in the planning scene (TIAGo MoveIt's gripper links and the wrist).
+touch_links: [gripper_link, gripper_left_finger_link, gripper_right_finger_link, gripper_grasping_frame,
+              wrist_ft_link, wrist_ft_tool_link, arm_tool_link, arm_7_link]
+# Gripper: finger positions (m per finger).
+gripper_open: 0.044
+gripper_closed: 0.0
+
+# Placing cylinders as collision objects: r 0.21, h 0.69 (facts/world.md), padded by 2 cm.
+cylinder: {radius: 0.21, height: 0.69, margin: 0.02}
+
+# Planning (moveit_lite): time per plan (s), attempts, velocity/acceleration scaling, Cartesian step (m), and how
+# many times a failed plan is retried (IK restarts are random, so a second try often succeeds).
+# Velocity scaling 0.5: moveit_lite's limits are MoveIt's override (arm_3/4 4.58 rad/s), which the simulated
+# controllers refuse above the URDF's (arm_3/4 2.35, arm_1 1.95); 0.5 keeps every joint under the URDF limit.
+planning: {time: 5.0, attempts: 3, velocity_scaling: 0.5, acceleration_scaling: 0.8, eef_step: 0.01,
+           min_cartesian_fraction: 0.95, retries: 3}
+
+# Physical attachment (/link_attacher_node/attach): robot model and link (the course's), object links by tag ID.
+attach: {robot_model: tiago, robot_link: arm_7_link,
+         objects: {1: [Hexagon, Hexagon_link], 2: [Triangle, Triangle_link], 3: [cube, cube_link]}}

@@ -1,0 +1,77 @@
+"""Collision objects for the planning scene, sized from the AprilTag detections (pure).
+
+The report: every detected object of a view becomes a collision object, a cylinder for every ID but 2 and 3 and a
+box for those two; its xy is the tag's, its width the tag size times a scale factor (over-estimating the object),
+its height the tag's z minus the table height. Positions are in base_footprint (m).
+"""
+import math
+from dataclasses import dataclass
+
+BOX_IDS = (2, 3)
+
+
+@dataclass
+class CollisionObject:
+    """A primitive: shape 'box' (dims = (sx, sy, sz)) or 'cylinder' (dims = (height, radius)), centre (x, y, z)
+    and yaw (rad) in ``frame``."""
+    name: str
+    shape: str
+    dims: tuple
+    centre: tuple
+    yaw: float = 0.0
+    frame: str = "base_footprint"
+
+
+def object_name(tag_id):
+    return "tag_%d" % int(tag_id)
+
+
+def estimated_height(tag_z, table_z, min_height):
+    """Object height from the tag (m): tag z minus the table surface, at least ``min_height``.
+
+    The floor matters for the triangle, whose tag sits on the slanted face near its base.
+    """
+    return max(float(tag_z) - float(table_z), float(min_height))
+
+
+def object_centre(tag_xyz, object_yaw, tag_offset_xy, height, table_z):
+    """Estimated centre (x, y, z) of an object: the tag's xy corrected by the tag's known offset from the object's
+    axis (``tag_offset_xy`` in the object's frame), at half its height above the table."""
+    ox, oy = tag_offset_xy
+    c, s = math.cos(object_yaw), math.sin(object_yaw)
+    return (float(tag_xyz[0]) - (c * ox - s * oy), float(tag_xyz[1]) - (s * ox + c * oy),
+            float(table_z) + height / 2.0)
+
+
+def detected_object(tag_id, tag_size, centre, height, object_yaw, scale, table_z, bottom_clearance):
+    """The collision object of one detection.
+
+    :param tag_size: m, the tag's edge; the object's width is ``tag_size * scale``.
+    :param centre: (x, y, z) estimated object centre (only x, y used; the object stands on the table).
+    :param height: m, estimated object height.
+    :param bottom_clearance: m; the object's box starts this far above the table so that an object lifted by the
+        gripper, or resting on the table, is not in collision with the table box (they touch in reality).
+    """
+    if tag_size <= 0 or scale <= 0:
+        raise ValueError("tag %d: size and scale must be > 0 (got %r, %r)" % (tag_id, tag_size, scale))
+    width = float(tag_size) * float(scale)
+    h = max(height - bottom_clearance, 1e-3)
+    z = float(table_z) + bottom_clearance + h / 2.0
+    if int(tag_id) in BOX_IDS:
+        return CollisionObject(object_name(tag_id), "box", (width, width, h), (centre[0], centre[1], z),
+                               float(object_yaw))
+    return CollisionObject(object_name(tag_id), "cylinder", (h, width / 2.0), (centre[0], centre[1], z))
+
+
+def table_box(centre_xy, size_xy, surface_z, margin_xy, margin_z, frame="map", yaw=0.0):
+    """The pick table as one box from the floor to just above its top, over-estimated by the margins (m)."""
+    h = float(surface_z) + float(margin_z)
+    return CollisionObject("pick_table", "box", (size_xy[0] + 2 * margin_xy, size_xy[1] + 2 * margin_xy, h),
+                           (float(centre_xy[0]), float(centre_xy[1]), h / 2.0), float(yaw), frame)
+
+
+def place_cylinder(index, top_centre, radius, height, margin):
+    """A placing cylinder from its top centre (base_footprint): radius and height over-estimated by ``margin``."""
+    h = float(height) + margin
+    return CollisionObject("place_cylinder_%d" % index, "cylinder", (h, float(radius) + margin),
+                           (float(top_centre[0]), float(top_centre[1]), float(top_centre[2]) + margin - h / 2.0))

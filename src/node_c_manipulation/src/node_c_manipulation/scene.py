@@ -1,0 +1,60 @@
+"""Planning-scene bookkeeping for Node C: turns :class:`CollisionObject` values into moveit_lite calls.
+
+World objects are kept in base_footprint, so each goal first clears the objects of earlier views (their poses were
+relative to where the robot stood then) and adds the current ones; the table, known in map, is re-expressed in
+base_footprint through TF every time.
+"""
+import rospy
+import tf2_geometry_msgs  # noqa: F401  (registers PoseStamped with tf2's transform)
+from geometry_msgs.msg import PoseStamped
+from tf.transformations import quaternion_from_euler
+
+
+def pose_stamped(frame, position, orientation=(0.0, 0.0, 0.0, 1.0), stamp=None):
+    ps = PoseStamped()
+    ps.header.frame_id = frame
+    ps.header.stamp = stamp if stamp is not None else rospy.Time(0)
+    ps.pose.position.x, ps.pose.position.y, ps.pose.position.z = (float(v) for v in position)
+    (ps.pose.orientation.x, ps.pose.orientation.y, ps.pose.orientation.z,
+     ps.pose.orientation.w) = (float(v) for v in orientation)
+    return ps
+
+
+class Scene:
+    """Adds and removes collision objects through a moveit_lite PlanningSceneInterface.
+
+    :param interface: moveit_lite.PlanningSceneInterface.
+    :param tf_buffer: tf2_ros.Buffer, used to bring map-frame objects (the table) into ``frame``.
+    :param frame: the planning frame (base_footprint).
+    """
+
+    def __init__(self, interface, tf_buffer, frame="base_footprint"):
+        self.interface = interface
+        self.tf_buffer = tf_buffer
+        self.frame = frame
+        self.world = set()
+
+    def _to_frame(self, ps):
+        if ps.header.frame_id == self.frame:
+            return ps
+        return self.tf_buffer.transform(ps, self.frame, rospy.Duration(2.0))
+
+    def add(self, obj):
+        """Add one :class:`~node_c_manipulation.collision_objects.CollisionObject` (any frame TF knows)."""
+        ps = self._to_frame(pose_stamped(obj.frame, obj.centre, quaternion_from_euler(0.0, 0.0, obj.yaw)))
+        if obj.shape == "box":
+            self.interface.add_box(obj.name, ps, size=tuple(obj.dims))
+        elif obj.shape == "cylinder":
+            self.interface.add_cylinder(obj.name, ps, height=obj.dims[0], radius=obj.dims[1])
+        else:
+            raise ValueError("unknown collision shape %r of %s" % (obj.shape, obj.name))
+        self.world.add(obj.name)
+
+    def remove(self, name):
+        self.interface.remove_world_object(name)
+        self.world.discard(name)
+
+    def clear_world(self):
+        """Remove every world object this node added (attached objects stay attached)."""
+        for name in sorted(self.world):
+            self.remove(name)

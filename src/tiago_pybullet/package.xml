@@ -1,0 +1,23 @@
+<?xml version="1.0"?>
+<package format="2">
+  <name>tiago_pybullet</name>
+  <version>0.1.0</version>
+  <description>sim_node: steps the PyBullet world (sim/, tiago_sim) and serves the TIAGo drivers' ROS interface (Gazebo + TIAGo drivers stand-in)</description>
+  <maintainer email="team@example.org">TIAGo PyBullet port team</maintainer>
+  <license>BSD</license>
+  <buildtool_depend>catkin</buildtool_depend>
+  <build_depend>message_generation</build_depend>
+  <exec_depend>message_runtime</exec_depend>
+  <depend>std_msgs</depend>
+  <depend>geometry_msgs</depend>
+  <exec_depend>rospy</exec_depend>
+  <exec_depend>actionlib</exec_depend>
+  <exec_depend>control_msgs</exec_depend>
+  <exec_depend>trajectory_msgs</exec_depend>
+  <exec_depend>sensor_msgs</exec_depend>
+  <exec_depend>nav_msgs</exec_depend>
+  <exec_depend>rosgraph_msgs</exec_depend>
+  <exec_depend>tf2_ros</exec_depend>
+  <exec_depend>gazebo_ros_link_attacher</exec_depend>
+  <exec_depend>robot_state_publisher</exec_depend>
+</package>

@@ -1,0 +1,1 @@
+"""The ROS side of the PyBullet simulation: sim_node's loop, controllers and message conversions."""

@@ -1,0 +1,230 @@
+"""`SimNode`: steps tiago_sim.Simulation and serves the sim_node rows of the DESIGN's ROS interface contract.
+
+Threading: PyBullet is touched only by :meth:`SimNode.spin`'s loop. Subscriber and service callbacks queue
+work on a :class:`~tiago_pybullet.requests.RequestQueue`; action servers raise flags the controllers poll.
+Everything that must be tight (trajectory following, base limits and the cmd_vel timeout, grasp contact)
+runs in that loop on sim time. Stamps are sim time (s since start; /clock is published before the messages
+of each step). Publication rates, in sim time, are chosen so that the cost of ROS messaging stays small at
+a high real-time factor: /clock, /joint_states, odometry and odom TF at 60 Hz; /scan 10 Hz and model states
+20 Hz while they have subscribers; the camera at ``camera_rate`` only while /xtion/rgb/image_raw has
+subscribers (the count of rendered frames is on /sim/camera_frames, 1 Hz, for tests).
+"""
+from __future__ import annotations
+
+import math
+import time
+
+import numpy as np
+import pybullet as pb
+import rospy
+import tf2_ros
+from gazebo_ros_link_attacher.srv import Attach, AttachResponse
+from geometry_msgs.msg import Twist
+from nav_msgs.msg import OccupancyGrid, Odometry
+from rosgraph_msgs.msg import Clock
+from std_msgs.msg import UInt32
+from sensor_msgs.msg import CameraInfo, Image, JointState, LaserScan
+from tiago_sim.kinematics import UrdfKinematics
+from tiago_sim.occupancy import build_grid
+from tiago_sim.simulation import TIMESTEP, Simulation
+
+from tiago_pybullet.msg import Contact, ModelStates
+from tiago_pybullet.srv import Reset, ResetResponse, SetModelState, SetModelStateResponse
+
+from . import messages
+from .controllers import JointGroupController
+from .requests import RequestQueue, RequestTimeout
+from .trajectory import Limit
+
+STEPS_PER_STATE = 4          # 240 / 4 = 60 Hz: /clock, /joint_states, odometry, odom TF
+STEPS_PER_SCAN = 24          # 10 Hz
+STEPS_PER_MODEL_STATES = 12  # 20 Hz
+STEPS_PER_FRAME_COUNT = 240  # 1 Hz
+GROUPS = {
+    "arm_controller": [f"arm_{i}_joint" for i in range(1, 8)],
+    "torso_controller": ["torso_lift_joint"],
+    "head_controller": ["head_1_joint", "head_2_joint"],
+    "gripper_controller": ["gripper_left_finger_joint", "gripper_right_finger_joint"],
+}
+PRISMATIC_TOLERANCE = 0.002  # m: default goal tolerance of the torso and the fingers (0.01 rad elsewhere)
+FINGER_STALL_SPEED = 0.005   # m/s: fingers slower than this while touching an object have closed on it
+
+
+class SimNode:
+    """The simulation node. ``rtf``: real-time factor cap (0 = as fast as possible)."""
+
+    def __init__(self, rtf: float = 0.0, gui: bool = False, seed: int = 0, laser_noise: float = 0.0,
+                 camera_rate: float = 6.0):
+        if rtf < 0 or camera_rate <= 0:
+            raise ValueError(f"rtf must be >= 0 and camera_rate > 0 (got {rtf}, {camera_rate})")
+        self.rtf = rtf
+        self.steps_per_frame = max(1, int(round(1.0 / (camera_rate * TIMESTEP))))
+        self.sim = Simulation(seed=seed, gui=gui, laser_noise=laser_noise)
+        self.requests = RequestQueue()
+        self.kin = UrdfKinematics()
+        self._pub_clock = rospy.Publisher("/clock", Clock, queue_size=10)
+        self._pub_js = rospy.Publisher("/joint_states", JointState, queue_size=10)
+        self._pub_odom = rospy.Publisher("/mobile_base_controller/odom", Odometry, queue_size=10)
+        self._pub_scan = rospy.Publisher("/scan", LaserScan, queue_size=5)
+        self._pub_image = rospy.Publisher("/xtion/rgb/image_raw", Image, queue_size=2)
+        self._pub_info = rospy.Publisher("/xtion/rgb/camera_info", CameraInfo, queue_size=2)
+        self._pub_models = rospy.Publisher("/sim/model_states", ModelStates, queue_size=5)
+        self._pub_contacts = rospy.Publisher("/sim/contacts", Contact, queue_size=100)
+        self._pub_map = rospy.Publisher("/map", OccupancyGrid, queue_size=1, latch=True)
+        # test interface: how many camera frames were rendered so far (1 Hz sim time)
+        self._pub_frames = rospy.Publisher("/sim/camera_frames", UInt32, queue_size=1, latch=True)
+        self._tf = tf2_ros.TransformBroadcaster()
+        self._tf_static = tf2_ros.StaticTransformBroadcaster()
+        limits = {n: Limit(l.lower, l.upper, l.velocity) for n, l in self.sim.robot.limits.items()}
+        self.controllers = []
+        for name, joints in GROUPS.items():
+            kw = {}
+            if name == "head_controller":
+                kw["head"] = (self._point_in_base, self.kin)
+            if name == "gripper_controller":
+                kw["stall"] = self._fingers_stalled_on
+            if name in ("gripper_controller", "torso_controller"):
+                kw["tolerance"] = PRISMATIC_TOLERANCE
+            self.controllers.append(JointGroupController(name, {j: limits[j] for j in joints}, self.requests, **kw))
+        rospy.Subscriber("/mobile_base_controller/cmd_vel", Twist, self._on_cmd_vel, queue_size=5)
+        rospy.Service("/link_attacher_node/attach", Attach, lambda r: self._on_attach(r, True))
+        rospy.Service("/link_attacher_node/detach", Attach, lambda r: self._on_attach(r, False))
+        rospy.Service("/sim/set_model_state", SetModelState, self._on_set_model_state)
+        rospy.Service("/sim/reset", Reset, self._on_reset)
+        self._pub_map.publish(messages.occupancy_grid(0.0, build_grid(self.sim.world)))
+        self._tf_static.sendTransform(messages.transform(0.0, "map", "odom"))
+        self.frames_rendered = 0
+        for c in self.controllers:
+            c.start()
+
+    # ----------------------------------------------------------------- callbacks (ROS threads)
+    def _on_cmd_vel(self, msg: Twist) -> None:
+        v, w = msg.linear.x, msg.angular.z
+        self.requests.post(lambda: self.sim.command_base(v, w))
+
+    def _on_attach(self, req, attach: bool) -> AttachResponse:
+        fn = self.sim.attach if attach else self.sim.detach
+        verb = "attach" if attach else "detach"
+        try:
+            ok, reason = self.requests.call(lambda: fn(req.model_name_1, req.link_name_1, req.model_name_2,
+                                                       req.link_name_2))
+        except RequestTimeout as exc:
+            ok, reason = False, str(exc)
+        (rospy.loginfo if ok else rospy.logwarn)("link_attacher_node/%s: %s", verb, reason)
+        return AttachResponse(ok=ok)
+
+    def _on_set_model_state(self, req) -> SetModelStateResponse:
+        p, o, l, a = req.pose.position, req.pose.orientation, req.twist.linear, req.twist.angular
+        quat = (o.x, o.y, o.z, o.w)
+        if abs(np.linalg.norm(quat) - 1.0) > 1e-3:
+            return SetModelStateResponse(False, f"orientation is not a unit quaternion: {quat}")
+        try:
+            self.requests.call(lambda: self.sim.set_model_state(req.model_name, (p.x, p.y, p.z), quat,
+                                                                (l.x, l.y, l.z), (a.x, a.y, a.z)))
+        except (ValueError, RequestTimeout) as exc:
+            return SetModelStateResponse(False, str(exc))
+        return SetModelStateResponse(True, f"moved {req.model_name}")
+
+    def _on_reset(self, _req) -> ResetResponse:
+        def reset():
+            for c in self.controllers:
+                c.reset()
+            self.sim.reset()
+        try:
+            self.requests.call(reset)
+        except RequestTimeout as exc:
+            return ResetResponse(False, str(exc))
+        return ResetResponse(True, "world reset")
+
+    # ----------------------------------------------------------------- helpers (sim loop thread)
+    def _point_in_base(self, frame: str, point) -> np.ndarray:
+        """A point given in ``frame`` (map, odom, world, base_footprint or a robot link) in base_footprint."""
+        p = np.array([point.x, point.y, point.z])
+        x, y, yaw = self.sim.base_pose
+        c, s = math.cos(yaw), math.sin(yaw)
+
+        def world_to_base(pw):
+            d = pw - np.array([x, y, 0.0])
+            return np.array([c * d[0] + s * d[1], -s * d[0] + c * d[1], d[2]])
+
+        if frame in ("", "base_footprint"):
+            return p
+        if frame == "world":
+            return world_to_base(p)
+        if frame == "map":
+            ox, oy = self.sim.world.map_offset
+            return world_to_base(p - np.array([ox, oy, 0.0]))
+        if frame == "odom":
+            sx, sy, syaw = self.sim.world.robot_spawn
+            cs, ss = math.cos(syaw), math.sin(syaw)
+            return world_to_base(np.array([sx + cs * p[0] - ss * p[1], sy + ss * p[0] + cs * p[1], p[2]]))
+        if frame in self.sim.robot.link_index:
+            lp, lq = self.sim.robot.link_pose(frame)
+            R = np.array(pb.getMatrixFromQuaternion(lq)).reshape(3, 3)
+            return world_to_base(lp + R @ p)
+        raise ValueError(f"unknown frame '{frame}' (use map, odom, world, base_footprint or a robot link)")
+
+    def _fingers_stalled_on(self) -> str:
+        _, _, qd, _ = self.sim.robot.joint_state()
+        speeds = dict(zip(self.sim.robot.joint_names, np.abs(qd)))
+        if max(speeds["gripper_left_finger_joint"], speeds["gripper_right_finger_joint"]) > FINGER_STALL_SPEED:
+            return ""
+        held = self.sim.finger_contacts()
+        return ", ".join(sorted(held))
+
+    # ----------------------------------------------------------------- the loop
+    def spin(self) -> None:
+        """Step and publish until ROS shuts down, pacing to ``rtf`` when it is > 0."""
+        sim = self.sim
+        wall0, sim0 = time.monotonic(), sim.time
+        while not rospy.is_shutdown():
+            self.requests.run_pending()
+            names, q, qd, _ = sim.robot.joint_state()
+            qs, qds = dict(zip(names, q)), dict(zip(names, qd))
+            pos, vel = {}, {}
+            for c in self.controllers:
+                out = c.update(sim.time, qs, qds)
+                if out is not None:
+                    pos.update(out[0])
+                    vel.update(out[1])
+            if pos:
+                sim.set_joint_targets(pos, vel)
+            sim.step()
+            self._publish(sim.steps)
+            if self.rtf > 0:
+                ahead = (sim.time - sim0) / self.rtf - (time.monotonic() - wall0)
+                if ahead > 0:
+                    time.sleep(ahead)
+                elif ahead < -0.5:   # fell behind (loaded machine): do not try to catch up in a burst
+                    wall0, sim0 = time.monotonic(), sim.time
+
+    def _publish(self, step: int) -> None:
+        sim, now = self.sim, self.sim.time
+        if step % STEPS_PER_STATE == 0:
+            self._pub_clock.publish(Clock(clock=rospy.Time.from_sec(now)))
+            names, q, qd, eff = sim.robot.joint_state()
+            self._pub_js.publish(messages.joint_state(now, names, q, qd, eff))
+            pose, twist = sim.odometry()
+            self._pub_odom.publish(messages.odometry(now, pose, twist))
+            self._tf.sendTransform(messages.transform(now, "odom", "base_footprint", *pose))
+        for ev in sim.pop_contacts():
+            rospy.loginfo("contact: %s/%s with %s/%s at t=%.3f", ev.model_a, ev.link_a, ev.model_b, ev.link_b,
+                          ev.time)
+            self._pub_contacts.publish(messages.contact(ev))
+        # sensors and ground truth are computed only while someone listens (a scan costs ~4 ms of CPU)
+        if step % STEPS_PER_SCAN == 0 and self._pub_scan.get_num_connections() > 0:
+            self._pub_scan.publish(messages.laser_scan(now, sim.laser.spec, sim.scan(), STEPS_PER_SCAN * TIMESTEP))
+        if step % STEPS_PER_MODEL_STATES == 0 and self._pub_models.get_num_connections() > 0:
+            self._pub_models.publish(messages.model_states(sim.model_states()))
+        if step % STEPS_PER_FRAME_COUNT == 0:
+            self._pub_frames.publish(UInt32(self.frames_rendered))
+        if step % self.steps_per_frame == 0:
+            if self._pub_image.get_num_connections() > 0:
+                self._pub_image.publish(messages.image(now, sim.render_camera()))
+                self.frames_rendered += 1
+                self._pub_info.publish(messages.camera_info(now, sim.camera.spec))
+            elif self._pub_info.get_num_connections() > 0:
+                self._pub_info.publish(messages.camera_info(now, sim.camera.spec))
+
+    def close(self) -> None:
+        self.sim.close()

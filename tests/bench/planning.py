@@ -1,0 +1,197 @@
+"""Planning benchmark of moveit_lite in the table scene (no ROS master needed).
+
+    python tests/bench/planning.py [--repeat N]
+
+Fixed, mission-like queries of the arm_torso group: for each object and approach yaw, tucked -> above the object
+(pose goal), above -> grasp (pose goal; the target is out of the scene, as Node C removes it before the approach),
+lift (object held), -> extended, -> tucked (object held), and without a held object tucked -> extended ->
+above -> tucked. The chain of start states is fixed once (solved by the project's pipeline), then every query
+runs with
+  project : moveit_lite's settings (straight / via-named-target connection first, RRTConnect, several IK goals,
+            broad-phase collision function)
+  baseline: OMPL's stock RRTConnect (no direct connection), one IK goal, and a plain pairwise collision checker
+            (one getClosestPoints call per link pair, no broad phase).
+Prints success rate, median and p95 planning time (wall and process CPU) and median joint-space path length.
+"""
+import argparse
+import copy
+import os
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pybullet as pb
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "unit" / "moveit_lite"))
+from table_scene import (OBJECTS, PICKABLE, grasp_tool_z, load_config, make_pipeline, named_state,  # noqa: E402
+                         tool_pose_top_down)
+
+from moveit_lite.planner import path_length  # noqa: E402
+
+GROUP = "arm_torso"
+YAWS = (0.0, 0.4, -0.4)
+
+
+def plain_collision_fn(world, joint_names, fixed_values):
+    """Baseline checker: every enabled pair checked by its own getClosestPoints call."""
+    world.set_joint_positions(fixed_values)
+    model, robot, client = world.model, world.robot, world.client
+    links = [i for n, i in world.link_index.items() if n in model.collision_links]
+    moving = {world.link_index[n] for j in joint_names for n in model.descendants(j) if n in model.collision_links}
+    pairs = []
+    for i, a in enumerate(links):
+        for b in links[i + 1:]:
+            if (a in moving or b in moving) and frozenset((world.link_name[a], world.link_name[b])) not in model.disabled_pairs:
+                pairs.append((robot, a, robot, b))
+    for exact, padded in world.world.values():
+        for a in moving:
+            pairs.append((robot, a, padded if padded is not None else exact, -1))
+    for obj_id, (body, _, _) in world.attached.items():
+        for exact, _ in world.world.values():
+            pairs.append((body, -1, exact, -1))
+        for a in links:
+            if a not in world.touch_links[obj_id]:
+                pairs.append((body, -1, robot, a))
+    idx = [world.joint_index[n] for n in joint_names]
+    pen = -world.allowed_penetration
+
+    def fn(q):
+        pb.resetJointStatesMultiDof(robot, idx, [[float(v)] for v in q], physicsClientId=client)
+        world._place_attached()
+        for body_a, la, body_b, lb in pairs:
+            for cp in pb.getClosestPoints(body_a, body_b, 0.0, la, lb, physicsClientId=client):
+                if cp[8] < pen:
+                    return True
+        return False
+
+    return fn
+
+
+def build_queries(pipeline):
+    """[(label, start state dict, kind 'joints'|'pose', goal, held object id or None, removed object id or None)]."""
+    model = pipeline.model
+    joints = model.group(GROUP).joints
+    targets = model.group(GROUP).named_targets
+    home = named_state(model, "home")
+    queries = []
+    for name in PICKABLE:
+        x, y, _ = OBJECTS[name][2]
+        for yaw in YAWS:
+            above = tool_pose_top_down([x, y, grasp_tool_z(name, 0.10)], yaw)
+            grasp = tool_pose_top_down([x, y, grasp_tool_z(name, 0.0)], yaw)
+            lifted = tool_pose_top_down([x, y, grasp_tool_z(name, 0.10)], yaw)
+            out = pipeline.plan_to_pose(GROUP, home, above)
+            if not out.success:
+                raise RuntimeError("reference chain: tucked -> above %s failed: %s" % (name, out.message))
+            s_above = {**home, **dict(zip(joints, out.path[-1]))}
+            queries.append(("tucked->above %s" % name, home, "pose", above, None, None))
+            queries.append(("above->grasp %s" % name, s_above, "pose", grasp, None, name))
+            out = _with_scene(pipeline, None, name, lambda: pipeline.plan_to_pose(GROUP, s_above, grasp))
+            if not out.success:
+                raise RuntimeError("reference chain: above -> grasp %s failed: %s" % (name, out.message))
+            s_grasp = {**s_above, **dict(zip(joints, out.path[-1])), "gripper_left_finger_joint": 0.02,
+                       "gripper_right_finger_joint": 0.02}
+            queries.append(("lift %s" % name, s_grasp, "pose", lifted, name, None))
+            out = _with_scene(pipeline, (name, s_grasp), None, lambda: pipeline.plan_to_pose(GROUP, s_grasp, lifted))
+            if not out.success:
+                raise RuntimeError("reference chain: lift %s failed: %s" % (name, out.message))
+            s_lift = {**s_grasp, **dict(zip(joints, out.path[-1]))}
+            ext = dict(zip(joints, targets["unfold_arm"]))
+            queries.append(("lifted->extended %s" % name, s_lift, "joints", ext, name, None))
+            s_ext = {**s_lift, **ext}
+            queries.append(("extended->tucked held %s" % name, s_ext, "joints", dict(zip(joints, targets["home"])), name, None))
+            s_ext_free = {**home, **ext}
+            queries.append(("tucked->extended", home, "joints", ext, None, None))
+            queries.append(("extended->above %s" % name, s_ext_free, "pose", above, None, None))
+            queries.append(("above->tucked %s" % name, s_above, "joints", dict(zip(joints, targets["home"])), None, None))
+    return queries
+
+
+def _with_scene(pipeline, held, removed, fn):
+    """Run ``fn`` with object ``held`` = (id, grasp state) attached at its grasp, or ``removed`` out of the world."""
+    scene = pipeline.scene
+    saved = {i: copy.deepcopy(o) for i, o in scene.world.items()}
+    try:
+        if removed:
+            scene.remove(removed)
+        if held:
+            obj_id, state = held
+            link = "gripper_grasping_frame"
+            scene.attach(obj_id, link, pipeline.model.gripper_touch_links, pipeline.link_pose(link, state))
+        return fn()
+    finally:
+        for i in list(scene.attached):
+            scene.collision.remove_object(i)
+        scene.attached.clear()
+        for i, o in saved.items():
+            scene.add(i, o.shape, o.dims, o.pose)
+
+
+def run(pipeline, queries, baseline):
+    """(successes, wall times s, CPU times s, path lengths) of the queries."""
+    times, cpu, lengths, ok = [], [], [], 0
+    original = pipeline.collision_fn
+    if baseline:
+        pipeline.collision_fn = lambda group, state: plain_collision_fn(
+            pipeline.collision, pipeline.model.group(group).joints, pipeline.full_state(state))
+    try:
+        for label, start, kind, goal, held, removed in queries:
+            if kind == "pose":
+                call = lambda: pipeline.plan_to_pose(GROUP, start, goal)  # noqa: E731
+            else:
+                call = lambda: pipeline.plan_to_joints(GROUP, start, goal)  # noqa: E731
+            # the scene change is not planning: time the call only
+            out, wall, proc = _with_scene(pipeline, (held, start) if held else None, removed, lambda: _timed(call))
+            times.append(wall)
+            cpu.append(proc)
+            if out.success:
+                ok += 1
+                lengths.append(path_length(out.path))
+            else:
+                print("  %s failed: %s" % (label, out.message))
+    finally:
+        pipeline.collision_fn = original
+    return ok, times, cpu, lengths
+
+
+def _timed(call):
+    t0, c0 = time.perf_counter(), time.process_time()
+    out = call()
+    return out, time.perf_counter() - t0, time.process_time() - c0
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--repeat", type=int, default=1, help="runs of the query set per configuration")
+    args = parser.parse_args()
+    reference = make_pipeline()
+    queries = build_queries(reference)
+    reference.collision.close()
+    project = make_pipeline()
+    config = load_config()
+    config["planning"].update(try_direct_connection=False, via_named_targets=[], experience_size=0,
+                              goal_ik_solutions=1)
+    base = make_pipeline(config=config)
+    print("%d queries x %d repeat(s); load average %.1f on %d cores" % (len(queries), args.repeat, os.getloadavg()[0],
+                                                                      os.cpu_count()))
+    rows = []
+    for label, pipeline, is_base in (("project", project, False), ("baseline", base, True)):
+        ok, times, cpu, lengths = 0, [], [], []
+        for _ in range(args.repeat):
+            o, t, c, l_ = run(pipeline, queries, is_base)
+            ok, times, cpu, lengths = ok + o, times + t, cpu + c, lengths + l_
+        n = len(queries) * args.repeat
+        rows.append((label, 100.0 * ok / n, 1e3 * np.median(times), 1e3 * np.percentile(times, 95),
+                     1e3 * np.median(cpu), 1e3 * np.percentile(cpu, 95),
+                     float(np.median(lengths)) if lengths else float("nan")))
+    print("planning time per query: wall clock, and CPU time of this process (less sensitive to machine load)")
+    print("%-9s %8s %11s %8s %11s %8s %14s" % ("config", "success", "median ms", "p95 ms", "CPU med ms", "CPU p95",
+                                                "median length"))
+    for r in rows:
+        print("%-9s %7.1f%% %11.1f %8.1f %11.1f %8.1f %14.3f" % r)
+    print("(path length: joint-space Euclidean, rad with the torso in m)")
+
+
+if __name__ == "__main__":
+    main()

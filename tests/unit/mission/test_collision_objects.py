@@ -1,0 +1,53 @@
+"""Collision objects from detections: shape by ID, size from tag size x scale, height from tag z - table."""
+import math
+
+import pytest
+
+from node_c_manipulation.collision_objects import (detected_object, estimated_height, object_centre,
+                                                   place_cylinder, table_box)
+
+TABLE_Z = 0.775
+
+
+def test_boxes_for_2_and_3_cylinders_for_the_rest():
+    for tag_id, shape in ((1, "cylinder"), (2, "box"), (3, "box"), (4, "cylinder"), (7, "cylinder")):
+        obj = detected_object(tag_id, 0.026, (0.6, 0.0, 0.8), 0.05, 0.2, 2.5, TABLE_Z, 0.01)
+        assert obj.shape == shape and obj.name == "tag_%d" % tag_id
+
+
+def test_sizes_and_heights():
+    h = estimated_height(0.8805, TABLE_Z, 0.05)          # hexagon: tag on top, 0.1055 high
+    assert h == pytest.approx(0.1055)
+    hexagon = detected_object(1, 0.026, (0.6, 0.0, 0.83), h, 0.0, 2.5, TABLE_Z, 0.01)
+    assert hexagon.dims == pytest.approx((0.0955, 0.0325))     # (height, radius)
+    assert hexagon.centre[2] - hexagon.dims[0] / 2 == pytest.approx(TABLE_Z + 0.01)
+    assert hexagon.centre[2] + hexagon.dims[0] / 2 == pytest.approx(0.8805)
+    gold = detected_object(4, 0.052, (0.6, 0.2, 0.88), estimated_height(0.986, TABLE_Z, 0.05), 0.0, 2.5,
+                           TABLE_Z, 0.01)
+    assert gold.dims[1] == pytest.approx(0.065) and gold.dims[1] > 0.046       # over-estimates r 0.046
+    cube = detected_object(3, 0.026, (0.6, 0.0, 0.8), 0.05, 0.3, 2.5, TABLE_Z, 0.01)
+    assert cube.dims[:2] == pytest.approx((0.065, 0.065)) and cube.yaw == pytest.approx(0.3)
+    assert 0.05 < cube.dims[0] * math.sqrt(1) < 0.088           # wider than the cube, narrower than the gripper
+
+
+def test_triangle_height_floor_and_tag_offset():
+    assert estimated_height(0.785, TABLE_Z, 0.05) == pytest.approx(0.05)
+    c = object_centre((0.615, 0.0, 0.785), 0.0, (0.015, 0.0), 0.05, TABLE_Z)
+    assert c == pytest.approx((0.60, 0.0, 0.80))
+    c = object_centre((0.6, 0.015, 0.785), math.pi / 2, (0.015, 0.0), 0.05, TABLE_Z)
+    assert c[:2] == pytest.approx((0.6, 0.0))
+
+
+def test_table_and_cylinders_are_overestimated():
+    t = table_box((7.825, -2.983), (0.913, 0.913), 0.775, 0.04, 0.005)
+    assert t.frame == "map" and t.dims == pytest.approx((0.993, 0.993, 0.78))
+    assert t.centre[2] + t.dims[2] / 2 == pytest.approx(0.78)
+    c = place_cylinder(0, (0.65, 0.0, 0.69), 0.21, 0.69, 0.02)
+    assert c.dims == pytest.approx((0.71, 0.23))
+    assert c.centre[2] + c.dims[0] / 2 == pytest.approx(0.71)
+    assert c.centre[2] - c.dims[0] / 2 == pytest.approx(0.0)
+
+
+def test_bad_sizes_are_rejected():
+    with pytest.raises(ValueError):
+        detected_object(1, 0.0, (0, 0, 0), 0.1, 0.0, 2.5, TABLE_Z, 0.01)

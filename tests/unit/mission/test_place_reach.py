@@ -1,0 +1,27 @@
+"""Docking pose, place point and the reach box."""
+import math
+
+import pytest
+
+from node_a_mission.place import docking_pose, place_point
+from node_a_mission.reach import in_reach
+
+
+def test_docking_faces_the_cylinder_at_the_standoff():
+    x, y, yaw = docking_pose((10.587, -0.354), 0.65, math.radians(-90))
+    assert (x, y) == pytest.approx((10.587, 0.296))
+    assert yaw == pytest.approx(-math.pi / 2)
+
+
+def test_place_point_is_above_the_top():
+    assert place_point((0.65, 0.01), 0.69, 0.025, 0.03) == pytest.approx((0.65, 0.01, 0.745))
+    with pytest.raises(ValueError):
+        place_point((0.65, 0.0), 0.69, 0.0, 0.03)
+    with pytest.raises(ValueError):
+        place_point((0.65, 0.0), 0.69, 0.02, -0.01)
+
+
+@pytest.mark.parametrize("xy,ok", [((0.64, 0.0), True), ((0.64, -0.58), False), ((1.33, 0.0), False),
+                                   ((0.2, 0.0), False), ((0.8, 0.2), True)])
+def test_reach_box(xy, ok):
+    assert in_reach(xy[0], xy[1], 0.30, 0.80, 0.20) is ok

@@ -1,0 +1,61 @@
+"""IK: reachable poses within 1 mm / 0.01 rad, inside the joint limits; unreachable ones fail with NO_IK_SOLUTION
+within the planning time; position-only and approximate modes."""
+import time
+
+import numpy as np
+import pytest
+
+from moveit_lite.errors import ErrorCode
+from moveit_lite.kinematics import pose_error
+from moveit_lite.planning_pipeline import MotionRequest
+from table_scene import named_state, tool_pose_top_down
+
+
+@pytest.mark.parametrize("group", ["arm", "arm_torso"])
+def test_ik_reaches_fk_poses(pipeline, group):
+    """Poses made by FK of random collision-free states: IK must reach every one within 1 mm / 0.01 rad."""
+    model = pipeline.model
+    joints = model.group(group).joints
+    start = named_state(model, "unfold_arm")
+    fn = pipeline.collision_fn(group, start)
+    lo, hi, _, _ = model.limits(joints)
+    rng = np.random.default_rng(3)
+    targets = [q for q in rng.uniform(lo, hi, (400, len(joints))) if not fn(q)][:15]
+    assert len(targets) == 15
+    for q in targets:
+        pose = pipeline.link_pose("arm_tool_link", {**start, **dict(zip(joints, q))})
+        out = pipeline.ik(group, pose, start, timeout=2.0)
+        assert out.success, out.message
+        sol = [out.solution[j] for j in joints]
+        assert model.within_limits(joints, sol)
+        assert not fn(sol)
+        dp, da = pose_error(pipeline.link_pose("arm_tool_link", {**start, **out.solution}), pose)
+        assert dp < 1e-3 and da < 0.01, (dp, da)
+
+
+def test_unreachable_pose_fails_in_time_with_code(pipeline):
+    start = named_state(pipeline.model, "home")
+    t0 = time.perf_counter()
+    out = pipeline.plan_to_pose("arm_torso", start, tool_pose_top_down([2.5, 0.0, 1.0]), MotionRequest(planning_time=1.0))
+    assert time.perf_counter() - t0 < 3.0          # the planning time plus margin for a loaded machine
+    assert out.error_code == ErrorCode.NO_IK_SOLUTION
+    assert "no IK solution" in out.message
+
+
+def test_position_only_and_approximate(pipeline):
+    model = pipeline.model
+    start = named_state(model, "unfold_arm")
+    # position-only: any orientation, the position within 1 mm
+    target = tool_pose_top_down([0.55, -0.25, 1.2])
+    target[:3, :3] = np.eye(3)
+    out = pipeline.ik("arm_torso", target, start, MotionRequest(position_only=True), timeout=2.0)
+    assert out.success, out.message
+    reached = pipeline.link_pose("arm_tool_link", {**start, **out.solution})
+    assert np.linalg.norm(reached[:3, 3] - target[:3, 3]) < 1e-3
+    # approximate: an out-of-reach pose still yields the closest solution found
+    far = tool_pose_top_down([1.6, 0.0, 1.0])
+    assert not pipeline.ik("arm_torso", far, start, timeout=0.2).success
+    approx = pipeline.ik("arm_torso", far, start, MotionRequest(approximate=True), timeout=0.2)
+    assert approx.success
+    reached = pipeline.link_pose("arm_tool_link", {**start, **approx.solution})
+    assert np.linalg.norm(reached[:3, 3] - far[:3, 3]) < 1.0
