@@ -8,4 +8,8 @@
   <buildtool_depend>catkin</buildtool_depend>
   <exec_depend>rostest</exec_depend>
   <exec_depend>tiago_iaslab_simulation</exec_depend>
+  <exec_depend>tiago_pybullet</exec_depend>
+  <exec_depend>apriltag_ros</exec_depend>
+  <exec_depend>move_base_lite</exec_depend>
+  <exec_depend>navigation_server</exec_depend>
 </package>

@@ -23,6 +23,18 @@ def test_rostest(test_file, tmp_path):
         ["rostest", "--text", "--results-base-dir", str(tmp_path / "results"), str(test_file)],
         env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=FILE_TIMEOUT_S,
     )
-    tail = "\n".join(proc.stdout.splitlines()[-60:])
-    assert proc.returncode == 0, f"rostest {test_file.name} failed (exit {proc.returncode}):\n{tail}"
-    assert "SUMMARY" in proc.stdout and "RESULT: SUCCESS" in proc.stdout, tail
+    report = _failure_report(proc.stdout)
+    assert proc.returncode == 0, f"rostest {test_file.name} failed (exit {proc.returncode}):\n{report}"
+    assert "SUMMARY" in proc.stdout and "RESULT: SUCCESS" in proc.stdout, report
+
+
+def _failure_report(output, context=25):
+    """The unittest FAIL/ERROR blocks of a rostest run (what a person needs first), then the summary lines;
+    the whole output when there are none (e.g. a launch error)."""
+    lines = output.splitlines()
+    keep = set()
+    for i, line in enumerate(lines):
+        if line.startswith(("FAIL:", "ERROR:", "Traceback")) or "process has died" in line or " * " in line:
+            keep.update(range(max(0, i - 2), min(len(lines), i + context)))
+    picked = [lines[i] for i in sorted(keep)] if keep else lines[-80:]
+    return "\n".join(picked[-400:])
