@@ -21,7 +21,9 @@ def tag_image(tag_id: int) -> np.ndarray:
     """Grey uint8 image of tag36h11 ``tag_id`` with its white margin, (10 * 16) pixels square."""
     dictionary = cv2.aruco.getPredefinedDictionary(cv2.aruco.DICT_APRILTAG_36h11)
     inner = CELLS_WITH_BORDER * PIXELS_PER_CELL
-    marker = cv2.aruco.generateImageMarker(dictionary, tag_id, inner, borderBits=1)
+    # OpenCV 4 draws DICT_APRILTAG_36h11 turned by pi against the official AprilTag images (which the AprilTag
+    # library reads): turn it back, so the detected tag frame is the quad's frame and not the quad's turned by pi.
+    marker = np.rot90(cv2.aruco.generateImageMarker(dictionary, tag_id, inner, borderBits=1), 2)
     pad = PIXELS_PER_CELL
     return cv2.copyMakeBorder(marker, pad, pad, pad, pad, cv2.BORDER_CONSTANT, value=255)
 

@@ -3,10 +3,8 @@ perception_nav benchmark: /sim/model_states, /sim/set_model_state, the world fil
 
 Tests only: the nodes under test never read any of this.
 """
-import math
 
 import actionlib
-import cv2
 import numpy as np
 import rospy
 from control_msgs.msg import FollowJointTrajectoryAction, FollowJointTrajectoryGoal
@@ -14,7 +12,6 @@ from geometry_msgs.msg import Pose
 from tf.transformations import euler_from_quaternion, euler_matrix, quaternion_from_euler, quaternion_matrix
 from tiago_pybullet.msg import ModelStates
 from tiago_pybullet.srv import SetModelState
-from tiago_sim import tags as sim_tags
 from tiago_sim.world_builder import TAG_STANDOFF
 from tiago_sim.world_model import load_world
 from trajectory_msgs.msg import JointTrajectoryPoint
@@ -82,26 +79,6 @@ def move_joints(controller, names, positions, duration=2.0, timeout=30.0):
     assert client.wait_for_result(rospy.Duration(timeout)), "%s did not finish" % controller
 
 
-def _official_orientation_offset():
-    """Rotation (rad about the tag z) from the sim's tag link to the apriltag_ros tag frame of its texture.
-
-    OpenCV 4's DICT_APRILTAG_36h11 images are the official AprilTag images turned by pi (opencv/opencv PR
-    #28823); the AprilTag library reads the official orientation. The sim draws its texture with the image top
-    at the link's +y, so an OpenCV-drawn texture puts the library's tag frame at the link turned by pi.
-    """
-    dictionary = cv2.aruco.getPredefinedDictionary(cv2.aruco.DICT_APRILTAG_36h11)
-    texture = sim_tags.tag_image(1)
-    pad = sim_tags.PIXELS_PER_CELL
-    inner = texture[pad:-pad, pad:-pad]
-    marker = cv2.aruco.generateImageMarker(dictionary, 1, inner.shape[0], borderBits=1)
-    if np.array_equal(inner, marker):
-        return math.pi
-    if np.array_equal(inner, np.rot90(marker, 2)):
-        return 0.0
-    raise AssertionError("the sim's tag texture is neither OpenCV's marker nor the official orientation")
-
-
-TAG_OFFSET_YAW = _official_orientation_offset()
 OBJECT_OF_TAG = {o.tag.id: o for o in WORLD.objects}
 
 
@@ -112,7 +89,7 @@ def tag_truth_map(poses, tag_id):
     T_tag[:3, 3] = obj.tag.xyz
     standoff = np.eye(4)
     standoff[2, 3] = TAG_STANDOFF
-    return world_to_map_matrix() @ pose_matrix(poses[obj.name]) @ T_tag @ standoff @ euler_matrix(0, 0, TAG_OFFSET_YAW)
+    return world_to_map_matrix() @ pose_matrix(poses[obj.name]) @ T_tag @ standoff
 
 
 def rotation_angle(Ra, Rb):
