@@ -10,6 +10,9 @@ body link's pose times the fixed URDF transform. ``body_link_of`` maps any URDF 
 """
 from __future__ import annotations
 
+import contextlib
+import os
+import sys
 from dataclasses import dataclass
 
 import numpy as np
@@ -42,10 +45,11 @@ class Robot:
 
     def __init__(self, cid: int, x: float, y: float, yaw: float):
         self.cid = cid
-        self.body = pb.loadURDF(str(URDF_PATH), [x, y, 0], pb.getQuaternionFromEuler([0, 0, yaw]),
-                                useFixedBase=True,
-                                flags=pb.URDF_USE_INERTIA_FROM_FILE | pb.URDF_MERGE_FIXED_LINKS,
-                                physicsClientId=cid)
+        with _quiet_stdout():   # the URDF importer prints every merged link (~40 lines) on C stdout
+            self.body = pb.loadURDF(str(URDF_PATH), [x, y, 0], pb.getQuaternionFromEuler([0, 0, yaw]),
+                                    useFixedBase=True,
+                                    flags=pb.URDF_USE_INERTIA_FROM_FILE | pb.URDF_MERGE_FIXED_LINKS,
+                                    physicsClientId=cid)
         self.link_index = {"base_footprint": -1}          # body links only
         self.joint_index: dict = {}
         self.limits: dict = {}
@@ -131,3 +135,17 @@ class Robot:
         com = pb.multiplyTransforms([x, y, 0], pb.getQuaternionFromEuler([0, 0, yaw]), *self._base_inertial)
         pb.resetBasePositionAndOrientation(self.body, *com, physicsClientId=self.cid)
 
+
+@contextlib.contextmanager
+def _quiet_stdout():
+    """Silence file descriptor 1 (C-level prints) for the duration of the block."""
+    sys.stdout.flush()
+    saved = os.dup(1)
+    devnull = os.open(os.devnull, os.O_WRONLY)
+    try:
+        os.dup2(devnull, 1)
+        yield
+    finally:
+        os.dup2(saved, 1)
+        os.close(devnull)
+        os.close(saved)

@@ -149,7 +149,7 @@ def run(pipeline, queries, baseline):
                 ok += 1
                 lengths.append(path_length(out.path))
             else:
-                print("  %s failed: %s" % (label, out.message))
+                print("  [%s] %s failed: %s" % ("baseline" if baseline else "project", label, out.message))
     finally:
         pipeline.collision_fn = original
     return ok, times, cpu, lengths
@@ -164,11 +164,18 @@ def _timed(call):
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--repeat", type=int, default=1, help="runs of the query set per configuration")
+    parser.add_argument("--only", choices=("project", "baseline"), help="run one configuration")
+    parser.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                        help="override a planning setting of the project configuration, e.g. rrt_range=0.5")
     args = parser.parse_args()
     reference = make_pipeline()
     queries = build_queries(reference)
     reference.collision.close()
-    project = make_pipeline()
+    project_config = load_config()
+    for item in args.set:
+        key, value = item.split("=", 1)
+        project_config["planning"][key] = type(project_config["planning"].get(key, 0.0))(value)
+    project = make_pipeline(config=project_config)
     config = load_config()
     config["planning"].update(try_direct_connection=False, via_named_targets=[], experience_size=0,
                               goal_ik_solutions=1)
@@ -177,6 +184,8 @@ def main():
                                                                       os.cpu_count()))
     rows = []
     for label, pipeline, is_base in (("project", project, False), ("baseline", base, True)):
+        if args.only and args.only != label:
+            continue
         ok, times, cpu, lengths = 0, [], [], []
         for _ in range(args.repeat):
             o, t, c, l_ = run(pipeline, queries, is_base)

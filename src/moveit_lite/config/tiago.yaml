@@ -60,6 +60,7 @@ execution:
   allowed_start_tolerance: 0.01       # rad / m: a trajectory must start this close to the current state (MoveIt's)
   goal_tolerance: 0.003               # rad / m per joint at the trajectory's end (sent to the controllers)
   goal_time_tolerance: 2.0            # s of sim time the controllers may take to settle after the end
+  settle_velocity: 0.02               # rad/s, m/s: execution ends once every joint is this slow at the goal
 
 planning:
   default_planner_id: RRTConnect      # any OMPL geometric planner: RRTConnect, RRT, RRTstar, PRM, KPIECE1, ...
@@ -70,19 +71,21 @@ planning:
   # Joint-space segment checking step (rad, max-norm): 0.015 rad moves the tool <= ~1.5 cm at full reach
   # (0.03 let grazing self-contacts of the wrist slip between checks in the dense replay tests).
   check_resolution: 0.015
-  # Before sampling, try the straight joint-space segment start -> goal, then start -> via -> goal through
-  # each named target below (a sparse roadmap of the poses the mission passes): most mission motions are
-  # answered so in a few ms (tests/bench/planning.py compares with stock RRTConnect).
+  # Before sampling, search a sparse roadmap {start, via states, goals} with straight joint-space edges,
+  # checked lazily (shortest candidate first): the via states are the named targets below and waypoints of
+  # recent sampled plans, the poses the mission keeps passing. Most mission motions are answered so in a few
+  # ms (tests/bench/planning.py compares with stock RRTConnect).
   try_direct_connection: true
   via_named_targets: [prepare_grasp, unfold_arm]
   experience_size: 8                  # interior waypoints of the last sampled plans, tried as vias too
   rrt_range: 0.0                      # RRTConnect step (0: OMPL's default, 20 % of the space extent)
   simplify: true                      # OMPL PathSimplifier: reduceVertices + partialShortcutPath
-  goal_ik_solutions: 4                # IK solutions gathered for a pose goal; the nearest collision-free ones are tried first
+  goal_ik_solutions: 4                # IK solutions gathered as goal states of a pose target (nearest first)
   trajectory_sample_time: 0.05        # s between trajectory points
 
 kinematics:                           # facts: KDL, timeout 0.05 s, 3 attempts (we restart until the timeout)
-  timeout: 0.05                       # s for one IK query (random restarts inside)
+  timeout: 0.05                       # s: an IK query with a solution stops after this; without one it runs to
+                                      # 20 % of the planning time (pose targets) or 10 x this (compute_ik)
   position_tolerance: 0.0005          # m
   orientation_tolerance: 0.005        # rad
 

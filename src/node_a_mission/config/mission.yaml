@@ -67,9 +67,9 @@ cylinder_radius: 0.21
 cylinder_height: 0.69
 docking_standoff: 0.65
 docking_yaw: -90
-# The object's centre is released this far above the top plus its half height (hexagon 0.105 m high,
-# triangle and cube 0.05 m), so it drops a few centimetres flat onto the cylinder.
-place_clearance: 0.03
+# The object's base is released this far above the top (its centre at top + half height + this; hexagon 0.105 m
+# high, triangle and cube 0.05 m): a short drop, so the tall hexagon does not topple (it did from 3 cm: measured).
+place_clearance: 0.015
 object_half_heights: {1: 0.053, 2: 0.025, 3: 0.025}
 
 # Time limits (s, sim time unless said): navigation legs, detection, each manipulation goal.

@@ -68,7 +68,9 @@ class TestMoveItExecution(unittest.TestCase):
         g.set_named_target("home")
         self.assertTrue(g.go(wait=True))
         g.set_named_target("unfold_arm")
+        g.set_max_velocity_scaling_factor(0.1)        # a long motion (tens of s sim), so stop() lands inside it
         self.assertTrue(g.go(wait=False))
+        g.set_max_velocity_scaling_factor(1.0)
         start = self.sim.now()
         wait_for(lambda: not self.joints_near(g.get_named_target_values("home"), 0.05), 60.0, "motion started")
         g.stop()                       # returns once the controllers were told to hold

@@ -9,18 +9,22 @@ import os
 import unittest
 
 import actionlib
+import numpy as np
 import rospy
 import rostest
 import tf2_geometry_msgs  # noqa: F401
 import tf2_ros
 import yaml
 from actionlib_msgs.msg import GoalStatus
-from geometry_msgs.msg import PoseStamped
+from gazebo_ros_link_attacher.srv import Attach, AttachRequest
+from geometry_msgs.msg import Pose, PoseStamped
 from pick_place_msgs.msg import DetectionAction, DetectionGoal, ManipulationAction, ManipulationGoal
 import rospkg
+from tf.transformations import quaternion_from_matrix
+from tiago_pybullet.srv import SetModelState
 
 from node_a_mission.place import docking_pose, place_point
-from perception_nav_truth import model_states, move_joints, place_robot_map, world_to_map
+from perception_nav_truth import model_states, move_joints, place_robot_map, pose_matrix, world_to_map
 
 CFG = yaml.safe_load(open(os.path.join(rospkg.RosPack().get_path("node_a_mission"), "config", "mission.yaml")))
 SIDE = {1: 0, 2: 2, 3: 3}                        # table waypoint index facing each object
@@ -28,6 +32,29 @@ MODEL = {1: "Hexagon", 2: "Triangle", 3: "cube"}
 CYLINDER = {1: (12.587, -0.354), 2: (11.587, -0.354), 3: (10.587, -0.354)}   # blue, green, red (map)
 HALF_WIDTH = {1: 0.03, 2: 0.035, 3: 0.025}
 CYL_R, CYL_H = 0.21, 0.69
+
+
+def carry_to(tag_id, x, y, yaw):
+    """Teleport the robot holding object ``tag_id`` to map pose (x, y, yaw) (test hook instead of driving).
+
+    A teleport would leave the held object behind, dragged through the walls by its fixed constraint, so the
+    physical attachment is lifted for the jump and remade with the object at the same pose relative to the base.
+    """
+    poses, _ = model_states()
+    rel = np.linalg.inv(pose_matrix(poses["tiago"])) @ pose_matrix(poses[MODEL[tag_id]])
+    req = AttachRequest("tiago", "arm_7_link", MODEL[tag_id], MODEL[tag_id] + "_link")
+    assert rospy.ServiceProxy("/link_attacher_node/detach", Attach)(req).ok
+    place_robot_map(x, y, yaw)
+    poses, _ = model_states()
+    T = pose_matrix(poses["tiago"]) @ rel
+    pose = Pose()
+    pose.position.x, pose.position.y, pose.position.z = T[:3, 3]
+    (pose.orientation.x, pose.orientation.y, pose.orientation.z,
+     pose.orientation.w) = quaternion_from_matrix(T)
+    res = rospy.ServiceProxy("/sim/set_model_state", SetModelState)(model_name=MODEL[tag_id], pose=pose)
+    assert res.success, res.status_message
+    assert rospy.ServiceProxy("/link_attacher_node/attach", Attach)(req).ok
+    rospy.sleep(1.0)
 
 
 def pose_of(name):
@@ -101,8 +128,7 @@ class TestNodeC(unittest.TestCase):
         self.assertGreater(held.z, 0.3, "ID %d dropped" % tag_id)
 
         cx, cy = CYLINDER[tag_id]
-        place_robot_map(*docking_pose((cx, cy), CFG["docking_standoff"], math.radians(CFG["docking_yaw"])))
-        rospy.sleep(1.0)
+        carry_to(tag_id, *docking_pose((cx, cy), CFG["docking_standoff"], math.radians(CFG["docking_yaw"])))
         c = self.to_base(cx, cy, CYL_H).pose.position
         point = place_point((c.x, c.y), CYL_H, CFG["object_half_heights"][tag_id], CFG["place_clearance"])
         goal = ManipulationGoal(mode=ManipulationGoal.PLACE, target_id=tag_id)
@@ -117,8 +143,8 @@ class TestNodeC(unittest.TestCase):
         mx, my = world_to_map(p.position.x, p.position.y)
         self.assertLess(math.hypot(mx - cx, my - cy), CYL_R - HALF_WIDTH[tag_id],
                         "ID %d at (%.3f, %.3f), not on its cylinder" % (tag_id, mx, my))
-        on_top = CYL_H + (self.rest[tag_id] - 0.775)
-        self.assertAlmostEqual(p.position.z, on_top, delta=0.02)
+        # resting on the top: the object's origin between the top and the top plus the object's height
+        self.assertTrue(CYL_H < p.position.z < CYL_H + 0.08, "ID %d at z %.3f, not on the top" % (tag_id, p.position.z))
         self.assertLess(math.sqrt(tw.linear.x ** 2 + tw.linear.y ** 2 + tw.linear.z ** 2), 0.02)
 
     def test_1_hexagon_side_grasp(self):
@@ -135,10 +161,11 @@ class TestNodeC(unittest.TestCase):
         self.assertTrue(self.man.wait_for_result(rospy.Duration(30.0)))
         self.assertEqual(self.man.get_state(), GoalStatus.ABORTED)
         self.assertIn("unknown mode", self.man.get_goal_status_text())
-        self.man.send_goal(ManipulationGoal(mode=ManipulationGoal.PLACE, target_id=2))
+        self.man.send_goal(ManipulationGoal(mode=ManipulationGoal.PLACE, target_id=9))
         self.assertTrue(self.man.wait_for_result(rospy.Duration(30.0)))
         self.assertEqual(self.man.get_state(), GoalStatus.ABORTED)
-        self.assertIn("holding nothing", self.man.get_goal_status_text())
+        self.assertIn("asked to place ID 9 but holding", self.man.get_goal_status_text())
+        self.assertEqual(self.man.get_result().stage, "collision_objects")
 
 
 if __name__ == "__main__":

@@ -3,14 +3,21 @@
 import math
 import unittest
 
+import actionlib
 import numpy as np
 import rospy
 import rostest
 import tf2_ros
+from actionlib_msgs.msg import GoalStatus
+from control_msgs.msg import FollowJointTrajectoryAction, FollowJointTrajectoryGoal
 from gazebo_ros_link_attacher.srv import Attach
 from rosgraph_msgs.msg import Log
+from trajectory_msgs.msg import JointTrajectoryPoint
 
 from sim_client import OPEN_FLOOR, SimClient, wait_for
+from sim_geometry import CUBE_GRASP_BASE, CUBE_GRASP_TARGET, CUBE_GRASP_TORSO, top_grasp_ik
+from tiago_pybullet.srv import Reset
+from tiago_sim.kinematics import UrdfKinematics
 
 EXTENDED = {"arm_1_joint": 0.21, "arm_2_joint": -0.2, "arm_3_joint": -2.2, "arm_4_joint": 1.15,
             "arm_5_joint": -1.57, "arm_6_joint": 0.2, "arm_7_joint": 0.0}
@@ -71,6 +78,39 @@ class TestSimAttach(unittest.TestCase):
         wait_for(lambda: [m for m in self.logs if m.name == "/sim_node" and "unknown model 'Teapot'" in m.msg],
                  what="the logged reason")
         self.assertFalse(self.detach("tiago", "arm_7_link", "Hexagon", "Hexagon_link").ok)   # not attached
+
+    def follow(self, controller, targets, duration):
+        client = actionlib.SimpleActionClient(f"/{controller}/follow_joint_trajectory", FollowJointTrajectoryAction)
+        self.assertTrue(client.wait_for_server(rospy.Duration(30)))
+        goal = FollowJointTrajectoryGoal()
+        goal.trajectory.joint_names = list(targets)
+        goal.trajectory.points = [JointTrajectoryPoint(positions=list(targets.values()),
+                                                       time_from_start=rospy.Duration(duration))]
+        client.send_goal(goal)
+        self.assertTrue(client.wait_for_result(rospy.Duration(60)))
+        return client.get_state(), client.get_goal_status_text()
+
+    def test_3_gripper_closes_on_the_cube_then_attach_lifts_it(self):
+        self.assertTrue(rospy.ServiceProxy("/sim/reset", Reset)().success)     # cube back on the table
+        q, cost = top_grasp_ik(UrdfKinematics(), CUBE_GRASP_TARGET, CUBE_GRASP_TORSO)
+        self.assertLess(cost, 1e-8)
+        self.sim.teleport("tiago", *OPEN_FLOOR)                 # pose the arm in free space first
+        self.sim.command("arm_controller", q, 4.0)
+        self.sim.command("torso_controller", {"torso_lift_joint": CUBE_GRASP_TORSO}, 2.5)
+        x, y, yaw = CUBE_GRASP_BASE
+        self.sim.teleport("tiago", x, y, yaw=yaw)               # open fingers around the cube
+        self.sim.sleep_sim(0.5)
+        state, text = self.follow("gripper_controller",
+                                  {"gripper_left_finger_joint": 0.0, "gripper_right_finger_joint": 0.0}, 1.0)
+        self.assertEqual(state, GoalStatus.SUCCEEDED, text)
+        self.assertIn("fingers stopped on cube", text)
+        self.assertAlmostEqual(self.sim.q()["gripper_left_finger_joint"], 0.025, delta=0.003)
+        z0 = self.cube()[2]
+        self.assertTrue(self.attach("tiago", "arm_7_link", "cube", "cube_link").ok)
+        state, text = self.follow("torso_controller", {"torso_lift_joint": 0.35}, 1.5)
+        self.assertEqual(state, GoalStatus.SUCCEEDED, text)
+        self.sim.sleep_sim(0.3)
+        self.assertAlmostEqual(self.cube()[2] - z0, 0.05, delta=0.006)
 
 
 if __name__ == "__main__":

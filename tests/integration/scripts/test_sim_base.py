@@ -12,6 +12,7 @@ from nav_msgs.msg import Odometry
 
 from sim_client import SimClient, wait_for
 from tiago_pybullet.msg import Contact
+from tiago_pybullet.srv import Reset
 
 SPAWN = (-6.58, 1.37)
 
@@ -102,6 +103,22 @@ class TestSimBase(unittest.TestCase):
         self.assertTrue(walls, [(c.model_2, c.link_1) for c in self.contacts])
         self.assertEqual(walls[0].header.frame_id, "world")
         self.assertAlmostEqual(walls[0].position.x, -7.309, delta=0.02)
+
+    def test_4_reset_puts_the_robot_back(self):
+        d = Driver(self.pub, 0.5, 0.5)
+        self.sim.sleep_sim(1.0)
+        d.stop()
+        pose, _ = self.sim.model("tiago")
+        self.assertGreater(math.hypot(pose.position.x - SPAWN[0], pose.position.y - SPAWN[1]), 0.1)
+        rospy.wait_for_service("/sim/reset", timeout=30)
+        resp = rospy.ServiceProxy("/sim/reset", Reset)()
+        self.assertTrue(resp.success, resp.message)
+        self.sim.sleep_sim(0.5)
+        pose, _ = self.sim.model("tiago")
+        self.assertAlmostEqual(pose.position.x, SPAWN[0], delta=1e-6)
+        self.assertAlmostEqual(pose.position.y, SPAWN[1], delta=1e-6)
+        odom = self.odom[-1].pose.pose.position
+        self.assertAlmostEqual(math.hypot(odom.x, odom.y), 0.0, delta=1e-6)
 
 
 if __name__ == "__main__":

@@ -113,12 +113,14 @@ class TestSimControllers(unittest.TestCase):
         g.trajectory.points = [JointTrajectoryPoint(positions=[0.30], time_from_start=rospy.Duration(3.0))]
         state, _, text = self.run_goal("torso", g)
         self.assertEqual(state, GoalStatus.SUCCEEDED, text)
+        self.sim.sleep_sim(0.3)                     # joint states newer than the result
         self.assertAlmostEqual(self.sim.q()["torso_lift_joint"], 0.30, delta=0.01)
         g = FollowJointTrajectoryGoal()
         g.trajectory.joint_names = ["gripper_left_finger_joint", "gripper_right_finger_joint"]
         g.trajectory.points = [JointTrajectoryPoint(positions=[0.0, 0.0], time_from_start=rospy.Duration(1.0))]
         state, _, text = self.run_goal("gripper", g)
         self.assertEqual(state, GoalStatus.SUCCEEDED, text)
+        self.sim.sleep_sim(0.3)
         self.assertLess(self.sim.q()["gripper_left_finger_joint"], 0.005)
 
     def test_4_point_head_aims_the_camera(self):

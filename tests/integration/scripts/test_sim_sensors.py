@@ -55,6 +55,7 @@ class TestSimSensors(unittest.TestCase):
     def test_1_rates_in_sim_time(self):
         js = Recorder("/joint_states", JointState)
         scan = Recorder("/scan", LaserScan)
+        wait_for(lambda: js.stamps and scan.stamps, 60.0, "the first messages")   # connected (scans are on demand)
         self.sim.sleep_sim(3.0)
         self.assertGreater(len(js.stamps), 10)
         js.sub.unregister()
@@ -104,7 +105,10 @@ class TestSimSensors(unittest.TestCase):
             self.assertGreaterEqual(checked, 5, f"too few beams see a wall from {x, y, yaw}")
 
     def check_tf_against_facts(self):
-        js = rospy.wait_for_message("/joint_states", JointState, timeout=30)
+        def still():   # a state at rest, so TF interpolation between joint states cannot matter
+            m = rospy.wait_for_message("/joint_states", JointState, timeout=30)
+            return m if max(abs(v) for v in m.velocity) < 1e-3 else None
+        js = wait_for(still, 60.0, "the joints at rest")
         q = dict(zip(js.name, js.position))
         for link in ("xtion_rgb_optical_frame", "arm_tool_link"):
             t = self.tf.lookup_transform("base_footprint", link, js.header.stamp, rospy.Duration(10.0)).transform

@@ -80,7 +80,8 @@ def test_held_object_resting_in_the_table_lifts_off():
     p = make_pipeline(with_objects=False)
     joints = p.model.group("arm_torso").joints
     home = named_state(p.model, "unfold_arm", gripper=0.02)
-    above = p.plan_to_pose("arm_torso", home, tool_pose_top_down([0.6, 0.0, TABLE_SURFACE + 0.10 + 0.1505]))
+    # grasping frame 11.5 cm above the table: the fingertips (10 cm past it) stay clear of the padded top
+    above = p.plan_to_pose("arm_torso", home, tool_pose_top_down([0.6, 0.0, TABLE_SURFACE + 0.115 + 0.1505]))
     assert above.success, above.message
     state = {**home, **dict(zip(joints, above.path[-1]))}
     grip = p.link_pose(GRIP, state)

@@ -193,20 +193,25 @@ class GroupKinematics:
         """One IK descent from ``seed`` (no restarts, so the solution stays on the seed's branch): values or None.
 
         All joints are solved together first; when that leaves the limits (the torso at its end stop), the
-        leading prismatic joint is held at the seed's value and the rest solved.
+        leading prismatic joint is held at the seed's value and the rest solved; then the same from four seeds
+        jittered by ~0.05 rad (a joint at its limit can stall the descent). The caller checks continuity.
         """
         frame = _kdl_frame(target_in_base)
-        out = kdl.JntArray(self.n)
-        self._ik_full.CartToJnt(self._jnt(seed), frame, out)
-        candidates = [self._wrap_into_limits([out[i] for i in range(self.n)])]
-        if self._lead is not None:
-            candidates.append(self._descend(frame, seed))
-        for q in candidates:
-            if np.any(q < self.lower - 1e-9) or np.any(q > self.upper + 1e-9):
-                continue
-            dp, da = pose_error(self.fk(q), target_in_base)
-            if dp <= position_tolerance and da <= orientation_tolerance:
-                return q
+        seed = np.asarray(seed, dtype=float)
+        rng = np.random.default_rng(0)
+        starts = [seed] + [np.clip(seed + rng.normal(0.0, 0.05, self.n), self.lower, self.upper) for _ in range(4)]
+        for start in starts:
+            out = kdl.JntArray(self.n)
+            self._ik_full.CartToJnt(self._jnt(start), frame, out)
+            candidates = [self._wrap_into_limits([out[i] for i in range(self.n)])]
+            if self._lead is not None:
+                candidates.append(self._descend(frame, start))
+            for q in candidates:
+                if np.any(q < self.lower - 1e-9) or np.any(q > self.upper + 1e-9):
+                    continue
+                dp, da = pose_error(self.fk(q), target_in_base)
+                if dp <= position_tolerance and da <= orientation_tolerance:
+                    return q
         return None
 
 

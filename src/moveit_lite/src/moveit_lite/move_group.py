@@ -44,6 +44,7 @@ class MoveGroupNode:
         self.ns = ns
         self.lock = threading.RLock()           # one request at a time touches the collision world
         self.joint_state = {}
+        self.joint_velocity = {}
         self.joint_state_stamp = None
         self.tf_buffer = tf2_ros.Buffer()
         self.tf_listener = tf2_ros.TransformListener(self.tf_buffer)
@@ -51,6 +52,7 @@ class MoveGroupNode:
         self.executor = TrajectoryExecutor(self.model.controllers, ex.get("goal_tolerance", 0.003),
                                            ex.get("goal_time_tolerance", 2.0))
         self.allowed_start_tolerance = ex.get("allowed_start_tolerance", 0.01)
+        self.settle_velocity = ex.get("settle_velocity", 0.02)
         self.markers_pub = rospy.Publisher(ns + "/planning_scene_markers", MarkerArray, queue_size=1, latch=True)
         self.display_pub = rospy.Publisher(ns + "/display_planned_path", DisplayTrajectory, queue_size=1, latch=True)
         rospy.Subscriber("/joint_states", JointState, self._on_joint_states, queue_size=5)
@@ -73,6 +75,8 @@ class MoveGroupNode:
     def _on_joint_states(self, msg):
         with self.lock:
             self.joint_state.update(zip(msg.name, msg.position))
+            if len(msg.velocity) == len(msg.name):
+                self.joint_velocity.update(zip(msg.name, msg.velocity))
             self.joint_state_stamp = msg.header.stamp
 
     def current_state(self, robot_state=None):
@@ -266,6 +270,13 @@ class MoveGroupNode:
             return
         server.publish_feedback(ExecuteTrajectoryFeedback(state="executing"))
         code, message = self.executor.execute(traj, server.is_preempt_requested)
+        if code == ErrorCode.SUCCESS:
+            server.publish_feedback(ExecuteTrajectoryFeedback(state="settling"))
+            code, message = self._settle(traj, message)
+        if code == ErrorCode.PREEMPTED:
+            rospy.loginfo("execution: %s", message)
+        elif code != ErrorCode.SUCCESS:
+            rospy.logwarn("execution failed (%s): %s", ErrorCode.name(code), message)
         result = ExecuteTrajectoryResult(error_code=self._code(code), message=message)
         server.publish_feedback(ExecuteTrajectoryFeedback(state="done"))
         if code == ErrorCode.SUCCESS:
@@ -274,6 +285,25 @@ class MoveGroupNode:
             server.set_preempted(result, message)
         else:
             server.set_aborted(result, message)
+
+    def _settle(self, traj, message):
+        """Wait (sim time) until the joints rest at the trajectory's end: the controllers report success as soon
+        as the joints are within tolerance, possibly still moving, and the next plan starts from here."""
+        final = dict(zip(traj.joint_names, traj.points[-1].positions))
+        deadline = rospy.get_rostime() + rospy.Duration(self.executor.goal_time_tolerance)
+        rate = rospy.Rate(100)
+        while not rospy.is_shutdown():
+            with self.lock:
+                err = {n: abs(self.joint_state.get(n, v) - v) for n, v in final.items()}
+                vel = max(abs(self.joint_velocity.get(n, 0.0)) for n in final)
+            worst = max(err, key=err.get)
+            if err[worst] <= self.executor.goal_tolerance and vel <= self.settle_velocity:
+                return ErrorCode.SUCCESS, message
+            if rospy.get_rostime() > deadline:
+                return ErrorCode.CONTROL_FAILED, ("joints did not come to rest at the goal within %.1f s: %s off by %.4f, "
+                                                  "speed %.3f" % (self.executor.goal_time_tolerance, worst, err[worst], vel))
+            rate.sleep()
+        return ErrorCode.PREEMPTED, "shutdown while settling"
 
     # ---- markers
     def publish_markers(self):

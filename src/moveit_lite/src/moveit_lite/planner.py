@@ -142,7 +142,7 @@ class JointSpacePlanner:
             return PlanResult(error_code=ErrorCode.GOAL_IN_COLLISION, message="goal state in collision")
         valid.sort(key=lambda g: float(np.linalg.norm(g - start)))
         if settings.try_direct_connection:
-            path = self._direct(start, valid, settings)
+            path = self.roadmap_path(start, valid, settings)
             if path is not None:
                 return PlanResult(path, ErrorCode.SUCCESS, "direct connection", time.perf_counter() - t0)
         best = None
@@ -160,7 +160,7 @@ class JointSpacePlanner:
                               message="%s found no path in %.2f s" % (name, dt), planning_time=dt)
         return PlanResult(best, ErrorCode.SUCCESS, name, dt)
 
-    def _direct(self, start, goals, settings):
+    def roadmap_path(self, start, goals, settings):
         """A path over the sparse roadmap {start, via states, goals} with straight joint-space edges, or None.
 
         Lazy shortest-path search (LazyPRM style): the shortest candidate by joint-space length is checked edge

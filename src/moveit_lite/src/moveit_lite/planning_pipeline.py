@@ -203,6 +203,8 @@ class PlanningPipeline:
         """IK of ``pose`` (4x4, planning frame) for the group's end effector (or ``req.link``).
 
         Returns an Outcome with ``solution`` (dict of the group's joints) or NO_IK_SOLUTION and the reason.
+        ``timeout`` (s) bounds a query without solution (default 10 x the config's timeout); one with a
+        solution ends after the config's timeout.
         """
         req = req or MotionRequest()
         kin = self.kinematics(group, req.link)
@@ -210,7 +212,7 @@ class PlanningPipeline:
         target = np.linalg.inv(kin.base_transform(full)) @ pose
         fn = self.collision_fn(group, full) if avoid_collisions else None
         seed = [full[j] for j in kin.joint_names]
-        found = kin.solve(target, seed, timeout or self.ik_timeout, req.position_only, req.approximate,
+        found = kin.solve(target, seed, timeout or 10 * self.ik_timeout, req.position_only, req.approximate,
                           self.position_tolerance, self.orientation_tolerance,
                           (lambda q: not fn(q)) if fn else None, self.rng, max_solutions,
                           soft_timeout=self.ik_timeout)
@@ -238,7 +240,8 @@ class PlanningPipeline:
                 return first
             lo, hi, _, _ = self.model.limits(self.model.group(group).joints)
             settings.via_states = self.via_states(group)
-            path = JointSpacePlanner(lo, hi, self.collision_fn(group, start_state))._direct(q0, list(first.path), settings)
+            planner = JointSpacePlanner(lo, hi, self.collision_fn(group, start_state))
+            path = planner.roadmap_path(q0, list(first.path), settings)
             if path is not None:
                 return Outcome(ErrorCode.SUCCESS, "direct connection", self.time_path(group, path, req),
                                time.perf_counter() - t0, path)

@@ -9,6 +9,7 @@ in one line and recorded in the mission report. Node A never reads /sim/* to dec
 import math
 import threading
 import time
+import traceback
 from contextlib import contextmanager
 
 import actionlib
@@ -321,6 +322,9 @@ class Mission:
             self.report.success, self.report.reason = False, str(err)
         except (rospy.ROSException, rospy.ServiceException, ValueError, KeyError) as err:
             self.report.success, self.report.reason = False, "%s: %s" % (type(err).__name__, err)
+        except Exception as err:   # a bug: still end with a report and a one-line reason, log the traceback
+            rospy.logerr("node_a: internal error:\n%s", traceback.format_exc())
+            self.report.success, self.report.reason = False, "internal error %s: %s" % (type(err).__name__, err)
         finally:
             if self._path_timer is not None:
                 self._path_timer.shutdown()

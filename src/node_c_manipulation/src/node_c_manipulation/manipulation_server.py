@@ -323,6 +323,11 @@ class ManipulationServer:
             target = self.tf_buffer.transform(target, FRAME, rospy.Duration(2.0))
         tp = target.pose.position
         offsets = self.top if grasp.is_top_grasp(tag_id) else self.side
+        if grasp.is_top_grasp(tag_id):
+            # As at pick: from the extended configuration, IK (seeded by the current state) finds the same arm
+            # posture as the pick's, in which the wrist holds the object's weight; from tucked it may choose one
+            # that loads arm_5 (3 N m) beyond what it can hold (measured: arm_5 sags 0.5 rad).
+            self._go_named("extend", "unfold_arm")
         candidates = [0.0, math.pi / 2, math.pi, -math.pi / 2] if grasp.is_top_grasp(tag_id) else [0.0]
         last = None
         for turn in candidates:

@@ -237,6 +237,16 @@ class JointGroupController:
         fb.error = JointTrajectoryPoint(positions=list(np.asarray(desired) - actual))
         server.publish_feedback(fb)
 
+    def abort(self, why: str) -> None:
+        """End the active goal as aborted with ``why`` (an internal error) and stop following it."""
+        ex, self._exec = self._exec, None
+        if ex is None:
+            return
+        if ex.source == "action" and self._fjt.is_active():
+            self._fjt.set_aborted(FollowJointTrajectoryResult(error_string=why), why)
+        elif ex.source == "point_head" and self._ph.is_active():
+            self._ph.set_aborted(PointHeadResult(), why)
+
     def reset(self) -> None:
         """Abort whatever runs (the world was reset); the arm is teleported by the caller."""
         self._replace(None, "the simulation was reset")

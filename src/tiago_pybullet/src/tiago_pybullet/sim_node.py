@@ -183,7 +183,12 @@ class SimNode:
             qs, qds = dict(zip(names, q)), dict(zip(names, qd))
             pos, vel = {}, {}
             for c in self.controllers:
-                out = c.update(sim.time, qs, qds)
+                try:
+                    out = c.update(sim.time, qs, qds)
+                except Exception as exc:  # a bug must not stop the world: end that goal and say why
+                    rospy.logerr("sim_node: %s failed: %r", c.name, exc)
+                    c.abort(f"internal error in {c.name}: {exc!r}")
+                    continue
                 if out is not None:
                     pos.update(out[0])
                     vel.update(out[1])
