@@ -5,10 +5,9 @@
 Fixed, mission-like queries of the arm_torso group: for each object and approach yaw, tucked -> above the object
 (pose goal), above -> grasp (pose goal; the target is out of the scene, as Node C removes it before the approach),
 lift (object held), -> extended, -> tucked (object held), and without a held object tucked -> extended ->
-above -> tucked. The chain of start states is fixed once (solved by the project's pipeline), then every query
-runs with
-  project : moveit_lite's settings (straight / via-named-target connection first, RRTConnect, several IK goals,
-            broad-phase collision function)
+above -> tucked. The chain of start states is fixed (IK with fixed random streams), then every query runs with
+  project : moveit_lite's settings (lazy sparse roadmap of start, named targets, recent waypoints and goals
+            first, then RRTConnect with rounds of several IK goals; broad-phase collision function)
   baseline: OMPL's stock RRTConnect (no direct connection), one IK goal, and a plain pairwise collision checker
             (one getClosestPoints call per link pair, no broad phase).
 Prints success rate, median and p95 planning time (wall and process CPU) and median joint-space path length.
@@ -68,43 +67,46 @@ def plain_collision_fn(world, joint_names, fixed_values):
     return fn
 
 
+def _ik_state(pipeline, state, pose, seed):
+    """The start state of the next query: IK of ``pose`` seeded from ``state`` with a fixed random stream, so the
+    query set is the same on every run (no timing-dependent planner output in it)."""
+    pipeline.rng = np.random.default_rng(seed)
+    out = pipeline.ik(GROUP, pose, state, max_solutions=1, timeout=10.0)
+    if not out.success:
+        raise RuntimeError("query set: no IK solution for a chain pose: %s" % out.message)
+    return {**state, **out.solution}
+
+
 def build_queries(pipeline):
     """[(label, start state dict, kind 'joints'|'pose', goal, held object id or None, removed object id or None)]."""
     model = pipeline.model
     joints = model.group(GROUP).joints
     targets = model.group(GROUP).named_targets
     home = named_state(model, "home")
+    ext = dict(zip(joints, targets["unfold_arm"]))
+    tucked = dict(zip(joints, targets["home"]))
     queries = []
+    seed = 0
     for name in PICKABLE:
         x, y, _ = OBJECTS[name][2]
         for yaw in YAWS:
+            seed += 1
             above = tool_pose_top_down([x, y, grasp_tool_z(name, 0.10)], yaw)
             grasp = tool_pose_top_down([x, y, grasp_tool_z(name, 0.0)], yaw)
-            lifted = tool_pose_top_down([x, y, grasp_tool_z(name, 0.10)], yaw)
-            out = pipeline.plan_to_pose(GROUP, home, above)
-            if not out.success:
-                raise RuntimeError("reference chain: tucked -> above %s failed: %s" % (name, out.message))
-            s_above = {**home, **dict(zip(joints, out.path[-1]))}
-            queries.append(("tucked->above %s" % name, home, "pose", above, None, None))
-            queries.append(("above->grasp %s" % name, s_above, "pose", grasp, None, name))
-            out = _with_scene(pipeline, None, name, lambda: pipeline.plan_to_pose(GROUP, s_above, grasp))
-            if not out.success:
-                raise RuntimeError("reference chain: above -> grasp %s failed: %s" % (name, out.message))
-            s_grasp = {**s_above, **dict(zip(joints, out.path[-1])), "gripper_left_finger_joint": 0.02,
-                       "gripper_right_finger_joint": 0.02}
-            queries.append(("lift %s" % name, s_grasp, "pose", lifted, name, None))
-            out = _with_scene(pipeline, (name, s_grasp), None, lambda: pipeline.plan_to_pose(GROUP, s_grasp, lifted))
-            if not out.success:
-                raise RuntimeError("reference chain: lift %s failed: %s" % (name, out.message))
-            s_lift = {**s_grasp, **dict(zip(joints, out.path[-1]))}
-            ext = dict(zip(joints, targets["unfold_arm"]))
-            queries.append(("lifted->extended %s" % name, s_lift, "joints", ext, name, None))
-            s_ext = {**s_lift, **ext}
-            queries.append(("extended->tucked held %s" % name, s_ext, "joints", dict(zip(joints, targets["home"])), name, None))
-            s_ext_free = {**home, **ext}
-            queries.append(("tucked->extended", home, "joints", ext, None, None))
-            queries.append(("extended->above %s" % name, s_ext_free, "pose", above, None, None))
-            queries.append(("above->tucked %s" % name, s_above, "joints", dict(zip(joints, targets["home"])), None, None))
+            lifted = tool_pose_top_down([x, y, grasp_tool_z(name, 0.12)], yaw)
+            s_above = _ik_state(pipeline, home, above, seed)
+            s_grasp = _with_scene(pipeline, None, name, lambda: _ik_state(pipeline, s_above, grasp, seed))
+            s_grasp.update(gripper_left_finger_joint=0.02, gripper_right_finger_joint=0.02)
+            s_lift = _with_scene(pipeline, (name, s_grasp), None, lambda: _ik_state(pipeline, s_grasp, lifted, seed))
+            s_ext_held = {**s_lift, **ext}
+            queries += [("tucked->above %s" % name, home, "pose", above, None, None),
+                        ("above->grasp %s" % name, s_above, "pose", grasp, None, name),
+                        ("lift %s" % name, s_grasp, "pose", lifted, name, None),
+                        ("lifted->extended %s" % name, s_lift, "joints", ext, name, None),
+                        ("extended->tucked held %s" % name, s_ext_held, "joints", tucked, name, None),
+                        ("tucked->extended", home, "joints", ext, None, None),
+                        ("extended->above %s" % name, {**home, **ext}, "pose", above, None, None),
+                        ("above->tucked %s" % name, s_above, "joints", tucked, None, None)]
     return queries
 
 

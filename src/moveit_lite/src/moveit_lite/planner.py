@@ -144,6 +144,7 @@ class JointSpacePlanner:
         if settings.try_direct_connection:
             path = self.roadmap_path(start, valid, settings)
             if path is not None:
+                path = self.shortcut(path, settings)
                 return PlanResult(path, ErrorCode.SUCCESS, "direct connection", time.perf_counter() - t0)
         best = None
         attempts = max(1, int(settings.num_attempts))
@@ -249,8 +250,34 @@ class JointSpacePlanner:
             simplifier = og.PathSimplifier(si)
             simplifier.reduceVertices(path)
             simplifier.partialShortcutPath(path)
-        states = np.array([[path.getState(i)[j] for j in range(self.dim)] for i in range(path.getStateCount())])
+        states = self._states(path)
         del keep
         if np.max(np.abs(states[0] - start)) > 1e-6:
             raise RuntimeError("OMPL path does not start at the start state")
+        return states
+
+    def _states(self, path):
+        return np.array([[path.getState(i)[j] for j in range(self.dim)] for i in range(path.getStateCount())])
+
+    def shortcut(self, waypoints, settings):
+        """OMPL's shortcutting (reduceVertices + partialShortcutPath) of a waypoint path; the ends are kept."""
+        if len(waypoints) < 3 or not settings.simplify:
+            return np.asarray(waypoints)
+        space, ss = self._setup(settings)
+        si = ss.getSpaceInformation()
+        si.setup()
+        path = og.PathGeometric(si)
+        keep = []
+        for q in waypoints:
+            st = space.allocState()
+            for i, v in enumerate(q):
+                st[i] = float(v)
+            keep.append(st)
+            path.append(st)
+        simplifier = og.PathSimplifier(si)
+        simplifier.reduceVertices(path)
+        simplifier.partialShortcutPath(path)
+        states = self._states(path)
+        del keep
+        states[0], states[-1] = waypoints[0], waypoints[-1]
         return states

@@ -243,6 +243,7 @@ class PlanningPipeline:
             planner = JointSpacePlanner(lo, hi, self.collision_fn(group, start_state))
             path = planner.roadmap_path(q0, list(first.path), settings)
             if path is not None:
+                path = planner.shortcut(path, settings)
                 return Outcome(ErrorCode.SUCCESS, "direct connection", self.time_path(group, path, req),
                                time.perf_counter() - t0, path)
         ik = self.ik(group, pose, start_state, req, True, self.goal_ik_solutions, ik_budget)
