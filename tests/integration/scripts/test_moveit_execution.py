@@ -124,6 +124,12 @@ class TestMoveItExecution(unittest.TestCase):
         g.set_pose_target(target)
         self.assertTrue(g.go(wait=True))
         g.clear_pose_targets()
+        # rviz's view of the plan: the tool path as a line strip ending at the target
+        path = rospy.wait_for_message("/move_group/display_planned_path_markers", MarkerArray, timeout=10.0)
+        end = path.markers[0].points[-1]
+        self.assertGreater(len(path.markers[0].points), 1)
+        self.assertLess(np.linalg.norm([end.x - pose.position.x, end.y - pose.position.y, end.z - pose.position.z]),
+                        0.005)
         self.fresh_q()
         reached = g.get_current_pose().pose.position
         self.assertLess(np.linalg.norm([reached.x - pose.position.x, reached.y - pose.position.y,

@@ -13,7 +13,7 @@ import actionlib
 import numpy as np
 import rospy
 import tf2_ros
-from geometry_msgs.msg import Pose, PoseStamped
+from geometry_msgs.msg import Point, Pose, PoseStamped
 from sensor_msgs.msg import JointState
 from visualization_msgs.msg import Marker, MarkerArray
 
@@ -55,6 +55,9 @@ class MoveGroupNode:
         self.settle_velocity = ex.get("settle_velocity", 0.02)
         self.markers_pub = rospy.Publisher(ns + "/planning_scene_markers", MarkerArray, queue_size=1, latch=True)
         self.display_pub = rospy.Publisher(ns + "/display_planned_path", DisplayTrajectory, queue_size=1, latch=True)
+        # rviz has no display for DisplayTrajectory without MoveIt's plugin: the tool path is drawn as a marker too.
+        self.path_marker_pub = rospy.Publisher(ns + "/display_planned_path_markers", MarkerArray, queue_size=1,
+                                               latch=True)
         rospy.Subscriber("/joint_states", JointState, self._on_joint_states, queue_size=5)
         self.execute_server = actionlib.SimpleActionServer(ns + "/execute_trajectory", ExecuteTrajectoryAction,
                                                            self._on_execute, auto_start=False)
@@ -147,6 +150,7 @@ class MoveGroupNode:
             res.trajectory = self._trajectory_msg(out.trajectory)
             self.display_pub.publish(DisplayTrajectory(model_id=self.model.name, trajectory=[res.trajectory],
                                                        trajectory_start=res.trajectory_start))
+            self.publish_path_marker(r.group_name, state, out.trajectory)
         else:
             rospy.logwarn("plan for %s failed (%s): %s", r.group_name, ErrorCode.name(out.error_code), out.message)
         return res
@@ -306,6 +310,22 @@ class MoveGroupNode:
         return ErrorCode.PREEMPTED, "shutdown while settling"
 
     # ---- markers
+    def publish_path_marker(self, group, start_state, traj):
+        """The planned path of ``group``'s end effector (planning frame) as a line strip, for rviz."""
+        link = self.model.group(group).end_effector_link or self.model.groups["arm"].end_effector_link
+        m = Marker(type=Marker.LINE_STRIP, action=Marker.ADD, ns="planned_path", id=0)
+        m.header.frame_id = self.model.planning_frame
+        m.header.stamp = rospy.Time(0)
+        m.pose.orientation.w = 1.0
+        m.scale.x = 0.01
+        m.color.r, m.color.g, m.color.b, m.color.a = 1.0, 0.8, 0.0, 1.0
+        state = dict(start_state)
+        for positions in traj.positions:
+            state.update(zip(traj.joint_names, positions))
+            x, y, z = self.pipeline.link_pose(link, state)[:3, 3]
+            m.points.append(Point(x=float(x), y=float(y), z=float(z)))
+        self.path_marker_pub.publish(MarkerArray(markers=[m]))
+
     def publish_markers(self):
         arr = MarkerArray()
         clear = Marker(action=Marker.DELETEALL)
