@@ -9,6 +9,14 @@
   <arg name="seed" default="0"/>
   <arg name="laser_noise" default="0.0"/>
   <arg name="camera_rate" default="6.0"/>
+  <!-- the world description; empty = tiago_sim's data/world.yaml -->
+  <arg name="world_file" default=""/>
+  <!-- fault injection (issue 7; sim/README.md), all off by default, each reproducible from the seed -->
+  <arg name="camera_drop_rate" default="0.0"/>   <!-- 0..1: probability a due camera frame is not published -->
+  <arg name="tag_jitter" default="0.0"/>         <!-- m / rad σ of the tag quads' pose error per frame -->
+  <arg name="laser_spurious" default="0"/>       <!-- 0..2 extra r 0.05 m obstacles between the cylinders -->
+  <arg name="grasp_slip_prob" default="0.0"/>    <!-- 0..1: an attachment releases once 0.5-3 s after attach -->
+  <arg name="odom_drift" default="0.0"/>         <!-- odometry scale error, fraction of distance and angle -->
 
   <param name="/use_sim_time" value="true"/>
   <param name="robot_description" textfile="$(dirname)/../sim/tiago_sim/data/tiago.urdf"/>
@@ -19,6 +27,12 @@
     <param name="seed" value="$(arg seed)"/>
     <param name="laser_noise" value="$(arg laser_noise)"/>
     <param name="camera_rate" value="$(arg camera_rate)"/>
+    <param name="world_file" type="str" value="$(arg world_file)"/>
+    <param name="camera_drop_rate" value="$(arg camera_drop_rate)"/>
+    <param name="tag_jitter" value="$(arg tag_jitter)"/>
+    <param name="laser_spurious" value="$(arg laser_spurious)"/>
+    <param name="grasp_slip_prob" value="$(arg grasp_slip_prob)"/>
+    <param name="odom_drift" value="$(arg odom_drift)"/>
   </node>
   <node name="robot_state_publisher" pkg="robot_state_publisher" type="robot_state_publisher">
     <param name="publish_frequency" value="60.0"/>

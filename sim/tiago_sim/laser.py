@@ -2,6 +2,8 @@
 
 Rays start at ``range_min`` from the laser origin and only hit world bodies (the robot's own links are in
 another collision group), so the base's hull never shadows the scan. A beam without a hit reads +inf (REP 117).
+``spurious``: centres (x, y, world) of round obstacles that only the laser sees (the laser_spurious fault),
+merged into the ranges before the noise is added.
 """
 from __future__ import annotations
 
@@ -10,6 +12,7 @@ from dataclasses import dataclass
 import numpy as np
 import pybullet as pb
 
+from .faults import SPURIOUS_RADIUS, ray_circle_ranges
 from .world_builder import WORLD_GROUP
 
 
@@ -33,11 +36,12 @@ class Laser:
     """Ray-cast scans from a pose; ``noise`` is the Gaussian σ (m) added to hit ranges, drawn from ``rng``."""
 
     def __init__(self, cid: int, spec: LaserSpec = LaserSpec(), noise: float = 0.0,
-                 rng: np.random.Generator | None = None):
+                 rng: np.random.Generator | None = None, spurious=()):
         if noise < 0:
             raise ValueError(f"laser noise must be >= 0, got {noise}")
         self.cid, self.spec, self.noise = cid, spec, noise
         self.rng = rng or np.random.default_rng(0)
+        self.spurious = list(spurious)
         a = spec.angles()
         self._dirs = np.stack([np.cos(a), np.sin(a), np.zeros_like(a)], axis=1)
 
@@ -52,6 +56,12 @@ class Laser:
                                physicsClientId=self.cid)
         frac = np.array([h[2] if h[0] >= 0 else np.inf for h in hits])
         ranges = self.spec.range_min + frac * (self.spec.range_max - self.spec.range_min)
+        if self.spurious:
+            world_angles = np.arctan2(dirs[:, 1], dirs[:, 0])
+            for centre in self.spurious:
+                t = ray_circle_ranges(origin, world_angles, centre, SPURIOUS_RADIUS)
+                t[(t < self.spec.range_min) | (t > self.spec.range_max)] = np.inf
+                ranges = np.minimum(ranges, t)
         if self.noise > 0:
             hit = np.isfinite(ranges)
             ranges[hit] += self.rng.normal(0.0, self.noise, hit.sum())

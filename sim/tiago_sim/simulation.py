@@ -20,7 +20,10 @@ from .attachments import Attachments
 from .base_drive import BaseDrive, BaseLimits, integrate
 from .camera import Camera, CameraSpec
 from .contacts import ContactEvent, ContactMonitor
+from .faults import SLIP_CLEAR, CameraDrop, FaultConfig, GraspSlip, TagJitter, odom_scales, rng_for, \
+    spurious_obstacles
 from .laser import Laser, LaserSpec
+from .odometry import DriftingOdometry
 from .robot import HOME, Robot
 from .world_builder import build_world
 from .world_model import World, load_world
@@ -54,10 +57,15 @@ class Simulation:
     :param world: the world description (default: ``data/world.yaml`` perturbed by ``seed``)
     :param seed: 0 = the course layout; N > 0 perturbs object spawn poses reproducibly (see world.yaml)
     :param gui: open the PyBullet window
-    :param laser_noise: Gaussian σ (m) added to laser ranges (0 = exact)
+    :param laser_noise: Gaussian σ (m) added to laser ranges (0 = exact); shorthand for
+        ``faults=FaultConfig(laser_noise=...)``, ignored when ``faults`` is given
+    :param faults: the injected faults (see :mod:`tiago_sim.faults`; default: none), each drawn from its own
+        generator seeded by ``seed``
     """
 
-    def __init__(self, world: World | None = None, seed: int = 0, gui: bool = False, laser_noise: float = 0.0):
+    def __init__(self, world: World | None = None, seed: int = 0, gui: bool = False, laser_noise: float = 0.0,
+                 faults: FaultConfig | None = None):
+        self.faults = faults if faults is not None else FaultConfig(laser_noise=laser_noise)
         self.world = world or load_world(seed=seed)
         self.cid = pb.connect(pb.GUI if gui else pb.DIRECT)
         if gui:
@@ -71,13 +79,25 @@ class Simulation:
         self._tag_dir = Path(tempfile.mkdtemp(prefix="tiago_sim_tags_"))
         sx, sy, syaw = self.world.robot_spawn
         self.robot = Robot(self.cid, sx, sy, syaw)   # before the world: TinyRenderer draws in creation order
-        self.bodies = build_world(self.world, self.cid, self._tag_dir)
+        self.bodies = build_world(self.world, self.cid, self._tag_dir, separate_tags=self.faults.tag_jitter > 0)
         self.bodies.add(ROBOT_MODEL, self.robot.body, dict(self.robot.link_name))
         self.base_pose = (sx, sy, syaw)
         self.drive = BaseDrive(BaseLimits())
         self.attachments = Attachments(self.cid)
         self.camera = Camera(self.cid, CameraSpec())
-        self.laser = Laser(self.cid, LaserSpec(), laser_noise, np.random.default_rng(seed))
+        cylinders = [(m.x, m.y) for m in self.world.static_models if m.name.startswith("place_table")]
+        self.spurious = spurious_obstacles(seed, self.faults.laser_spurious, cylinders)
+        self.laser = Laser(self.cid, LaserSpec(), self.faults.laser_noise, rng_for(seed, "laser_noise"),
+                           self.spurious)
+        self.camera_drop = CameraDrop(self.faults.camera_drop_rate, seed)
+        self.tag_jitter = TagJitter(self.faults.tag_jitter, seed)
+        self.grasp_slip = GraspSlip(self.faults.grasp_slip_prob, seed)
+        self._slips: dict = {}       # object -> sim time at which its attachment releases (grasp slip)
+        self._clearing: dict = {}    # object -> sim time until which the gripper does not collide with it
+        self._fault_events: list = []
+        self._slipped: set = set()   # objects whose attachment slipped and was not detached since
+        self.drifting_odom = (DriftingOdometry(self.world.robot_spawn, *odom_scales(self.faults.odom_drift, seed))
+                              if self.faults.odom_drift > 0 else None)
         self.contacts = ContactMonitor(self.cid, self.robot.body, self.bodies)
         self.contacts.robot_links = dict(self.robot.link_name)
         self._static_ids = {self.bodies.ids[n] for n in self.bodies.static}
@@ -98,6 +118,8 @@ class Simulation:
             self.time = self.steps * TIMESTEP
             ignore = {self.bodies.ids["ground_plane"]} | {self.bodies.ids[o] for o in self.attachments.attached()}
             self._events += self.contacts.update(self.time, ignore, self._grasp_links, self._object_ids)
+            if self._slips or self._clearing:
+                self._apply_slips()
 
     def run(self, seconds: float) -> None:
         """Advance the physics by ``seconds`` of sim time."""
@@ -113,6 +135,8 @@ class Simulation:
         hit = self._base_collision()
         if hit is None:
             self.base_pose = new
+            if self.drifting_odom is not None:
+                self.drifting_odom.moved(old, new)
             return
         self.robot.set_base_pose(*old)
         self.drive.halt()
@@ -159,9 +183,15 @@ class Simulation:
         if model_2 in self.attachments.attached():
             return False, f"{model_2} is already attached"
         self._wake(self.bodies.ids[model_2])
+        self._slipped.discard(model_2)
         self.attachments.attach(self.robot.body, self.robot.link_index[self.robot.body_link_of[link_1]], model_2,
                                 self.bodies.ids[model_2])
-        return True, f"attached {model_2}/{link_2} to {model_1}/{link_1}"
+        reason = f"attached {model_2}/{link_2} to {model_1}/{link_1}"
+        delay = self.grasp_slip.release_delay()
+        if delay is not None:
+            self._slips[model_2] = self.time + delay
+            reason += f" (grasp slip fault: it will release at t={self.time + delay:.2f} s)"
+        return True, reason
 
     def detach(self, model_1: str, link_1: str, model_2: str, link_2: str) -> tuple[bool, str]:
         """Remove the attachment made by :meth:`attach` with the same names; (ok, reason)."""
@@ -170,11 +200,40 @@ class Simulation:
         problem = self._check_pair(model_1, link_1, model_2, link_2)
         if problem:
             return False, problem
+        if model_2 in self._slipped:
+            self._slipped.discard(model_2)
+            return True, f"detached {model_2} (it had already slipped: grasp slip fault)"
         if model_2 not in self.attachments.attached():
             return False, f"{model_2} is not attached"
+        self._slips.pop(model_2, None)
         self.attachments.detach(model_2)
         self._wake(self.bodies.ids[model_2])
         return True, f"detached {model_2}"
+
+    def _apply_slips(self) -> None:
+        """Release the attachments whose slip time has come; the gripper lets go of them for SLIP_CLEAR s."""
+        body = self.robot.body
+        for name, t in list(self._slips.items()):
+            if self.time >= t:
+                del self._slips[name]
+                self.attachments.detach(name)
+                self._slipped.add(name)
+                obj = self.bodies.ids[name]
+                for link in self._grasp_links:
+                    pb.setCollisionFilterPair(body, obj, link, -1, 0, physicsClientId=self.cid)
+                self._wake(obj)
+                self._clearing[name] = self.time + SLIP_CLEAR
+                self._fault_events.append(f"grasp slip fault: {name} released from the gripper at t={self.time:.2f} s")
+        for name, t in list(self._clearing.items()):
+            if self.time >= t:
+                del self._clearing[name]
+                for link in self._grasp_links:
+                    pb.setCollisionFilterPair(body, self.bodies.ids[name], link, -1, 1, physicsClientId=self.cid)
+
+    def pop_fault_events(self) -> list:
+        """Descriptions (str) of the injected fault events since the last call, for the log only."""
+        events, self._fault_events = self._fault_events, []
+        return events
 
     def _check_pair(self, model_1, link_1, model_2, link_2) -> str:
         if model_1 != ROBOT_MODEL:
@@ -190,8 +249,43 @@ class Simulation:
 
     # ------------------------------------------------------------------ sensors
     def render_camera(self) -> np.ndarray:
-        """RGB image (480 x 640 x 3, uint8) from xtion_rgb_optical_frame."""
-        return self.camera.render(*self.robot.link_pose("xtion_rgb_optical_frame"))
+        """RGB image (480 x 640 x 3, uint8) from xtion_rgb_optical_frame.
+
+        With tag jitter, each tag quad is drawn with a fresh pose error in its own frame (the objects do not
+        move); the quads are put back on their true poses afterwards.
+        """
+        if not self.bodies.tag_bodies:
+            return self.camera.render(*self.robot.link_pose("xtion_rgb_optical_frame"))
+        names = sorted(self.bodies.tag_bodies)
+        dpos, drot = self.tag_jitter.draw([self.bodies.tag_bodies[n][3] for n in names])
+        for name, dp, dr in zip(names, dpos, drot):
+            angle = float(np.linalg.norm(dr))
+            axis = dr / angle if angle > 0 else np.array([0.0, 0.0, 1.0])
+            self._pose_tag(name, dp.tolist(), pb.getQuaternionFromAxisAngle(axis.tolist(), angle))
+        try:
+            return self.camera.render(*self.robot.link_pose("xtion_rgb_optical_frame"))
+        finally:
+            for name in names:
+                self._pose_tag(name, [0, 0, 0], [0, 0, 0, 1])
+
+    def tag_pose(self, name: str) -> tuple:
+        """World pose (position, quaternion) of ``name``'s tag quad as the object carries it (no jitter)."""
+        if name in self.bodies.tag_bodies:
+            _, tp, tq, _ = self.bodies.tag_bodies[name]
+            return pb.multiplyTransforms(*pb.getBasePositionAndOrientation(self.bodies.ids[name],
+                                                                            physicsClientId=self.cid), tp, tq)
+        st = pb.getLinkState(self.bodies.ids[name], 0, computeForwardKinematics=True, physicsClientId=self.cid)
+        return st[4], st[5]
+
+    def _pose_tag(self, name: str, dpos, dquat) -> None:
+        """Put a separate tag body at its true pose composed with the error (dpos, dquat) in the tag frame."""
+        tag_body = self.bodies.tag_bodies[name][0]
+        pos, quat = pb.multiplyTransforms(*self.tag_pose(name), dpos, dquat)
+        pb.resetBasePositionAndOrientation(tag_body, pos, quat, physicsClientId=self.cid)
+
+    def drop_camera_frame(self) -> bool:
+        """Whether the camera frame due now is dropped (camera_drop_rate fault; one draw per due frame)."""
+        return self.camera_drop.drop()
 
     def scan(self) -> np.ndarray:
         """Laser ranges (m, +inf = no return) from base_laser_link, angles ``self.laser.spec.angles()``."""
@@ -213,7 +307,12 @@ class Simulation:
 
     # ------------------------------------------------------------------ ground truth and test hooks
     def odometry(self) -> tuple[tuple, tuple]:
-        """((x, y, yaw) of base_footprint in odom = the spawn pose, (v, w) in the base frame)."""
+        """((x, y, yaw) of base_footprint in odom = the spawn pose, (v, w) in the base frame).
+
+        With the odom_drift fault this is the drifting belief (ground truth: :meth:`model_states`).
+        """
+        if self.drifting_odom is not None:
+            return self.drifting_odom.pose, self.drifting_odom.twist(self.drive.v, self.drive.w)
         sx, sy, syaw = self.world.robot_spawn
         x, y, yaw = self.base_pose
         c, s = math.cos(-syaw), math.sin(-syaw)
@@ -256,6 +355,8 @@ class Simulation:
                 self.robot.set_base_pose(*old)
                 raise ValueError(f"robot pose ({position[0]:.3f}, {position[1]:.3f}) is in collision")
             self.base_pose = (position[0], position[1], yaw)
+            if self.drifting_odom is not None:
+                self.drifting_odom.teleported(old, self.base_pose)
             self.drive.stop()
             return
         if name not in self.bodies.objects:
@@ -272,6 +373,15 @@ class Simulation:
     def reset(self) -> None:
         """Objects back to their spawn poses, robot to the spawn pose in the home configuration, no attachments."""
         self.attachments.detach_all()
+        for name in self._clearing:
+            for link in self._grasp_links:
+                pb.setCollisionFilterPair(self.robot.body, self.bodies.ids[name], link, -1, 1,
+                                          physicsClientId=self.cid)
+        self._slips.clear()
+        self._clearing.clear()
+        self._slipped.clear()
+        if self.drifting_odom is not None:
+            self.drifting_odom.reset()
         for o in self.world.objects:
             self.set_model_state(o.name, (o.x, o.y, o.z), pb.getQuaternionFromEuler([0, 0, o.yaw]))
         sx, sy, syaw = self.world.robot_spawn

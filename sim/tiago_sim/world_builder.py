@@ -26,6 +26,10 @@ class BodyRegistry:
     links: dict = field(default_factory=dict)
     static: set = field(default_factory=set)      # names of static obstacles (walls and static models)
     objects: set = field(default_factory=set)     # names of the dynamic tagged objects
+    # object name -> (tag body, position and orientation of the tag quad in the object frame, the quad's
+    # half-diagonal in m): only when the tags
+    # are separate visual bodies (the tag_jitter fault), posed by the simulation before each frame
+    tag_bodies: dict = field(default_factory=dict)
 
     def add(self, name: str, body: int, link_names: dict) -> None:
         self.ids[name] = body
@@ -91,8 +95,12 @@ def build_static_models(world: World, reg: BodyRegistry, cid: int) -> None:
         reg.static.add(m.name)
 
 
-def build_object(obj: WorldObject, reg: BodyRegistry, cid: int, tag_dir: Path) -> int:
-    """A dynamic object (base link = the shape) with its tag quad as a massless-looking fixed link 0."""
+def build_object(obj: WorldObject, reg: BodyRegistry, cid: int, tag_dir: Path, separate_tag: bool = False) -> int:
+    """A dynamic object (base link = the shape) with its tag quad as a massless-looking fixed link 0.
+
+    ``separate_tag``: the quad is instead its own visual-only body (no collision, no mass), registered in
+    ``reg.tag_bodies`` so that it can be posed independently of the object (tag jitter).
+    """
     col = shapes.collision_shape(obj.shape, cid)
     vis = shapes.visual_shape(obj.shape, obj.rgba, cid)
     obj_path, png_path = tags.write_tag_files(obj.tag.id, obj.tag.size, tag_dir)
@@ -100,14 +108,23 @@ def build_object(obj: WorldObject, reg: BodyRegistry, cid: int, tag_dir: Path) -
                                    rgbaColor=[1, 1, 1, 1], physicsClientId=cid)
     tag_orn = pb.getQuaternionFromEuler(obj.tag.rpy)
     tag_pos, _ = pb.multiplyTransforms(obj.tag.xyz, tag_orn, [0, 0, TAG_STANDOFF], [0, 0, 0, 1])
-    body = pb.createMultiBody(
-        obj.mass, col, vis, [obj.x, obj.y, obj.z], pb.getQuaternionFromEuler([0, 0, obj.yaw]),
-        linkMasses=[1e-4], linkCollisionShapeIndices=[-1], linkVisualShapeIndices=[tag_vis],
-        linkPositions=[list(tag_pos)], linkOrientations=[tag_orn], linkInertialFramePositions=[[0, 0, 0]],
-        linkInertialFrameOrientations=[[0, 0, 0, 1]], linkParentIndices=[0], linkJointTypes=[pb.JOINT_FIXED],
-        linkJointAxis=[[0, 0, 1]], physicsClientId=cid)
+    pose = ([obj.x, obj.y, obj.z], pb.getQuaternionFromEuler([0, 0, obj.yaw]))
     tex = pb.loadTexture(str(png_path), physicsClientId=cid)
-    pb.changeVisualShape(body, 0, textureUniqueId=tex, physicsClientId=cid)
+    if separate_tag:
+        body = pb.createMultiBody(obj.mass, col, vis, *pose, physicsClientId=cid)
+        tag_body = pb.createMultiBody(0, -1, tag_vis, *pb.multiplyTransforms(*pose, tag_pos, tag_orn),
+                                      physicsClientId=cid)
+        pb.changeVisualShape(tag_body, -1, textureUniqueId=tex, physicsClientId=cid)
+        half_diagonal = tags.quad_edge(obj.tag.size) / 2 ** 0.5
+        reg.tag_bodies[obj.name] = (tag_body, tuple(tag_pos), tuple(tag_orn), half_diagonal)
+    else:
+        body = pb.createMultiBody(
+            obj.mass, col, vis, *pose,
+            linkMasses=[1e-4], linkCollisionShapeIndices=[-1], linkVisualShapeIndices=[tag_vis],
+            linkPositions=[list(tag_pos)], linkOrientations=[tag_orn], linkInertialFramePositions=[[0, 0, 0]],
+            linkInertialFrameOrientations=[[0, 0, 0, 1]], linkParentIndices=[0], linkJointTypes=[pb.JOINT_FIXED],
+            linkJointAxis=[[0, 0, 1]], physicsClientId=cid)
+        pb.changeVisualShape(body, 0, textureUniqueId=tex, physicsClientId=cid)
     # resting objects go to sleep (halves the cost of a step); contacts, teleports and constraints wake them
     pb.changeDynamics(body, -1, lateralFriction=OBJECT_FRICTION, spinningFriction=0.001, rollingFriction=0.0,
                       activationState=pb.ACTIVATION_STATE_ENABLE_SLEEPING, physicsClientId=cid)
@@ -117,13 +134,13 @@ def build_object(obj: WorldObject, reg: BodyRegistry, cid: int, tag_dir: Path) -
     return body
 
 
-def build_world(world: World, cid: int, tag_dir: Path) -> BodyRegistry:
-    """Create every body of ``world`` in client ``cid`` (tag files written to ``tag_dir``)."""
+def build_world(world: World, cid: int, tag_dir: Path, separate_tags: bool = False) -> BodyRegistry:
+    """Create every body of ``world`` in client ``cid`` (tag files written to ``tag_dir``; see build_object)."""
     reg = BodyRegistry()
     # TinyRenderer draws bodies in creation order and shades every pixel that passes the depth test: near,
     # small bodies first and the floor last keeps the overdraw (the cost of a frame) low.
     for obj in world.objects:
-        build_object(obj, reg, cid, tag_dir)
+        build_object(obj, reg, cid, tag_dir, separate_tags)
     build_static_models(world, reg, cid)
     build_walls(world, reg, cid)
     build_floor(reg, cid)

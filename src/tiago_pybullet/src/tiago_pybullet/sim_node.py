@@ -8,6 +8,9 @@ of each step). Publication rates, in sim time, are chosen so that the cost of RO
 a high real-time factor: /clock, /joint_states, odometry and odom TF at 60 Hz; /scan 10 Hz and model states
 20 Hz while they have subscribers; the camera at ``camera_rate`` only while /xtion/rgb/image_raw has
 subscribers (the count of rendered frames is on /sim/camera_frames, 1 Hz, for tests).
+
+Faults (issue 7, :mod:`tiago_sim.faults`) are applied by the simulation; a dropped camera frame is neither
+rendered nor published, and fault events (grasp slips) go to this node's log only.
 """
 from __future__ import annotations
 
@@ -26,7 +29,9 @@ from std_msgs.msg import UInt32
 from sensor_msgs.msg import CameraInfo, Image, JointState, LaserScan
 from tiago_sim.kinematics import UrdfKinematics
 from tiago_sim.occupancy import build_grid
+from tiago_sim.faults import SPURIOUS_RADIUS, FaultConfig
 from tiago_sim.simulation import TIMESTEP, Simulation
+from tiago_sim.world_model import load_world
 
 from tiago_pybullet.msg import Contact, ModelStates
 from tiago_pybullet.srv import Reset, ResetResponse, SetModelState, SetModelStateResponse
@@ -51,15 +56,22 @@ FINGER_STALL_SPEED = 0.005   # m/s: fingers slower than this while touching an o
 
 
 class SimNode:
-    """The simulation node. ``rtf``: real-time factor cap (0 = as fast as possible)."""
+    """The simulation node. ``rtf``: real-time factor cap (0 = as fast as possible); ``world_file``: the world
+    description (default: tiago_sim's world.yaml; raises WorldFileError if malformed); ``faults``: injected
+    faults (default: none; ``laser_noise`` is a shorthand used when ``faults`` is None)."""
 
     def __init__(self, rtf: float = 0.0, gui: bool = False, seed: int = 0, laser_noise: float = 0.0,
-                 camera_rate: float = 6.0):
+                 camera_rate: float = 6.0, world_file: str | None = None, faults: FaultConfig | None = None):
         if rtf < 0 or camera_rate <= 0:
             raise ValueError(f"rtf must be >= 0 and camera_rate > 0 (got {rtf}, {camera_rate})")
         self.rtf = rtf
         self.steps_per_frame = max(1, int(round(1.0 / (camera_rate * TIMESTEP))))
-        self.sim = Simulation(seed=seed, gui=gui, laser_noise=laser_noise)
+        faults = faults if faults is not None else FaultConfig(laser_noise=laser_noise)
+        world = load_world(world_file, seed) if world_file else None
+        self.sim = Simulation(world=world, seed=seed, gui=gui, faults=faults)
+        if self.sim.spurious:
+            rospy.loginfo("sim_node: laser_spurious fault: obstacles (r %.2f m) only the laser sees at %s (world)",
+                          SPURIOUS_RADIUS, ", ".join(f"({x:.3f}, {y:.3f})" for x, y in self.sim.spurious))
         self.requests = RequestQueue()
         self.kin = UrdfKinematics()
         self._pub_clock = rospy.Publisher("/clock", Clock, queue_size=10)
@@ -151,6 +163,12 @@ class SimNode:
             return p
         if frame == "world":
             return world_to_base(p)
+        if frame in ("map", "odom") and self.sim.drifting_odom is not None:
+            # TF resolves map (= odom, identity) through the drifting odometry: so does the head
+            ox, oy, oyaw = self.sim.odometry()[0]
+            d = p - np.array([ox, oy, 0.0])
+            co, so = math.cos(oyaw), math.sin(oyaw)
+            return np.array([co * d[0] + so * d[1], -so * d[0] + co * d[1], d[2]])
         if frame == "map":
             ox, oy = self.sim.world.map_offset
             return world_to_base(p - np.array([ox, oy, 0.0]))
@@ -212,6 +230,8 @@ class SimNode:
             pose, twist = sim.odometry()
             self._pub_odom.publish(messages.odometry(now, pose, twist))
             self._tf.sendTransform(messages.transform(now, "odom", "base_footprint", *pose))
+        for text in sim.pop_fault_events():
+            rospy.logwarn("sim_node: %s", text)
         for ev in sim.pop_contacts():
             rospy.loginfo("contact: %s/%s with %s/%s at t=%.3f", ev.model_a, ev.link_a, ev.model_b, ev.link_b,
                           ev.time)
@@ -225,9 +245,10 @@ class SimNode:
             self._pub_frames.publish(UInt32(self.frames_rendered))
         if step % self.steps_per_frame == 0:
             if self._pub_image.get_num_connections() > 0:
-                self._pub_image.publish(messages.image(now, sim.render_camera()))
-                self.frames_rendered += 1
-                self._pub_info.publish(messages.camera_info(now, sim.camera.spec))
+                if not sim.drop_camera_frame():   # camera_drop_rate fault: a dropped frame is not published
+                    self._pub_image.publish(messages.image(now, sim.render_camera()))
+                    self.frames_rendered += 1
+                    self._pub_info.publish(messages.camera_info(now, sim.camera.spec))
             elif self._pub_info.get_num_connections() > 0:
                 self._pub_info.publish(messages.camera_info(now, sim.camera.spec))
 

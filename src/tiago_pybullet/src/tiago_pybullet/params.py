@@ -1,0 +1,82 @@
+"""sim_node's parameters: read, typed and validated before anything is started.
+
+A bad value raises :class:`ParamError` with a one-line reason naming the parameter, which the script logs
+with rospy.logfatal before exiting with a non-zero code (no traceback, no half-started node).
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from tiago_sim.faults import FaultConfig
+from tiago_sim.paths import WORLD_PATH
+
+
+class ParamError(ValueError):
+    """A sim_node parameter has a bad value; the message is one line."""
+
+
+@dataclass(frozen=True)
+class NodeParams:
+    rtf: float
+    gui: bool
+    seed: int
+    camera_rate: float
+    world_file: str
+    faults: FaultConfig
+
+
+def _number(get, name, default) -> float:
+    v = get(name, default)
+    if isinstance(v, bool) or not isinstance(v, (int, float)):
+        try:
+            v = float(v)
+        except (TypeError, ValueError):
+            raise ParamError(f"~{name} must be a number, got {v!r}") from None
+    if not math.isfinite(v):
+        raise ParamError(f"~{name} must be finite, got {v!r}")
+    return float(v)
+
+
+def _boolean(get, name, default) -> bool:
+    v = get(name, default)
+    if isinstance(v, bool):
+        return v
+    if isinstance(v, str) and v.lower() in ("true", "false"):
+        return v.lower() == "true"
+    raise ParamError(f"~{name} must be true or false, got {v!r}")
+
+
+def _integer(get, name, default) -> int:
+    v = get(name, default)
+    if isinstance(v, bool) or not isinstance(v, int):
+        raise ParamError(f"~{name} must be an integer, got {v!r}")
+    return v
+
+
+def read_params(get) -> NodeParams:
+    """Parameters from ``get(name, default)`` (e.g. a private rospy.get_param); raises ParamError."""
+    rtf = _number(get, "rtf", 0.0)
+    if rtf < 0:
+        raise ParamError(f"~rtf must be >= 0 (0 = as fast as possible), got {rtf!r}")
+    camera_rate = _number(get, "camera_rate", 6.0)
+    if camera_rate <= 0:
+        raise ParamError(f"~camera_rate must be > 0 Hz, got {camera_rate!r}")
+    seed = _integer(get, "seed", 0)
+    if seed < 0:
+        raise ParamError(f"~seed must be >= 0, got {seed!r}")
+    spurious = get("laser_spurious", 0)
+    if isinstance(spurious, bool):
+        spurious = int(spurious)
+    elif isinstance(spurious, str) and spurious.lower() in ("true", "false"):
+        spurious = int(spurious.lower() == "true")
+    world_file = get("world_file", "")
+    if not isinstance(world_file, str):
+        raise ParamError(f"~world_file must be a path, got {world_file!r}")
+    values = {n: _number(get, n, 0.0) for n in ("camera_drop_rate", "tag_jitter", "laser_noise", "grasp_slip_prob",
+                                                 "odom_drift")}
+    try:
+        faults = FaultConfig(laser_spurious=spurious, **values)
+    except ValueError as exc:
+        raise ParamError(f"~{exc}") from None
+    return NodeParams(rtf, _boolean(get, "gui", False), seed, camera_rate, world_file or str(WORLD_PATH), faults)
