@@ -5,6 +5,14 @@
 # 0.913 x 0.913, surface z 0.775. Over-estimated by 4 cm a side and 5 mm in height ("slightly overestimated").
 table: {centre_map: [7.82514, -2.98317], size: [0.913, 0.913], surface_z: 0.775, margin_xy: 0.04, margin_z: 0.005}
 
+# Walls the arm can reach from the mission's poses, known like the table (facts/world.md, map = world + (6.58, -1.37)):
+# W17 is 0.9 m to the right of the red cylinder's docking pose (the wall the report's bent arm avoids; the fingers
+# touched it in a tuck: measured), W7 is 0.54 m behind the robot at the west table side. Boxes [length, thickness,
+# height] centred at [x, y] (map) with their yaw (deg).
+walls:
+  - {name: W17, centre_map: [9.689, -1.748], yaw_deg: -90.0, size: [3.5, 0.15, 2.5]}
+  - {name: W7, centre_map: [6.338, -2.712], yaw_deg: -88.75, size: [4.39, 0.15, 2.5]}
+
 # Width of an object's collision object = tag edge x scale: 0.026 -> 0.065 for IDs 1-3 (hexagon 0.06 across its
 # corners, cube 0.05, triangle 0.05 x 0.07), 0.052 -> 0.13 for the gold obstacles (0.092 across). It stays below the
 # open gripper's 0.088 m so the open fingers straddle the target's collision object during the descent.
@@ -37,6 +45,9 @@ side_offsets: {n: 0.08, m: 0.07, p: -0.26, q: 0.06}
 # Joint configurations [torso, arm_1..arm_7] (facts/tiago.md): "extended" is unfold_arm, "tucked" is home.
 # For the blue cylinder (ID 1) the extended configuration is bent at arm_4 to keep the arm clear of the wall W17.
 place_extended_id1: [0.30, 0.21, -0.2, -2.2, 1.6, -1.57, 0.2, 0.0]
+# Side-grasped objects (the hexagon): release heights tried in turn above the requested one (m); IK for a low
+# horizontal tool 0.45 m ahead sometimes fails (measured), a little higher it rarely does.
+side_place_raises: [0.0, 0.02, 0.04]
 # After releasing, the tool backs off this far (up for top grasps, back for side) before the arm folds.
 retreat: 0.08
 
@@ -55,7 +66,9 @@ cylinder: {radius: 0.21, height: 0.69, margin: 0.02}
 # Velocity scaling 0.5: moveit_lite's limits are MoveIt's override (arm_3/4 4.58 rad/s), which the simulated
 # controllers refuse above the URDF's (arm_3/4 2.35, arm_1 1.95); 0.5 keeps every joint under the URDF limit.
 planning: {time: 5.0, attempts: 3, velocity_scaling: 0.5, acceleration_scaling: 0.8, eef_step: 0.01,
-           min_cartesian_fraction: 0.95, retries: 3}
+           min_cartesian_fraction: 0.95, retries: 3, execution_tolerance: 0.02}
+# execution_tolerance (rad): a trajectory the controller calls failed is still accepted when every joint ended within
+# this of its end point (the wrist, 3 N m, holding an object ends a few mrad off: measured 3.4 mrad).
 
 # Physical attachment (/link_attacher_node/attach): robot model and link (the course's), object links by tag ID.
 attach: {robot_model: tiago, robot_link: arm_7_link,

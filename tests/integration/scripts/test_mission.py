@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """Integration: the whole mission, judged from ground truth the test reads (/sim/model_states, /sim/contacts,
 the human node's own log line on /rosout); the mission's report is only checked for being written and honest."""
+import glob
 import json
 import math
 import os
@@ -10,6 +11,7 @@ import time
 import unittest
 
 import rosnode
+import rospkg
 import rospy
 import rostest
 from rosgraph_msgs.msg import Log
@@ -21,6 +23,7 @@ MODEL = {1: "Hexagon", 2: "Triangle", 3: "cube"}
 CYLINDER = {1: "place_table_b", 2: "place_table_g", 3: "place_table_r"}
 HALF_WIDTH = {1: 0.03, 2: 0.035, 3: 0.025}
 RADIUS, TOP = 0.21, 0.69
+HUMAN = re.compile(r"human_node: asked for all objects -> \[([\d, ]+)\]")
 FORBIDDEN = re.compile(r"^(W\d+|pick_table|place_table_[rgb]|Obstacle\d|construction_cone_\d)$")
 
 
@@ -36,7 +39,7 @@ class TestMission(unittest.TestCase):
         rospy.Subscriber("/sim/model_states", ModelStates, cls.on_models, queue_size=1)
         rospy.Subscriber("/rosout_agg", Log, cls.on_log, queue_size=100)
         cls.wall0 = time.time()
-        deadline = time.time() + float(rospy.get_param("~wait", 1400.0))
+        deadline = time.time() + float(rospy.get_param("~wait", 840.0))
         seen_a = False
         while time.time() < deadline and not rospy.is_shutdown():      # until node_a has come and gone
             up = "/node_a" in rosnode.get_node_names()
@@ -55,7 +58,7 @@ class TestMission(unittest.TestCase):
 
     @classmethod
     def on_log(cls, msg):
-        m = re.search(r"human_node: asked for all objects -> \[([\d, ]+)\]", msg.msg)
+        m = HUMAN.search(msg.msg)
         if m and cls.human_ids is None:
             cls.human_ids = [int(v) for v in m.group(1).split(",")]
 
@@ -86,8 +89,22 @@ class TestMission(unittest.TestCase):
             self.assertTrue(self._on_cylinder(poses, tag_id), "%s ends at map (%.3f, %.3f, z %.3f), not on %s"
                             % (MODEL[tag_id], mx, my, p.z, CYLINDER[tag_id]))
 
+    @classmethod
+    def human_answer(cls):
+        """The human node's answer from its own log line: live on /rosout_agg, else from the human node's log file
+        of this run (the answer may come before this test node subscribes)."""
+        if cls.human_ids is None:
+            pattern = os.path.join(rospkg.get_log_dir(), rospy.get_param("/run_id"), "human_node*.log")
+            for path in glob.glob(pattern):
+                for line in open(path):
+                    m = HUMAN.search(line)
+                    if m:
+                        cls.human_ids = [int(v) for v in m.group(1).split(",")]
+                        break
+        return cls.human_ids
+
     def test_3_in_the_human_nodes_order(self):
-        self.assertIsNotNone(self.human_ids, "the human node's answer was not seen on /rosout")
+        self.assertIsNotNone(self.human_answer(), "the human node's answer was not found on /rosout nor in its log")
         self.assertEqual(sorted(self.human_ids), [1, 2, 3])
         with self.lock:
             placed = dict(self.placed_at)
@@ -108,7 +125,7 @@ class TestMission(unittest.TestCase):
         report = json.load(open(path))
         self.assertTrue(report["success"], report.get("reason"))
         self.assertEqual(report["place_mode"], self.place_mode)
-        self.assertEqual(report["ids"], self.human_ids)
+        self.assertEqual(report["ids"], self.human_answer())
         kinds = {p["kind"] for p in report["phases"]}
         self.assertTrue({"navigation", "detection", "manipulation"} <= kinds)
         for p in report["phases"]:

@@ -19,7 +19,7 @@ from tf.transformations import quaternion_from_euler
 from trajectory_msgs.msg import JointTrajectoryPoint
 
 from node_c_manipulation import grasp
-from node_c_manipulation.collision_objects import (detected_object, estimated_height, object_centre,
+from node_c_manipulation.collision_objects import (CollisionObject, detected_object, estimated_height, object_centre,
                                                    object_name, place_cylinder, table_box)
 from node_c_manipulation.scene import Scene, pose_stamped
 
@@ -91,12 +91,18 @@ class ManipulationServer:
         self.arm.set_max_acceleration_scaling_factor(float(plan["acceleration_scaling"]))
 
     def _add_table(self):
+        """The known static geometry: the table and the walls of the config, from map into the planning frame."""
         t = self.cfg["table"]
-        table = table_box(t["centre_map"], t["size"], t["surface_z"], t["margin_xy"], t["margin_z"], "map")
+        known = [table_box(t["centre_map"], t["size"], t["surface_z"], t["margin_xy"], t["margin_z"], "map")]
+        for w in self.cfg.get("walls", []):
+            known.append(CollisionObject(w["name"], "box", tuple(w["size"]),
+                                         (w["centre_map"][0], w["centre_map"][1], w["size"][2] / 2.0),
+                                         math.radians(w["yaw_deg"]), "map"))
         deadline = time.time() + 60.0
         while True:
             try:
-                self.scene.add(table)
+                for obj in known:
+                    self.scene.add(obj)
                 return
             except (tf2_ros.LookupException, tf2_ros.ConnectivityException, tf2_ros.ExtrapolationException) as e:
                 if time.time() > deadline or rospy.is_shutdown():
@@ -130,10 +136,25 @@ class ManipulationServer:
         else:
             raise StageError(stage, "planning failed %d times (last error %s, %.2f s)"
                              % (retries, getattr(error, "val", error), planning_time))
+        self._execute(stage, traj, "the planned trajectory")
+
+    def _execute(self, stage, traj, what):
+        """Run a trajectory. A controller that ends a hair off its goal (the torque-limited wrist holding an
+        object sags a few mrad) is accepted when every joint is within ``execution_tolerance`` rad of the end."""
         self._check_preempt()
         self._feedback("%s: executing" % stage)
-        if not self.arm.execute(traj, wait=True):
-            raise StageError(stage, "execution of the planned trajectory failed")
+        if self.arm.execute(traj, wait=True):
+            return
+        end = traj.joint_trajectory.points[-1].positions if traj.joint_trajectory.points else []
+        current = dict(zip(self.arm.get_active_joints(), self.arm.get_current_joint_values()))
+        errors = [abs(current[n] - v) for n, v in zip(traj.joint_trajectory.joint_names, end) if n in current]
+        tolerance = float(self.cfg["planning"]["execution_tolerance"])
+        if errors and max(errors) <= tolerance:
+            rospy.logwarn("node_c: %s: controller reported a failure but the arm is %.4f rad from the end: accepted",
+                          stage, max(errors))
+            return
+        raise StageError(stage, "execution of %s failed (%s)" % (
+            what, "the arm is %.3f rad from its end" % max(errors) if errors else "no end state"))
 
     def _go_pose(self, stage, pose):
         self._go_target(stage, lambda arm: arm.set_pose_target(
@@ -153,10 +174,7 @@ class ManipulationServer:
         waypoints = [pose_stamped(FRAME, p.position, p.orientation).pose for p in poses]
         traj, fraction = self.arm.compute_cartesian_path(waypoints, float(plan["eef_step"]), 0.0)
         if fraction >= float(plan["min_cartesian_fraction"]):
-            self._check_preempt()
-            self._feedback("%s: executing" % stage)
-            if not self.arm.execute(traj, wait=True):
-                raise StageError(stage, "execution of the Cartesian path failed")
+            self._execute(stage, traj, "the Cartesian path")
             return
         rospy.logwarn("node_c: %s: Cartesian path reached only %.0f %%, planning to the end pose instead",
                       stage, 100 * fraction)
@@ -310,6 +328,7 @@ class ManipulationServer:
         self._feedback("collision_objects")
         try:
             self.scene.clear_world()
+            self._add_table()
             c = self.cfg["cylinder"]
             for i, top in enumerate(goal.cylinders):
                 if top.header.frame_id not in ("", FRAME):
@@ -328,10 +347,15 @@ class ManipulationServer:
             # posture as the pick's, in which the wrist holds the object's weight; from tucked it may choose one
             # that loads arm_5 (3 N m) beyond what it can hold (measured: arm_5 sags 0.5 rad).
             self._go_named("extend", "unfold_arm")
-        candidates = [0.0, math.pi / 2, math.pi, -math.pi / 2] if grasp.is_top_grasp(tag_id) else [0.0]
+        # Fallbacks when IK or planning fails: other finger yaws for a top grasp (any is fine on a cylinder), a
+        # slightly higher release for a side grasp (a low horizontal tool close to the body is hard to reach).
+        if grasp.is_top_grasp(tag_id):
+            candidates = [(turn, 0.0) for turn in (0.0, math.pi / 2, math.pi, -math.pi / 2)]
+        else:
+            candidates = [(0.0, dz) for dz in self.cfg["side_place_raises"]]
         last = None
-        for turn in candidates:
-            pose = grasp.place_pose(tag_id, (tp.x, tp.y, tp.z), self.held["height"], offsets,
+        for turn, dz in candidates:
+            pose = grasp.place_pose(tag_id, (tp.x, tp.y, tp.z + dz), self.held["height"], offsets,
                                     self.held["closing"] + turn)
             try:
                 self._go_pose("approach_place", pose)
