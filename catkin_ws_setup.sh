@@ -17,7 +17,7 @@ step() { echo "[setup] $*"; }
 trap 'echo "[setup] FAILED at step: ${CURRENT_STEP:-?} (line $LINENO)" >&2' ERR
 
 APT_PACKAGES=(
-  catkin ros-message-generation ros-message-runtime ros-core-dev
+  catkin ros-message-generation ros-message-runtime ros-core-dev rosbash
   python3-rospy python3-roslaunch python3-rostest python3-rostopic python3-rosservice python3-rosnode
   python3-rosbag python3-rosmsg python3-rosparam python3-rosgraph python3-rosmaster
   ros-robot-state-publisher

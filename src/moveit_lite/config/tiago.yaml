@@ -35,7 +35,8 @@ named_targets:
     open:  [0.044, 0.044]
     close: [0.0, 0.0]
 
-# Velocity limits: the MoveIt override of facts/tiago.md (rad/s, m/s). Acceleration limits are not in the facts:
+# Velocity limits: the MoveIt override of facts/tiago.md (rad/s, m/s), capped by the URDF limit that the
+# controllers enforce (robot_model takes the lower of the two). Acceleration limits are not in the facts:
 # project choice, moderate values that the sim's position controllers track (rad/s^2, m/s^2).
 joint_limits:
   torso_lift_joint:           {max_velocity: 0.07, max_acceleration: 0.2}

@@ -81,7 +81,11 @@ class RobotModel:
             if joint.type == "continuous":
                 joint.lower, joint.upper = -np.pi, np.pi
             cfg = limits_cfg.get(joint.name, {})
-            joint.max_velocity = float(cfg.get("max_velocity", joint.max_velocity))
+            # The configured (MoveIt override) limit applies only where it is below the URDF's: the controllers of
+            # the robot enforce the URDF limit and reject faster trajectories.
+            override = float(cfg.get("max_velocity", 0.0))
+            if override > 0.0:
+                joint.max_velocity = min(override, joint.max_velocity) if joint.max_velocity > 0.0 else override
             joint.max_acceleration = float(cfg.get("max_acceleration", 1.0))
             self.joints[joint.name] = joint
         self.parent_joint = {j.child: j for j in self.joints.values()}
