@@ -11,11 +11,26 @@
   <arg name="report" default="$(env HOME)/.ros/mission_report"/>   <!-- report path (.json + .png) -->
   <!-- Node A required (roslaunch ends with the mission); the mission tests set false to examine the world after. -->
   <arg name="node_a_required" default="true"/>
+  <!-- fault injection (sim/README.md "Fault injection"), all off by default, reproducible from seed -->
+  <arg name="laser_noise" default="0.0"/>
+  <arg name="camera_drop_rate" default="0.0"/>
+  <arg name="tag_jitter" default="0.0"/>
+  <arg name="laser_spurious" default="0"/>
+  <arg name="grasp_slip_prob" default="0.0"/>
+  <arg name="odom_drift" default="0.0"/>
+  <arg name="world_file" default=""/>
 
   <include file="$(dirname)/sim.launch">
     <arg name="gui" value="$(arg gui)"/>
     <arg name="seed" value="$(arg seed)"/>
     <arg name="rtf" value="$(arg rtf)"/>
+    <arg name="laser_noise" value="$(arg laser_noise)"/>
+    <arg name="camera_drop_rate" value="$(arg camera_drop_rate)"/>
+    <arg name="tag_jitter" value="$(arg tag_jitter)"/>
+    <arg name="laser_spurious" value="$(arg laser_spurious)"/>
+    <arg name="grasp_slip_prob" value="$(arg grasp_slip_prob)"/>
+    <arg name="odom_drift" value="$(arg odom_drift)"/>
+    <arg name="world_file" value="$(arg world_file)"/>
   </include>
   <include file="$(dirname)/move_group.launch"/>
 
