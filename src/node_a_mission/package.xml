@@ -18,4 +18,6 @@
   <exec_depend>trajectory_msgs</exec_depend>
   <exec_depend>pick_place_msgs</exec_depend>
   <exec_depend>tiago_iaslab_simulation</exec_depend>
+  <exec_depend>visualization_msgs</exec_depend>
+  <exec_depend>std_msgs</exec_depend>
 </package>

@@ -19,7 +19,7 @@ def test_report_json_and_png(tmp_path):
     for x in range(10):
         r.add_path_point(x * 0.5, 0.0)
     r.success, r.reason = False, "object 1 not found"
-    jp, pp = r.write(str(tmp_path / "run" / "report"), world, {"Triangle": [11.58, -0.35]})
+    jp, pp, tp = r.write(str(tmp_path / "run" / "report"), world, {"Triangle": [11.58, -0.35]})
     data = json.load(open(jp))
     assert data["ids"] == [2, 1, 3] and data["success"] is False
     assert data["totals"]["navigation"]["sim"] == pytest.approx(10.0)
@@ -29,6 +29,8 @@ def test_report_json_and_png(tmp_path):
     assert len(data["path"]) == 10
     png = open(pp, "rb").read()
     assert png[:8] == b"\x89PNG\r\n\x1a\n" and len(png) > 20000
+    assert tp == str(tmp_path / "run" / "report_timeline.png")
+    assert open(tp, "rb").read()[:8] == b"\x89PNG\r\n\x1a\n"
 
 
 def test_unknown_phase_kind_is_rejected():

@@ -26,11 +26,13 @@ from sensor_msgs.msg import Image
 from tf.transformations import quaternion_from_euler
 from tiago_iaslab_simulation.srv import Objs
 from trajectory_msgs.msg import JointTrajectoryPoint
+from visualization_msgs.msg import MarkerArray
 
-from node_a_mission import cylinders, final_positions, place, sectors, waypoints
+from node_a_mission import cylinders, final_positions, markers, place, sectors, waypoints
 from node_a_mission.base_motion import BaseMotion, MotionError
 from node_a_mission.reach import in_reach
 from node_a_mission.report import MissionReport, Phase
+from node_a_mission.report_summary import summary_table
 
 STATE_NAMES = {v: k for k, v in GoalStatus.__dict__.items() if isinstance(v, int) and k.isupper()}
 
@@ -79,6 +81,12 @@ class Mission:
                                                  FollowJointTrajectoryAction)
         self.report = MissionReport([], place_mode, seed)
         self._path_timer = None
+        self.marker_pub = rospy.Publisher("/mission/markers", MarkerArray, queue_size=1, latch=True)
+        self._waypoint_markers = markers.waypoint_markers(self.wp.safe, self.wp.table)
+
+    def _publish_markers(self, extra=()):
+        """Latch the waypoint markers (and ``extra``, e.g. the chosen cylinder) on /mission/markers."""
+        self.marker_pub.publish(MarkerArray(markers=list(self._waypoint_markers) + list(extra)))
 
     # -- phases and logging ------------------------------------------------------------------------------------
     @contextmanager
@@ -103,7 +111,7 @@ class Mission:
     def _record_path(self, _event):
         try:
             x, y, _ = self.motion.pose()
-            self.report.add_path_point(x, y)
+            self.report.add_path_point(x, y, rospy.get_time())
         except MotionError:
             pass
 
@@ -276,6 +284,9 @@ class Mission:
                 index, [round(float(d)) for d in dist], chosen[0], chosen[1])
         outcome = self.report.outcomes[object_id]
         outcome.cylinder_index, outcome.cylinder_map = index, [round(chosen[0], 4), round(chosen[1], 4)]
+        self._publish_markers(markers.chosen_cylinder_markers(
+            chosen[0], chosen[1], float(cfg["cylinder_radius"]), float(cfg["cylinder_height"]),
+            "ID %d -> cylinder %d" % (object_id, index)))
         dock = place.docking_pose(chosen, float(cfg["docking_standoff"]), math.radians(cfg["docking_yaw"]))
         with self.phase(object_id, "navigate to cylinder %d" % index, "navigation"):
             self._nav(dock, "cylinder %d" % index)
@@ -294,6 +305,7 @@ class Mission:
     def run(self):
         """Run the whole mission; returns the report (its ``success`` and ``reason`` say how it ended)."""
         self._sim0, self._wall0 = rospy.get_time(), time.time()
+        self._publish_markers()
         try:
             with self.phase(0, "wait for servers", "other"):
                 self._wait_servers()
@@ -336,10 +348,11 @@ class Mission:
         offset = (self.world or {}).get("map_offset", [6.58, -1.37])
         finals = final_positions.read(offset)
         try:
-            jp, pp = self.report.write(self.report_path, self.world, finals)
-            rospy.loginfo("node_a: report written to %s and %s", jp, pp)
+            jp, pp, tp = self.report.write(self.report_path, self.world, finals)
+            rospy.loginfo("node_a: report written to %s, %s and %s", jp, pp, tp)
         except OSError as err:
             rospy.logerr("node_a: cannot write the report to %s: %s", self.report_path, err)
+        rospy.loginfo("node_a: summary per object:\n%s", summary_table(self.report.to_dict(finals)))
         t = self.report.totals()
         rospy.loginfo("node_a: summary: %s; mission sim %.1f s wall %.1f s; navigation %.1f / detection %.1f / "
                       "manipulation %.1f s wall", "SUCCESS" if self.report.success else "FAILED: " +

@@ -1,8 +1,8 @@
-"""The mission report: a JSON record of what happened and a top-down PNG picture of the run (pure, no rospy).
+"""The mission report: a JSON record of what happened, a top-down PNG and a timeline PNG of the run (pure, no rospy).
 
 Times: every phase carries sim time (s, from /clock) and wall time (s, time.time()) at its start and end.
 Positions: map frame (m). The picture draws the world description (walls, pick table, cylinders; world frame
-converted to map), the robot's path as Node A estimated it from TF, and, when given, the objects' final positions
+converted to map), the robot's path as Node A estimated it from TF (points [x, y, sim t]), and, when given, the objects' final positions
 read from /sim/model_states by the report writer only (never used to decide anything).
 """
 import json
@@ -11,11 +11,7 @@ import os
 from dataclasses import asdict, dataclass, field
 from typing import Dict, List, Optional
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402  (the backend must be chosen first)
-from matplotlib.patches import Circle, Polygon  # noqa: E402
+from node_a_mission import report_plots
 
 PHASE_KINDS = ("navigation", "detection", "manipulation", "perception", "other")
 
@@ -75,9 +71,13 @@ class MissionReport:
             raise ValueError("unknown phase kind %r (expected one of %s)" % (phase.kind, PHASE_KINDS))
         self.phases.append(phase)
 
-    def add_path_point(self, x, y):
+    def add_path_point(self, x, y, sim_time=None):
+        """Append (x, y) in map (m), with its sim time (s) when given, unless within 2 cm of the last point."""
         if not self.path or math.hypot(x - self.path[-1][0], y - self.path[-1][1]) > 0.02:
-            self.path.append([round(float(x), 4), round(float(y), 4)])
+            point = [round(float(x), 4), round(float(y), 4)]
+            if sim_time is not None:
+                point.append(round(float(sim_time), 3))
+            self.path.append(point)
 
     def totals(self):
         """Sim and wall seconds per phase kind and overall (first phase start to last phase end)."""
@@ -107,68 +107,19 @@ class MissionReport:
                 "final_positions_map": final_positions or {}}
 
     def write(self, path, world=None, final_positions=None):
-        """Write ``path`` (.json added if missing) and the PNG beside it; returns (json_path, png_path).
+        """Write ``path`` (.json added if missing), the top-down PNG and ``<path>_timeline.png`` beside it.
+
+        Returns (json_path, png_path, timeline_png_path).
 
         :param world: the world description dict (tiago_sim world.yaml) for the picture, or None.
         :param final_positions: {model name: [x, y]} in map, or None.
         """
         base = path[:-5] if path.endswith(".json") else path
         os.makedirs(os.path.dirname(os.path.abspath(base)), exist_ok=True)
-        json_path, png_path = base + ".json", base + ".png"
+        json_path, png_path, timeline_path = base + ".json", base + ".png", base + "_timeline.png"
+        data = self.to_dict(final_positions)
         with open(json_path, "w") as f:
-            json.dump(self.to_dict(final_positions), f, indent=2)
-        draw(png_path, world, self.path, final_positions or {}, self._title())
-        return json_path, png_path
-
-    def _title(self):
-        t = self.totals()["mission"]
-        state = "all placed" if self.success else "FAILED: %s" % self.reason
-        return "mission %s (%s, seed %d): %s\nsim %.1f s, wall %.1f s" % (
-            self.ids, self.place_mode, self.seed, state, t["sim"], t["wall"])
-
-
-def _rect(cx, cy, length, width, yaw):
-    c, s = math.cos(yaw), math.sin(yaw)
-    pts = []
-    for dx, dy in ((-length / 2, -width / 2), (length / 2, -width / 2), (length / 2, width / 2),
-                   (-length / 2, width / 2)):
-        pts.append((cx + c * dx - s * dy, cy + s * dx + c * dy))
-    return pts
-
-
-def draw(png_path, world, path, final_positions, title):
-    """Top-down picture in map: walls, pick table, cylinders and cones, the path and the final positions."""
-    fig, ax = plt.subplots(figsize=(10, 6), dpi=100)
-    if world:
-        ox, oy = world.get("map_offset", [0.0, 0.0])
-        walls = world.get("walls", {})
-        for w in walls.get("segments", []):
-            ax.add_patch(Polygon(_rect(w["x"] + ox, w["y"] + oy, w["length"], walls.get("thickness", 0.15),
-                                       w["yaw"]), closed=True, color="0.3"))
-        for m in world.get("static_models", []):
-            px, py = m["pose"]["x"] + ox, m["pose"]["y"] + oy
-            colour = m.get("rgba", [0.5, 0.5, 0.5, 1.0])[:3]
-            for part in m.get("parts", []):
-                shape = part["shape"]
-                if shape["type"] == "cylinder":
-                    ax.add_patch(Circle((px, py), shape["radius"], color=colour, alpha=0.8))
-                elif shape["type"] == "box" and part.get("name") in ("top", "body"):
-                    ax.add_patch(Polygon(_rect(px, py, shape["size"][0], shape["size"][1],
-                                               m["pose"].get("yaw", 0.0)), closed=True, color=colour, alpha=0.6))
-    if path:
-        xs, ys = zip(*path)
-        ax.plot(xs, ys, "-", color="tab:orange", lw=1.5, label="robot path (TF)")
-        ax.plot(xs[0], ys[0], "o", color="tab:orange")
-    for name, (x, y) in sorted(final_positions.items()):
-        ax.plot(x, y, "k*", ms=9)
-        ax.annotate(name, (x, y), textcoords="offset points", xytext=(4, 4), fontsize=7)
-    ax.set_aspect("equal")
-    ax.set_xlabel("map x (m)")
-    ax.set_ylabel("map y (m)")
-    ax.set_title(title, fontsize=9)
-    ax.autoscale_view()
-    if path:
-        ax.legend(loc="lower left", fontsize=8)
-    fig.tight_layout()
-    fig.savefig(png_path)
-    plt.close(fig)
+            json.dump(data, f, indent=2)
+        report_plots.draw_topdown(png_path, data, world)
+        report_plots.draw_timeline(timeline_path, data)
+        return json_path, png_path, timeline_path
