@@ -120,3 +120,16 @@ def test_no_tag_no_detection(detector):
 def test_colour_image_is_refused(detector):
     with pytest.raises(ValueError, match="single-channel"):
         detector.detect(np.zeros((480, 640, 3), np.uint8), K)
+
+
+def test_stale_eagain_errno_does_not_fail_a_detection(detector):
+    """The binding raises "Unable to create N threads" when errno is EAGAIN after detecting; rospy's receive threads
+    often leave EAGAIN behind (measured: 82 lost frames in one mission). The detector clears errno first."""
+    import ctypes
+    import errno
+
+    libc = ctypes.CDLL(None)
+    libc.__errno_location.restype = ctypes.POINTER(ctypes.c_int)
+    # a frame without a tag: nothing in the library's own path resets errno there (measured)
+    libc.__errno_location().contents.value = errno.EAGAIN
+    assert len(detector.detect_raw(np.full((480, 640), 128, np.uint8))) == 0

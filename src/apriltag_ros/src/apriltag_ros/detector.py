@@ -3,6 +3,7 @@
 No ROS here: :class:`TagDetector` takes a numpy image and a camera matrix and returns plain values, so the
 continuous detector node and the tests share it.
 """
+import ctypes
 from dataclasses import dataclass
 
 import apriltag
@@ -11,6 +12,16 @@ import numpy as np
 from apriltag_ros.pose_estimation import estimate_tag_pose
 
 PIXEL_CENTRE_OFFSET = 0.5  # px: AprilTag library coordinates minus OpenCV's (measured on synthetic frames)
+
+# Debian's apriltag binding reports "Unable to create N threads for detector" whenever errno is EAGAIN after the
+# detection, without clearing errno first: a stale EAGAIN left in the calling thread (rospy's receive threads
+# read non-blocking sockets) makes a good detection raise. Clearing the thread's errno before the call avoids it.
+_LIBC = ctypes.CDLL(None)
+_LIBC.__errno_location.restype = ctypes.POINTER(ctypes.c_int)
+
+
+def _clear_errno():
+    _LIBC.__errno_location().contents.value = 0
 
 
 @dataclass(frozen=True)
@@ -53,6 +64,11 @@ class TagDetector:
                                            refine_edges=bool(settings.refine_edges),
                                            maxhamming=int(settings.max_hamming))
 
+    def detect_raw(self, gray):
+        """The library's detections (dicts) of a contiguous uint8 image, with the thread's errno cleared first."""
+        _clear_errno()
+        return self._detector.detect(gray)
+
     def detect(self, gray, K, dist_coeffs=None):
         """Detect tags in ``gray`` (HxW uint8) with camera matrix ``K``; unlisted IDs are dropped.
 
@@ -62,7 +78,7 @@ class TagDetector:
         if gray.ndim != 2:
             raise ValueError("detect() needs a single-channel image, got shape %s" % (gray.shape,))
         observations = []
-        for raw in self._detector.detect(gray):
+        for raw in self.detect_raw(gray):
             tag = self.tags.get(int(raw["id"]))
             if tag is None:
                 continue
