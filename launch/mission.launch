@@ -50,8 +50,7 @@
   </node>
 
   <include if="$(arg rviz)" file="$(dirname)/rviz.launch"/>
-  <node if="$(arg record)" name="mission_record" pkg="rosbag" type="record" output="log"
-        args="-o $(arg report) /tf /tf_static /joint_states /scan /map /tag_detections
-              /move_group/planning_scene_markers /move_group/display_planned_path /mobile_base_controller/odom
-              /sim/contacts /rosout"/>
+  <include if="$(arg record)" file="$(dirname)/record.launch">
+    <arg name="prefix" value="$(arg report)"/>
+  </include>
 </launch>

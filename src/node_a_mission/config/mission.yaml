@@ -65,6 +65,9 @@ object_colours: {1: [0, 0, 255], 2: [0, 255, 0], 3: [255, 0, 0]}
 # (yaw -90) with its centre 0.65 m from the axis (0.27 base radius + 0.21 cylinder + 0.17 clearance to turn).
 cylinder_radius: 0.21
 cylinder_height: 0.69
+# Centre distance of neighbouring cylinders (world x 4.007, 5.007, 6.007): with the radius, what picks the three
+# cylinders out of extra laser circles (cylinder_fit.choose_three).
+cylinder_spacing: 1.0
 docking_standoff: 0.65
 docking_yaw: -90
 # The object's base is released this far above the top (its centre at top + half height + this; hexagon 0.105 m
@@ -72,8 +75,29 @@ docking_yaw: -90
 place_clearance: 0.015
 object_half_heights: {1: 0.053, 2: 0.025, 3: 0.025}
 
-# Time limits (s, sim time unless said): navigation legs, detection, each manipulation goal.
-timeouts: {move_detect: 180.0, detection: 10.0, manipulation: 400.0, server_wait_wall: 120.0, head: 20.0}
+# Time limits (s, sim time unless said): navigation legs, detection, each manipulation goal; *_wall in wall s:
+# how long to wait for an action server (at start and after it died, before resending) and for /human_objects_srv.
+timeouts: {move_detect: 180.0, detection: 10.0, manipulation: 400.0, server_wait_wall: 120.0, head: 20.0,
+           human_wait_wall: 120.0}
+
+# Recovery (issue 7). An action server that dies mid-goal (Node B/C are respawned by mission.launch) is waited for
+# and the goal resent, at most this many times per goal.
+servers: {max_resends: 3}
+# Target not seen at a table side: look again with these head offsets from head_table (pan, tilt rad), in turn,
+# until it is seen: the same view first (a dropped or jittered frame), then lower (nearer table edge), then
+# left and right (a tag at the frame's edge). Bounded by the list.
+detection_sweep: [[0.0, 0.0], [0.0, -0.15], [0.3, -0.05], [-0.3, -0.05]]
+# A pick that Node C ends at one of these stages (grasp-type and motion planning/execution failures) is followed
+# by a new detection and another pick, up to max_pick_attempts picks per table side visit. Stages like
+# collision_objects or goal (bad input) are not retried: they would fail the same way.
+max_pick_attempts: 3
+pick_retry_stages: [extend, open_gripper, approach, descend, grasp, verify_grasp, attach, lift, tuck, planning]
+# Is the object still held? Mean finger position from /joint_states (m per finger, 0 closed, 0.044 open): an
+# object holds the fingers >= 0.025 apart (cube 0.05 wide, hexagon 0.052 across flats, triangle 0.05-0.07), empty
+# fingers close to ~0; 0.01 is far from both. Checked after a pick, before driving to the cylinders and before
+# placing. A slip seen on the way sends the robot back to the table at most max_slip_recoveries times per object.
+grip: {joints: [gripper_left_finger_joint, gripper_right_finger_joint], min_holding_opening: 0.01}
+max_slip_recoveries: 2
 
 # cmd_vel manoeuvres (closed loop on /mobile_base_controller/odom): speeds well inside TIAGo's limits (1 m/s,
 # 2.09 rad/s) so the 0.25 s cmd_vel timeout and sim time running faster than wall time leave margin.

@@ -22,23 +22,30 @@ from cv_bridge import CvBridge
 from geometry_msgs.msg import PoseStamped
 from pick_place_msgs.msg import (DetectionAction, DetectionGoal, ManipulationAction, ManipulationGoal,
                                  MoveDetectAction, MoveDetectGoal)
-from sensor_msgs.msg import Image
+from sensor_msgs.msg import Image, JointState
 from tf.transformations import quaternion_from_euler
 from tiago_iaslab_simulation.srv import Objs
 from trajectory_msgs.msg import JointTrajectoryPoint
 from visualization_msgs.msg import MarkerArray
 
-from node_a_mission import cylinders, final_positions, markers, place, sectors, waypoints
+from node_a_mission import cylinder_fit, cylinders, final_positions, markers, place, recovery, sectors, waypoints
 from node_a_mission.base_motion import BaseMotion, MotionError
 from node_a_mission.reach import in_reach
 from node_a_mission.report import MissionReport, Phase
 from node_a_mission.report_summary import summary_table
-
-STATE_NAMES = {v: k for k, v in GoalStatus.__dict__.items() if isinstance(v, int) and k.isupper()}
+from node_a_mission.servers import STATE_NAMES, GoalTimeout, ResilientClient, ServerLost
 
 
 class MissionError(RuntimeError):
     """The mission cannot go on; the message is the one-line reason."""
+
+
+class ObjectFailed(RuntimeError):
+    """This object cannot be placed (the message says why); the mission goes on with the next one."""
+
+
+class Slipped(RuntimeError):
+    """The gripper no longer holds the object (finger positions): go back to the table and pick it again."""
 
 
 def map_pose(x, y, yaw, stamp=None):
@@ -74,13 +81,19 @@ class Mission:
         self.tf_listener = tf2_ros.TransformListener(self.tf_buffer)
         self.motion = BaseMotion(self.tf_buffer, cfg["base_motion"])
         self.bridge = CvBridge()
-        self.move_detect = actionlib.SimpleActionClient("/move_detect", MoveDetectAction)
-        self.detection = actionlib.SimpleActionClient("/detection", DetectionAction)
-        self.manipulation = actionlib.SimpleActionClient("/manipulation", ManipulationAction)
+        servers = cfg.get("servers", {})
+        wait_wall, resends = float(self.timeouts["server_wait_wall"]), int(servers.get("max_resends", 3))
+        self.move_detect = ResilientClient("/move_detect", MoveDetectAction, wait_wall, resends, self._on_resend)
+        self.detection = ResilientClient("/detection", DetectionAction, wait_wall, resends, self._on_resend)
+        self.manipulation = ResilientClient("/manipulation", ManipulationAction, wait_wall, resends,
+                                            self._on_resend)
+        self.grip = cfg["grip"]
+        self._current = 0          # the object being worked on (its retries are counted)
         self.head = actionlib.SimpleActionClient("/head_controller/follow_joint_trajectory",
                                                  FollowJointTrajectoryAction)
         self.report = MissionReport([], place_mode, seed)
         self._path_timer = None
+        self._side = None          # table side index the robot stands at, None elsewhere
         self.marker_pub = rospy.Publisher("/mission/markers", MarkerArray, queue_size=1, latch=True)
         self._waypoint_markers = markers.waypoint_markers(self.wp.safe, self.wp.table)
 
@@ -117,26 +130,62 @@ class Mission:
 
     # -- servers -------------------------------------------------------------------------------------------------
     def _wait_servers(self):
+        """Wait for /clock, then /human_objects_srv (its own timeout, logged), then the action servers."""
         deadline = time.time() + float(self.timeouts["server_wait_wall"])
         while rospy.get_time() == 0.0:
             if time.time() > deadline or rospy.is_shutdown():
                 raise MissionError("no /clock after %.0f s: is the simulation (sim_node) running?"
                                    % self.timeouts["server_wait_wall"])
             time.sleep(0.1)
+        self._wait_human(float(self.timeouts["human_wait_wall"]))
         try:
-            rospy.wait_for_service("/human_objects_srv", timeout=max(deadline - time.time(), 1.0))
-        except rospy.ROSException:
-            raise MissionError("/human_objects_srv not available: is human_node running?")
-        for name, client in (("/move_detect", self.move_detect), ("/detection", self.detection),
-                             ("/manipulation", self.manipulation),
-                             ("/head_controller/follow_joint_trajectory", self.head)):
-            while not client.wait_for_server(rospy.Duration(0.5)):
-                if time.time() > deadline or rospy.is_shutdown():
-                    raise MissionError("action server %s not available after %.0f s"
-                                       % (name, self.timeouts["server_wait_wall"]))
+            for client in (self.move_detect, self.detection, self.manipulation):
+                client.wait_for_server("mission start")
+        except ServerLost as err:
+            raise MissionError(str(err))
+        while not self.head.wait_for_server(rospy.Duration(0.5)):
+            if time.time() > deadline or rospy.is_shutdown():
+                raise MissionError("action server /head_controller/follow_joint_trajectory not available after "
+                                   "%.0f s" % self.timeouts["server_wait_wall"])
+
+    def _wait_human(self, timeout):
+        """Wait up to ``timeout`` wall seconds for /human_objects_srv, saying so every 10 s."""
+        deadline = time.time() + timeout
+        rospy.loginfo("node_a: waiting for /human_objects_srv (up to %.0f s wall)", timeout)
+        while not rospy.is_shutdown():
+            try:
+                rospy.wait_for_service("/human_objects_srv", timeout=min(10.0, max(deadline - time.time(), 0.1)))
+                return
+            except rospy.ROSException:
+                if time.time() >= deadline:
+                    break
+                rospy.loginfo("node_a: still waiting for /human_objects_srv (%.0f s wall left)",
+                              deadline - time.time())
+        raise MissionError("/human_objects_srv not available after %.0f s (wall): is human_node running?" % timeout)
+
+    def _on_resend(self, name, attempt, why):
+        if self._current in self.report.outcomes:
+            self.report.outcomes[self._current].retries["server_resend"] += 1
+        rospy.logwarn("node_a: [ID %s] recovery: %s goal resent (%d) after the server was lost: %s",
+                      self._current or "-", name, attempt, why)
+
+    def _retry(self, key, text, *args):
+        """Count one recovery action of the current object and log it."""
+        if self._current in self.report.outcomes:
+            self.report.outcomes[self._current].retries[key] += 1
+        rospy.logwarn("node_a: [ID %s] recovery (%s): " + text, self._current or "-", key, *args)
+
+    def _call(self, client, goal, what, timeout, feedback_cb=None):
+        """Send a goal through a ResilientClient; returns (succeeded, result, text). MissionError when lost."""
+        try:
+            state, result, text = client.call(goal, float(timeout), feedback_cb)
+        except (ServerLost, GoalTimeout) as err:
+            raise MissionError("%s: %s" % (what, err))
+        text = text or getattr(result, "message", "")
+        return state == GoalStatus.SUCCEEDED, result, "%s (%s)" % (STATE_NAMES.get(state, state), text)
 
     def _wait(self, client, what, timeout):
-        """Wait for a goal's result; raise MissionError unless it succeeded. Returns the result."""
+        """Wait for a goal of a plain SimpleActionClient; raise MissionError unless it succeeded."""
         if not client.wait_for_result(rospy.Duration(float(timeout))):
             client.cancel_goal()
             raise MissionError("%s: no result within %.0f s (sim)" % (what, timeout))
@@ -152,10 +201,9 @@ class Mission:
         if detect:
             half = math.radians(float(self.cfg["laser_half_window_deg"]))
             goal.angle_min, goal.angle_max = -half, half
-        self.move_detect.send_goal(goal)
-        result = self._wait(self.move_detect, "navigation to %s" % name, self.timeouts["move_detect"])
-        if not result.success:
-            raise MissionError("navigation to %s: %s" % (name, result.message))
+        ok, result, text = self._call(self.move_detect, goal, "navigation to %s" % name, self.timeouts["move_detect"])
+        if not ok or not result.success:
+            raise MissionError("navigation to %s: %s" % (name, text))
         return result
 
     def _moves(self, object_id, names):
@@ -208,59 +256,143 @@ class Mission:
         except tf2_ros.TransformException as err:
             raise MissionError("cannot transform map -> base_footprint: %s" % err)
 
-    def _manipulate(self, object_id, goal, label):
-        """Send a Manipulation goal and record the wall time of each of Node C's feedback stages."""
+    def _manipulate(self, object_id, goal, label, check=True):
+        """Send a Manipulation goal and record the wall time of each of Node C's feedback stages.
+
+        :returns: (succeeded, result, text); with ``check`` a failure raises MissionError instead.
+        """
         with self.phase(object_id, label, "manipulation") as ph:
             marks = []
 
             def feedback(fb):
                 marks.append((fb.stage, time.time()))
-            self.manipulation.send_goal(goal, feedback_cb=feedback)
             try:
-                return self._wait(self.manipulation, label, self.timeouts["manipulation"])
+                ok, result, text = self._call(self.manipulation, goal, label, self.timeouts["manipulation"],
+                                              feedback)
             finally:
                 end = time.time()
                 for (stage, t), nxt in zip(marks, [m[1] for m in marks[1:]] + [end]):
                     ph.substages[stage] = ph.substages.get(stage, 0.0) + (nxt - t)
+            if not ok:
+                if check:
+                    raise MissionError("%s: %s" % (label, text))
+                ph.detail = "failed at %s: %s" % (recovery.base_stage(result.stage) if result else "?", text)
+            return ok, result, text
+
+    def _finger_opening(self):
+        """Mean finger position (m) from one /joint_states message (the robot's own sense of its gripper)."""
+        try:
+            msg = rospy.wait_for_message("/joint_states", JointState, timeout=5.0)
+            return recovery.finger_opening(msg.name, msg.position, self.grip["joints"])
+        except (rospy.ROSException, ValueError) as err:
+            raise MissionError("cannot read the gripper's fingers: %s" % err)
+
+    def _check_holding(self, object_id, where):
+        """Raise Slipped unless the fingers are held apart by the object."""
+        opening = self._finger_opening()
+        if not recovery.is_holding(opening, float(self.grip["min_holding_opening"])):
+            raise Slipped("ID %d not in the gripper %s: fingers at %.1f mm (< %.1f mm when holding)"
+                          % (object_id, where, opening * 1000, float(self.grip["min_holding_opening"]) * 1000))
+        rospy.loginfo("node_a: [ID %d] still held %s (fingers at %.1f mm)", object_id, where, opening * 1000)
 
     # -- the mission ---------------------------------------------------------------------------------------------
+    def _detect_once(self, object_id, where, label):
+        """One Detection goal: (result or None, reachable)."""
+        reach = self.cfg["reach"]
+        with self.phase(object_id, label, "detection") as ph:
+            goal = DetectionGoal(target_id=object_id, timeout=float(self.timeouts["detection"]))
+            ok, det, text = self._call(self.detection, goal, "detection", float(self.timeouts["detection"]) + 10.0)
+            if not ok:
+                ph.detail = "nothing seen (%s)" % text
+                return None, False
+            reachable = False
+            if det.found:
+                p = det.poses[det.target_index].pose.position
+                reachable = in_reach(p.x, p.y, reach["min_x"], reach["max_x"], reach["max_abs_y"])
+            ph.detail = "tags %s; target %s" % (list(det.ids), "in reach" if reachable else (
+                "seen out of reach" if det.found else "not seen"))
+            return det, reachable
+
+    def _look(self, object_id, where):
+        """Head down at the table and detect; when the target is not seen, sweep the head (config offsets).
+
+        :returns: (detection result to use or None, target within reach).
+        """
+        pan0, tilt0 = self.cfg["head_table"]
+        with self.phase(object_id, "look at table %s" % where, "perception"):
+            self._head(pan0, tilt0)
+        first, reachable = self._detect_once(object_id, where, "detect at %s" % where)
+        if first is not None and first.found:
+            return first, reachable
+        sweep = self.cfg.get("detection_sweep", [])
+        for i, (dpan, dtilt) in enumerate(sweep, 1):
+            self._retry("detection", "ID %d not seen at %s: head sweep %d/%d, pan %+.2f tilt %+.2f rad",
+                        object_id, where, i, len(sweep), dpan, dtilt)
+            with self.phase(object_id, "sweep head at %s (%d)" % (where, i), "perception"):
+                self._head(pan0 + float(dpan), tilt0 + float(dtilt))
+            det, reachable = self._detect_once(object_id, where, "detect at %s (sweep %d)" % (where, i))
+            if det is not None and det.found:
+                return det, reachable
+            first = first or det
+        return first, False
+
+    def _pick_goal(self, object_id, det):
+        goal = ManipulationGoal(mode=ManipulationGoal.PICK, target_id=object_id)
+        goal.ids, goal.sizes, goal.poses = det.ids, det.sizes, det.poses
+        return goal
+
+    def _pick_here(self, object_id, where, det):
+        """Pick the object seen within reach at table side ``where``, retrying as the config allows.
+
+        A pick that fails at a grasp-type stage, or succeeds but leaves the fingers closed on nothing (a slip),
+        is followed by a new detection and, when the target is still within reach, another pick.
+        :returns: True when held; False when the target is no longer within reach here (try the next side).
+        :raises ObjectFailed: out of attempts, or a failure a retry would not fix.
+        """
+        max_attempts = int(self.cfg["max_pick_attempts"])
+        for attempt in range(1, max_attempts + 1):
+            ok, result, text = self._manipulate(object_id, self._pick_goal(object_id, det),
+                                                "pick at %s (attempt %d/%d)" % (where, attempt, max_attempts),
+                                                check=False)
+            if ok:
+                try:
+                    self._check_holding(object_id, "after the pick at %s" % where)
+                    self.report.outcomes[object_id].picked_at = where
+                    return True
+                except Slipped as err:
+                    if attempt >= max_attempts:
+                        raise ObjectFailed("%s; no pick attempts left (%d)" % (err, max_attempts))
+                    self._retry("slip_recovered", "%s: re-detecting at %s to pick it again", err, where)
+            else:
+                stage = recovery.base_stage(result.stage if result else "")
+                if not recovery.pick_retry_allowed(stage, attempt, max_attempts, self.cfg["pick_retry_stages"]):
+                    raise ObjectFailed("pick of ID %d at %s failed at stage %s after %d attempt(s): %s"
+                                       % (object_id, where, stage or "?", attempt, text))
+                self._retry("pick", "pick at %s failed at stage %s (%s): re-detecting, attempt %d/%d next",
+                            where, stage, text, attempt + 1, max_attempts)
+            det, reachable = self._look(object_id, where)
+            if not reachable:
+                rospy.logwarn("node_a: [ID %d] after the failed pick the target is not within reach at %s: "
+                              "going on to the next side", object_id, where)
+                return False
+        raise ObjectFailed("pick of ID %d at %s: %d attempts used" % (object_id, where, max_attempts))
+
     def _fetch(self, object_id):
         """Go around the table until the object is picked; return the table side index."""
-        reach = self.cfg["reach"]
         previous = None
         for side in range(self.wp.n_sides):
             names = ["S0", "T0"] if side == 0 else [previous, waypoints.safe_name(side), waypoints.table_name(side)]
             self._moves(object_id, names)
             previous = waypoints.table_name(side)
-            with self.phase(object_id, "look at table %s" % previous, "perception"):
-                self._head(*self.cfg["head_table"])
-            with self.phase(object_id, "detect at %s" % previous, "detection") as ph:
-                self.detection.send_goal(DetectionGoal(target_id=object_id,
-                                                       timeout=float(self.timeouts["detection"])))
-                try:
-                    det = self._wait(self.detection, "detection", float(self.timeouts["detection"]) + 10.0)
-                except MissionError as err:
-                    det = None
-                    ph.detail = "nothing seen (%s)" % err
-                if det is not None:
-                    reachable = False
-                    if det.found:
-                        p = det.poses[det.target_index].pose.position
-                        reachable = in_reach(p.x, p.y, reach["min_x"], reach["max_x"], reach["max_abs_y"])
-                    ph.detail = "tags %s; target %s" % (list(det.ids), "in reach" if reachable else (
-                        "seen out of reach" if det.found else "not seen"))
-            goal = ManipulationGoal(mode=ManipulationGoal.COLLISIONS_ONLY, target_id=object_id)
-            if det is not None:
-                goal.ids, goal.sizes, goal.poses = det.ids, det.sizes, det.poses
-                if reachable:
-                    goal.mode = ManipulationGoal.PICK
-            if goal.mode == ManipulationGoal.PICK:
-                self._manipulate(object_id, goal, "pick at %s" % previous)
-                self.report.outcomes[object_id].picked_at = previous
+            self._side = side
+            det, reachable = self._look(object_id, previous)
+            if reachable and self._pick_here(object_id, previous, det):
                 return side
             if det is not None:
+                goal = ManipulationGoal(mode=ManipulationGoal.COLLISIONS_ONLY, target_id=object_id)
+                goal.ids, goal.sizes, goal.poses = det.ids, det.sizes, det.poses
                 self._manipulate(object_id, goal, "collision objects at %s" % previous)
-        raise MissionError("ID %d was not seen within reach at any of the %d table sides"
+        raise ObjectFailed("ID %d was not seen within reach at any of the %d table sides"
                            % (object_id, self.wp.n_sides))
 
     def _place(self, object_id):
@@ -274,8 +406,7 @@ class Mission:
             if self.place_mode == "fixed":
                 ordered = cylinders.fixed_order(cfg["fixed_cylinders"])
             else:
-                ordered = cylinders.laser_order([(p.x, p.y) for p in res.obstacles_laser],
-                                                [(p.x, p.y) for p in res.obstacles_map], cfg["laser_x_max"])
+                ordered = self._laser_cylinders(res)
             try:
                 chosen = cylinders.pick_cylinder(ordered, index)
             except ValueError as err:
@@ -290,6 +421,7 @@ class Mission:
         dock = place.docking_pose(chosen, float(cfg["docking_standoff"]), math.radians(cfg["docking_yaw"]))
         with self.phase(object_id, "navigate to cylinder %d" % index, "navigation"):
             self._nav(dock, "cylinder %d" % index)
+        self._check_holding(object_id, "before placing")
         h = float(cfg["cylinder_height"])
         chosen_base = self._to_base(chosen[0], chosen[1], h).pose.position
         point = place.place_point((chosen_base.x, chosen_base.y), h, float(cfg["object_half_heights"][object_id]),
@@ -301,6 +433,50 @@ class Mission:
         goal.cylinders = [self._to_base(x, y, h) for x, y in ordered]
         self._manipulate(object_id, goal, "place on cylinder %d" % index)
         outcome.placed = True
+
+    def _laser_cylinders(self, res):
+        """The three laser circles that fit the known cylinders, in sector order (map); logs what was dropped."""
+        cands = [cylinder_fit.Candidate((a.x, a.y), (b.x, b.y), float(r))
+                 for a, b, r in zip(res.obstacles_laser, res.obstacles_map, res.radii)]
+        chosen, dropped, score = cylinder_fit.choose_three(
+            cands, float(self.cfg["cylinder_radius"]), float(self.cfg["cylinder_spacing"]),
+            float(self.cfg["laser_x_max"]))
+        for c, why in dropped:
+            rospy.logwarn("node_a: laser circle at map (%.2f, %.2f) r %.3f dropped: %s", c.map[0], c.map[1],
+                          c.radius, why)
+        if dropped:
+            rospy.loginfo("node_a: kept the %d circles %s as the cylinders (misfit %s m)", len(chosen),
+                          ["(%.2f, %.2f)" % c.map for c in chosen], "%.3f" % score if score is not None else "-")
+        return [c.map for c in chosen]
+
+    def _object(self, object_id):
+        """Fetch, carry and place one object; a slip on the way sends the robot back to the table (bounded)."""
+        slips = 0
+        while True:
+            with self.phase(object_id, "navigate S0", "navigation"):
+                self._nav(self.wp.pose("S0"), "S0")
+            side = self._fetch(object_id)
+            self._moves(object_id, [waypoints.table_name(side)] + waypoints.return_path(
+                side, self.wp.n_sides, int(self.cfg["reverse_sides"])))
+            self._side = None
+            try:
+                self._check_holding(object_id, "before driving to the cylinders")
+                self._place(object_id)
+                return
+            except Slipped as err:
+                slips += 1
+                if slips > int(self.cfg["max_slip_recoveries"]):
+                    raise ObjectFailed("%s; %d slip recoveries used" % (err, slips - 1))
+                self._retry("slip_recovered", "%s: going back to the table to find and pick it again (%d/%d)",
+                            err, slips, int(self.cfg["max_slip_recoveries"]))
+
+    def _leave_table(self, object_id):
+        """After an object failed at a table side: back to S0 by the return-path rule (the legs known free)."""
+        if self._side is None:
+            return
+        side, self._side = self._side, None
+        self._moves(object_id, [waypoints.table_name(side)] + waypoints.return_path(
+            side, self.wp.n_sides, int(self.cfg["reverse_sides"])))
 
     def run(self):
         """Run the whole mission; returns the report (its ``success`` and ``reason`` say how it ended)."""
@@ -320,18 +496,24 @@ class Mission:
             self.report = MissionReport(ids, self.place_mode, self.seed)
             self.report.phases = early
             for object_id in ids:
+                self._current = object_id
                 if object_id not in self.cfg["object_colours"]:
                     raise MissionError("the human node asked for ID %d, which has no known colour" % object_id)
-                with self.phase(object_id, "navigate S0", "navigation"):
-                    self._nav(self.wp.pose("S0"), "S0")
-                side = self._fetch(object_id)
-                self._moves(object_id, [waypoints.table_name(side)] + waypoints.return_path(
-                    side, self.wp.n_sides, int(self.cfg["reverse_sides"])))
-                self._place(object_id)
-            self.report.success = all(o.placed for o in self.report.outcomes.values())
-            self.report.reason = "" if self.report.success else "not every object was placed"
-        except MissionError as err:
+                try:
+                    self._object(object_id)
+                except ObjectFailed as err:
+                    self.report.outcomes[object_id].reason = str(err)
+                    rospy.logerr("node_a: [ID %d] given up: %s; going on with the next object", object_id, err)
+                    self._leave_table(object_id)
+            self._current = 0
+            failed = [o for o in self.report.outcomes.values() if not o.placed]
+            self.report.success = not failed
+            self.report.reason = "; ".join("ID %d not placed: %s" % (o.object_id, o.reason or "unknown")
+                                           for o in failed)
+        except (MissionError, ObjectFailed, Slipped) as err:
             self.report.success, self.report.reason = False, str(err)
+            if self._current in self.report.outcomes and not self.report.outcomes[self._current].reason:
+                self.report.outcomes[self._current].reason = str(err)
         except (rospy.ROSException, rospy.ServiceException, ValueError, KeyError) as err:
             self.report.success, self.report.reason = False, "%s: %s" % (type(err).__name__, err)
         except Exception as err:   # a bug: still end with a report and a one-line reason, log the traceback

@@ -12,6 +12,7 @@ from dataclasses import asdict, dataclass, field
 from typing import Dict, List, Optional
 
 from node_a_mission import report_plots
+from node_a_mission.recovery import Retries
 
 PHASE_KINDS = ("navigation", "detection", "manipulation", "perception", "other")
 
@@ -47,6 +48,8 @@ class ObjectOutcome:
     cylinder_index: int = -1
     cylinder_map: Optional[List[float]] = None
     reason: str = ""
+    # recovery actions used (recovery.Retries keys: detection, pick, server_resend, slip_recovered)
+    retries: Dict[str, int] = field(default_factory=lambda: Retries().as_dict())
 
 
 class MissionReport:

@@ -7,7 +7,9 @@ runs in that loop on sim time. Stamps are sim time (s since start; /clock is pub
 of each step). Publication rates, in sim time, are chosen so that the cost of ROS messaging stays small at
 a high real-time factor: /clock, /joint_states, odometry and odom TF at 60 Hz; /scan 10 Hz and model states
 20 Hz while they have subscribers; the camera at ``camera_rate`` only while /xtion/rgb/image_raw has
-subscribers (the count of rendered frames is on /sim/camera_frames, 1 Hz, for tests).
+subscribers (the count of rendered frames is on /sim/camera_frames, 1 Hz, for tests). Each rendered frame also
+goes, half size and JPEG-compressed, to /xtion/rgb/image_raw/compressed while that has subscribers (rosbag):
+a subscriber there does not switch the camera on, so a bag holds the frames the mission looked at.
 
 Faults (issue 7, :mod:`tiago_sim.faults`) are applied by the simulation; a dropped camera frame is neither
 rendered nor published, and fault events (grasp slips) go to this node's log only.
@@ -26,7 +28,7 @@ from geometry_msgs.msg import Twist
 from nav_msgs.msg import OccupancyGrid, Odometry
 from rosgraph_msgs.msg import Clock
 from std_msgs.msg import UInt32
-from sensor_msgs.msg import CameraInfo, Image, JointState, LaserScan
+from sensor_msgs.msg import CameraInfo, CompressedImage, Image, JointState, LaserScan
 from tiago_sim.kinematics import UrdfKinematics
 from tiago_sim.occupancy import build_grid
 from tiago_sim.faults import SPURIOUS_RADIUS, FaultConfig
@@ -36,7 +38,7 @@ from tiago_sim.world_model import load_world
 from tiago_pybullet.msg import Contact, ModelStates
 from tiago_pybullet.srv import Reset, ResetResponse, SetModelState, SetModelStateResponse
 
-from . import messages
+from . import messages, preview
 from .controllers import JointGroupController
 from .requests import RequestQueue, RequestTimeout
 from .trajectory import Limit
@@ -80,6 +82,7 @@ class SimNode:
         self._pub_scan = rospy.Publisher("/scan", LaserScan, queue_size=5)
         self._pub_image = rospy.Publisher("/xtion/rgb/image_raw", Image, queue_size=2)
         self._pub_info = rospy.Publisher("/xtion/rgb/camera_info", CameraInfo, queue_size=2)
+        self._pub_preview = rospy.Publisher("/xtion/rgb/image_raw/compressed", CompressedImage, queue_size=2)
         self._pub_models = rospy.Publisher("/sim/model_states", ModelStates, queue_size=5)
         self._pub_contacts = rospy.Publisher("/sim/contacts", Contact, queue_size=100)
         self._pub_map = rospy.Publisher("/map", OccupancyGrid, queue_size=1, latch=True)
@@ -246,8 +249,11 @@ class SimNode:
         if step % self.steps_per_frame == 0:
             if self._pub_image.get_num_connections() > 0:
                 if not sim.drop_camera_frame():   # camera_drop_rate fault: a dropped frame is not published
-                    self._pub_image.publish(messages.image(now, sim.render_camera()))
+                    rgb = sim.render_camera()
+                    self._pub_image.publish(messages.image(now, rgb))
                     self.frames_rendered += 1
+                    if self._pub_preview.get_num_connections() > 0:
+                        self._pub_preview.publish(preview.encode(now, rgb))
                     self._pub_info.publish(messages.camera_info(now, sim.camera.spec))
             elif self._pub_info.get_num_connections() > 0:
                 self._pub_info.publish(messages.camera_info(now, sim.camera.spec))

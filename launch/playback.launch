@@ -1,0 +1,17 @@
+<launch>
+  <!-- Replays a mission bag (record:=true) into rviz: roslaunch launch/playback.launch bag:=/path/to/run.bag
+       The bag's /clock drives sim time; TF, scan, map, markers and plans come from the bag; the camera preview is
+       decoded back onto /xtion/rgb/image_raw (half size) for rviz's camera panel. -->
+  <arg name="bag"/>
+  <arg name="rate" default="1.0"/>        <!-- playback speed factor -->
+  <arg name="start" default="0"/>         <!-- s into the bag -->
+  <arg name="rviz" default="true"/>
+  <param name="use_sim_time" value="true"/>
+  <param name="robot_description" textfile="$(dirname)/../sim/tiago_sim/data/tiago.urdf"/>
+  <node name="playback" pkg="rosbag" type="play" required="true" output="screen"
+        args="--clock -r $(arg rate) -s $(arg start) $(arg bag)"/>
+  <node name="preview_decoder" pkg="tiago_pybullet" type="preview_decoder">
+    <param name="output" value="/xtion/rgb/image_raw"/>
+  </node>
+  <include if="$(arg rviz)" file="$(dirname)/rviz.launch"/>
+</launch>
