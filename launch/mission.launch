@@ -36,10 +36,11 @@
 
   <node name="navigation_server" pkg="navigation_server" type="navigation_server" output="screen"/>
 
-  <node name="node_b" pkg="node_b_detection" type="node_b" output="screen">
+  <!-- Nodes B and C come back when they die (issue 7): Node A waits for the server and resends its goal. -->
+  <node name="node_b" pkg="node_b_detection" type="node_b" output="screen" respawn="true" respawn_delay="1">
     <rosparam command="load" file="$(find node_b_detection)/config/detection.yaml"/>
   </node>
-  <node name="node_c" pkg="node_c_manipulation" type="node_c" output="screen">
+  <node name="node_c" pkg="node_c_manipulation" type="node_c" output="screen" respawn="true" respawn_delay="1">
     <param name="config" value="$(find node_c_manipulation)/config/manipulation.yaml"/>
   </node>
   <node name="node_a" pkg="node_a_mission" type="node_a" output="screen" required="$(arg node_a_required)">

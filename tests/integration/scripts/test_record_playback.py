@@ -4,10 +4,15 @@
 The test looks through the camera for a few sim seconds, as the mission does at a table, then lets rosbag record
 run to its end (a fixed sim-time duration) and reads the bag: every topic rviz replays is there, the camera
 previews are the rendered frames (one per frame, none while the camera was off) and decode to the picture the
-camera showed.
+camera showed. Then it replays the bag with launch/playback.launch into rviz under Xvfb, on a master of its own,
+and checks the screenshot shows the robot (artifact: artifacts/rviz_playback.png).
 """
 import glob
 import os
+import shutil
+import socket
+import subprocess
+import tempfile
 import time
 import unittest
 
@@ -19,6 +24,7 @@ import rostest
 from sensor_msgs.msg import Image
 from std_msgs.msg import UInt32
 
+from rviz_capture import ARTIFACTS, MIN_ROBOT_PIXELS, ROOT, robot_pixels, screenshot, start_xvfb, stop
 from tiago_pybullet import preview
 
 REPLAY_TOPICS = ["/tf", "/tf_static", "/joint_states", "/mobile_base_controller/odom", "/scan", "/map",
@@ -111,6 +117,34 @@ class TestRecordPlayback(unittest.TestCase):
         self.assertGreater(compared, 3)
         size = np.mean([len(p.data) for p in previews])
         self.assertLess(size, 60e3, f"previews of {size / 1e3:.0f} kB are not the small JPEGs promised")
+
+    def test_bag_plays_back_into_rviz(self):
+        tmp = tempfile.mkdtemp(prefix="playback_test_")
+        with socket.socket() as sock:
+            sock.bind(("localhost", 0))
+            port = sock.getsockname()[1]
+        xvfb, display = start_xvfb()
+        env = dict(os.environ, ROS_MASTER_URI=f"http://localhost:{port}", DISPLAY=display, HOME=tmp,
+                   ROS_LOG_DIR=tmp)
+        launch = subprocess.Popen(["roslaunch", "-p", str(port), str(ROOT / "launch" / "playback.launch"),
+                                   f"bag:={self.bag_path}", "rate:=0.5"], env=env, stdout=subprocess.DEVNULL,
+                                  stderr=subprocess.DEVNULL)
+        shot, pixels, img = os.path.join(tmp, "shot.png"), 0, None
+        try:
+            deadline = time.monotonic() + 75.0
+            while time.monotonic() < deadline and pixels < MIN_ROBOT_PIXELS:
+                time.sleep(3.0)
+                self.assertIsNone(launch.poll(), "playback.launch ended before rviz showed the robot")
+                img = screenshot(display, shot)
+                pixels = robot_pixels(img)
+            ARTIFACTS.mkdir(parents=True, exist_ok=True)
+            shutil.copy(shot, ARTIFACTS / "rviz_playback.png")
+        finally:
+            stop(launch, xvfb)
+            shutil.rmtree(tmp, ignore_errors=True)
+        self.assertGreater(float(img.std()), 10.0, "the playback screenshot is blank")
+        self.assertGreaterEqual(pixels, MIN_ROBOT_PIXELS,
+                                f"only {pixels} robot-coloured pixels in rviz during the playback")
 
 
 if __name__ == "__main__":

@@ -17,6 +17,7 @@ from sensor_msgs.msg import LaserScan
 from tf.transformations import quaternion_matrix
 
 from navigation_server.circles import CircleParams, average_scans, find_circles, window_points
+from navigation_server.goal_check import goal_problem
 
 _STATUS = {v: k for k, v in vars(GoalStatus).items() if isinstance(v, int) and k.isupper()}
 
@@ -48,14 +49,20 @@ class MoveDetectServer:
         self.server.set_aborted(result, text)
 
     def _execute(self, goal):
-        if not (goal.angle_min == 0.0 and goal.angle_max == 0.0) and goal.angle_min >= goal.angle_max:
-            return self._abort("angular window needs angle_min < angle_max (got %.3f, %.3f rad)"
-                               % (goal.angle_min, goal.angle_max))
-        if not self.move_base.wait_for_server(rospy.Duration(self.move_base_timeout)):
-            return self._abort("/move_base is not available")
         target = goal.target_pose
+        p, q = target.pose.position, target.pose.orientation
+        problem = goal_problem((p.x, p.y, p.z), (q.x, q.y, q.z, q.w), goal.angle_min, goal.angle_max)
+        if problem:
+            return self._abort("bad goal: " + problem)
         if not target.header.frame_id:
             target.header.frame_id = self.global_frame
+        frame = target.header.frame_id.strip("/")
+        if frame != self.global_frame and not self.tf.can_transform(self.global_frame, frame, rospy.Time(0),
+                                                                    rospy.Duration(1.0)):
+            return self._abort("bad goal: unknown frame %r (no transform to %s)" % (target.header.frame_id,
+                                                                                  self.global_frame))
+        if not self.move_base.wait_for_server(rospy.Duration(self.move_base_timeout)):
+            return self._abort("/move_base is not available")
         feedback = MoveDetectFeedback(stage="navigating")
 
         def on_feedback(fb):

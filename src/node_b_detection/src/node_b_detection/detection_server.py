@@ -5,10 +5,12 @@ shows at least one tag, transform every tag pose from its camera frame (``xtion_
 ``base_footprint`` with tf2 at the image's stamp, mark the wanted ID, and return every detection whether or not
 the target is among them. No tag within the timeout: abort with a text that says what was (not) received.
 """
+import math
 import threading
 
 import actionlib
 import rospy
+import yaml
 import tf2_geometry_msgs  # noqa: F401  (registers PoseStamped with tf2's transform)
 import tf2_ros
 from apriltag_ros.msg import AprilTagDetectionArray
@@ -16,6 +18,25 @@ from geometry_msgs.msg import PoseStamped
 from pick_place_msgs.msg import DetectionAction, DetectionFeedback, DetectionResult
 
 TOPIC = "/tag_detections"
+
+
+def known_tag_ids(tags_yaml):
+    """The IDs of apriltag_ros's ``standalone_tags`` in a tags.yaml text (the tags the detector reports)."""
+    data = yaml.safe_load(tags_yaml) or {}
+    return sorted(int(t["id"]) for t in data.get("standalone_tags", []) or [])
+
+
+def goal_problem(target_id, timeout, known_ids):
+    """Why a Detection goal cannot be served (a one-line text), or None when it is fine.
+
+    :param known_ids: the tag IDs of tags.yaml; an empty list accepts any ID.
+    :param timeout: s (sim); 0 = the server's default, negative or not finite is refused.
+    """
+    if known_ids and int(target_id) not in known_ids:
+        return "target ID %d is not a known tag (tags.yaml lists %s)" % (target_id, list(known_ids))
+    if not math.isfinite(timeout) or timeout < 0:
+        return "timeout must be a finite number of seconds >= 0 (0 = default), got %r" % timeout
+    return None
 
 
 def target_index(ids, target_id):
@@ -32,9 +53,11 @@ class DetectionServer:
     :param target_frame: frame of the returned poses (base_footprint).
     :param default_timeout: s (sim time) to wait for a message with a tag when the goal gives 0.
     :param transform_timeout: s tf2 may wait for the transform at the image's stamp.
+    :param known_ids: tag IDs of apriltag_ros's tags.yaml; a goal for another ID is aborted at once.
     """
 
-    def __init__(self, target_frame="base_footprint", default_timeout=5.0, transform_timeout=1.0):
+    def __init__(self, target_frame="base_footprint", default_timeout=5.0, transform_timeout=1.0, known_ids=()):
+        self.known_ids = sorted(int(i) for i in known_ids)
         self.target_frame = target_frame
         self.default_timeout = float(default_timeout)
         self.transform_timeout = rospy.Duration(float(transform_timeout))
@@ -74,6 +97,12 @@ class DetectionServer:
 
     def execute(self, goal):
         result = DetectionResult(found=False, target_index=-1)
+        problem = goal_problem(goal.target_id, goal.timeout, self.known_ids)
+        if problem:
+            result.message = "bad goal: " + problem
+            rospy.logwarn("node_b: goal aborted: %s", result.message)
+            self.server.set_aborted(result, result.message)
+            return
         timeout = goal.timeout if goal.timeout > 0 else self.default_timeout
         self.server.publish_feedback(DetectionFeedback(stage="waiting_for_detections"))
         msg, count = self._wait_for_tags(rospy.Time.now(), timeout)

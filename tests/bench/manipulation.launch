@@ -1,0 +1,18 @@
+<launch>
+  <!-- The manipulation benchmark's stack (tests/bench/manipulation.py): the simulation, move_group, Node B and Node C,
+       as tests/integration/node_c.test launches them, without a test node. -->
+  <arg name="rtf" default="0.0"/>
+  <arg name="grasp_slip_prob" default="0.0"/>
+  <arg name="config" default="$(find node_c_manipulation)/config/manipulation.yaml"/>
+  <include file="$(dirname)/../../launch/sim.launch">
+    <arg name="rtf" value="$(arg rtf)"/>
+    <arg name="grasp_slip_prob" value="$(arg grasp_slip_prob)"/>
+  </include>
+  <include file="$(dirname)/../../launch/move_group.launch"/>
+  <node name="node_b" pkg="node_b_detection" type="node_b" output="screen">
+    <rosparam command="load" file="$(find node_b_detection)/config/detection.yaml"/>
+  </node>
+  <node name="node_c" pkg="node_c_manipulation" type="node_c" output="screen">
+    <param name="config" value="$(arg config)"/>
+  </node>
+</launch>
