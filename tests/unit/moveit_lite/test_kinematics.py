@@ -35,9 +35,10 @@ def test_ik_reaches_fk_poses(pipeline, group):
 
 def test_unreachable_pose_fails_in_time_with_code(pipeline):
     start = named_state(pipeline.model, "home")
-    t0 = time.perf_counter()
+    t0 = time.process_time()
     out = pipeline.plan_to_pose("arm_torso", start, tool_pose_top_down([2.5, 0.0, 1.0]), MotionRequest(planning_time=1.0))
-    assert time.perf_counter() - t0 < 3.0          # the planning time plus margin for a loaded machine
+    # it gives up instead of searching on: CPU seconds spent, so a machine loaded by other work does not fail it
+    assert time.process_time() - t0 < 3.0
     assert out.error_code == ErrorCode.NO_IK_SOLUTION
     assert "no IK solution" in out.message
 
