@@ -105,9 +105,15 @@ class TestSimSensors(unittest.TestCase):
             self.assertGreaterEqual(checked, 5, f"too few beams see a wall from {x, y, yaw}")
 
     def check_tf_against_facts(self):
-        def still():   # a state at rest, so TF interpolation between joint states cannot matter
+        def still():
+            """A state at rest for 0.5 s of sim time, so TF interpolation between joint states cannot matter (on
+            a loaded machine robot_state_publisher may skip states: the TF around a stamp then spans 0.5 s)."""
+            first = rospy.wait_for_message("/joint_states", JointState, timeout=30)
+            self.sim.sleep_sim(0.5)
             m = rospy.wait_for_message("/joint_states", JointState, timeout=30)
-            return m if max(abs(v) for v in m.velocity) < 1e-3 else None
+            at_rest = max(abs(v) for v in m.velocity) < 1e-3
+            unchanged = max(abs(a - b) for a, b in zip(first.position, m.position)) < 1e-5
+            return m if at_rest and unchanged else None
         js = wait_for(still, 60.0, "the joints at rest")
         q = dict(zip(js.name, js.position))
         for link in ("xtion_rgb_optical_frame", "arm_tool_link"):
