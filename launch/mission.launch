@@ -43,6 +43,10 @@
   <node name="node_c" pkg="node_c_manipulation" type="node_c" output="screen" respawn="true" respawn_delay="1">
     <param name="config" value="$(find node_c_manipulation)/config/manipulation.yaml"/>
   </node>
+  <!-- Adds the objects' final positions (ground truth) to Node A's report, so Node A never reads /sim/*. -->
+  <node name="mission_report_truth" pkg="node_a_mission" type="mission_report_truth" output="log">
+    <param name="world" value="$(arg world_file)"/>
+  </node>
   <node name="node_a" pkg="node_a_mission" type="node_a" output="screen" required="$(arg node_a_required)">
     <param name="config" value="$(find node_a_mission)/config/mission.yaml"/>
     <param name="place_mode" value="$(arg place_mode)"/>

@@ -76,17 +76,19 @@ place_clearance: 0.015
 object_half_heights: {1: 0.053, 2: 0.025, 3: 0.025}
 
 # Time limits (s, sim time unless said): navigation legs, detection, each manipulation goal; *_wall in wall s:
-# how long to wait for an action server (at start and after it died, before resending) and for /human_objects_srv.
+# how long to wait for an action server (at start and after it died, before resending), for /human_objects_srv,
+# and for mission_report_truth to add the final positions to the report.
 timeouts: {move_detect: 180.0, detection: 10.0, manipulation: 400.0, server_wait_wall: 120.0, head: 20.0,
-           human_wait_wall: 120.0}
+           human_wait_wall: 120.0, report_truth_wall: 10.0}
 
 # Recovery (issue 7). An action server that dies mid-goal (Node B/C are respawned by mission.launch) is waited for
 # and the goal resent, at most this many times per goal.
 servers: {max_resends: 3}
-# Target not seen at a table side: look again with these head offsets from head_table (pan, tilt rad), in turn,
-# until it is seen: the same view first (a dropped or jittered frame), then lower (nearer table edge), then
-# left and right (a tag at the frame's edge). Bounded by the list.
-detection_sweep: [[0.0, 0.0], [0.0, -0.15], [0.3, -0.05], [-0.3, -0.05]]
+# Target not seen at a table side where it was expected (recovery.sweep_reason: no tag at all, seen before within
+# reach of this side, or the last side): look again with these head offsets from head_table (pan, tilt rad), in
+# turn, until it is seen: the same view first (a dropped or jittered frame), then left and right (a tag at the
+# frame's edge). Bounded by the list. Not lower: at tilt -0.70 no tag is in view from any side (measured).
+detection_sweep: [[0.0, 0.0], [0.25, 0.0], [-0.25, 0.0]]
 # A pick that Node C ends at one of these stages (grasp-type and motion planning/execution failures) is followed
 # by a new detection and another pick, up to max_pick_attempts picks per table side visit. Stages like
 # collision_objects or goal (bad input) are not retried: they would fail the same way.
@@ -98,8 +100,12 @@ pick_retry_stages: [extend, open_gripper, approach, descend, grasp, verify_grasp
 # placing. A slip seen on the way sends the robot back to the table at most max_slip_recoveries times per object.
 grip: {joints: [gripper_left_finger_joint, gripper_right_finger_joint], min_holding_opening: 0.01}
 max_slip_recoveries: 2
+# A /move_detect goal that fails (e.g. move_base_lite "no progress" when the local controller gets stuck) is sent
+# once more from where the robot stopped (a new global plan) before the mission gives up.
+max_navigation_attempts: 2
 
-# cmd_vel manoeuvres (closed loop on /mobile_base_controller/odom): speeds well inside TIAGo's limits (1 m/s,
-# 2.09 rad/s) so the 0.25 s cmd_vel timeout and sim time running faster than wall time leave margin.
-base_motion: {linear_speed: 0.25, angular_speed: 0.6, position_tolerance: 0.02, yaw_tolerance: 0.02,
+# cmd_vel manoeuvres (closed loop on /mobile_base_controller/odom): speeds half TIAGo's limits (1 m/s,
+# 2.09 rad/s): the loop slows to ~1.2 x the distance left near the goal, and sim_node waits for a late command
+# (its CMD_LAG) so sim time running faster than wall time does not let one run on.
+base_motion: {linear_speed: 0.5, angular_speed: 1.0, position_tolerance: 0.02, yaw_tolerance: 0.02,
               timeout: 60.0}

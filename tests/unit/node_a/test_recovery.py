@@ -38,5 +38,26 @@ def test_report_records_retries_per_object_with_the_benchmark_keys():
     r = MissionReport([3, 1], "laser")
     r.outcomes[3].retries["pick"] += 2
     objects = {o["object_id"]: o for o in r.to_dict()["objects"]}
-    assert objects[3]["retries"] == {"detection": 0, "pick": 2, "server_resend": 0, "slip_recovered": 0}
+    assert objects[3]["retries"] == {"detection": 0, "pick": 2, "server_resend": 0, "slip_recovered": 0,
+                                     "navigation": 0}
     assert objects[1]["retries"] == Retries().as_dict()
+
+
+@pytest.mark.parametrize("ok,expected,last,want", [(False, False, False, "no tag seen at all"),
+                                                   (True, True, False, "seen before within reach"),
+                                                   (True, False, True, "last table side"),
+                                                   (True, False, False, None)])
+def test_sweep_only_where_the_target_was_expected(ok, expected, last, want):
+    from node_a_mission.recovery import sweep_reason
+    got = sweep_reason(ok, expected, last)
+    assert got == want if want is None else want in got
+
+
+def test_report_truth_annotates_the_json_and_redraws(tmp_path):
+    import json
+    from node_a_mission.report_truth import annotate
+    r = MissionReport([1], "fixed")
+    jp, pp, _ = r.write(str(tmp_path / "rep"))
+    annotate(jp, {"Hexagon": [12.58, -0.35]}, None)
+    assert json.load(open(jp))["final_positions_map"] == {"Hexagon": [12.58, -0.35]}
+    assert (tmp_path / "rep.png").stat().st_size > 1000

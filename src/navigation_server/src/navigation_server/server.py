@@ -5,6 +5,8 @@ On arrival it averages ``scans`` consecutive /scan messages while the base stand
 sigma 0.06 m fits the 0.21 m cylinders ~5 cm too small; see circles.fit_circle), keeps the beams in the goal's
 angular window, and reports each circle's centre in base_laser_link and in map (tf2 at the scan's stamp).
 """
+import threading
+
 import actionlib
 import numpy as np
 import rospy
@@ -118,19 +120,35 @@ class MoveDetectServer:
         return pose
 
     def _collect_scans(self):
-        """``self.scans`` scans stamped after now (the base has stopped); raises ROSException on timeout."""
+        """``self.scans`` scans stamped after now (the base has stopped); raises ROSException on timeout.
+
+        One subscription for all of them: a new subscription per scan (rospy.wait_for_message) costs a
+        connection handshake each time, longer than a scan period when sim time runs fast."""
         start = rospy.Time.now()
-        scans = []
-        deadline = start + rospy.Duration(self.scan_timeout)
-        while len(scans) < self.scans:
-            remaining = (deadline - rospy.Time.now()).to_sec()
-            if remaining <= 0.0:
-                raise rospy.ROSException("only %d of %d /scan messages within %.0f s" %
-                                         (len(scans), self.scans, self.scan_timeout))
-            msg = rospy.wait_for_message("/scan", LaserScan, timeout=max(remaining, 0.1))
-            if msg.header.stamp > start and (not scans or msg.header.stamp > scans[-1].header.stamp):
-                scans.append(msg)
-        return scans
+        scans, lock, done = [], threading.Lock(), threading.Event()
+
+        def on_scan(msg):
+            with lock:
+                if (len(scans) < self.scans and msg.header.stamp > start
+                        and (not scans or msg.header.stamp > scans[-1].header.stamp)):
+                    scans.append(msg)
+                    if len(scans) == self.scans:
+                        done.set()
+
+        sub = rospy.Subscriber("/scan", LaserScan, on_scan, queue_size=self.scans)
+        try:
+            deadline = start + rospy.Duration(self.scan_timeout)
+            while not done.is_set() and not rospy.is_shutdown():
+                if rospy.Time.now() >= deadline:
+                    with lock:
+                        got = len(scans)
+                    raise rospy.ROSException("only %d of %d /scan messages within %.0f s" %
+                                             (got, self.scans, self.scan_timeout))
+                rospy.sleep(0.02)
+        finally:
+            sub.unregister()
+        with lock:
+            return list(scans)
 
     def _detect(self, scans, goal, result):
         """Fill the result's obstacles (laser frame and map) and radii from the averaged scans."""

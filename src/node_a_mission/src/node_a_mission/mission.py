@@ -23,12 +23,13 @@ from geometry_msgs.msg import PoseStamped
 from pick_place_msgs.msg import (DetectionAction, DetectionGoal, ManipulationAction, ManipulationGoal,
                                  MoveDetectAction, MoveDetectGoal)
 from sensor_msgs.msg import Image, JointState
+from std_msgs.msg import String
 from tf.transformations import quaternion_from_euler
 from tiago_iaslab_simulation.srv import Objs
 from trajectory_msgs.msg import JointTrajectoryPoint
 from visualization_msgs.msg import MarkerArray
 
-from node_a_mission import cylinder_fit, cylinders, final_positions, markers, place, recovery, sectors, waypoints
+from node_a_mission import cylinder_fit, cylinders, markers, place, recovery, report_truth, sectors, waypoints
 from node_a_mission.base_motion import BaseMotion, MotionError
 from node_a_mission.reach import in_reach
 from node_a_mission.report import MissionReport, Phase
@@ -94,6 +95,11 @@ class Mission:
         self.report = MissionReport([], place_mode, seed)
         self._path_timer = None
         self._side = None          # table side index the robot stands at, None elsewhere
+        self._seen_map = {}        # object ID -> (x, y) map where its tag was last seen
+        # the report's final positions come from mission_report_truth (see _ask_for_final_positions)
+        self._truth_pub = rospy.Publisher(report_truth.WRITTEN, String, queue_size=1, latch=True)
+        self._truth_done = threading.Event()
+        rospy.Subscriber(report_truth.ANNOTATED, String, self._on_truth_answer, queue_size=1)
         self.marker_pub = rospy.Publisher("/mission/markers", MarkerArray, queue_size=1, latch=True)
         self._waypoint_markers = markers.waypoint_markers(self.wp.safe, self.wp.table)
 
@@ -106,11 +112,12 @@ class Mission:
     def phase(self, object_id, stage, kind):
         """Time a phase (sim and wall), log one line and record it in the report."""
         s0, w0 = rospy.get_time(), time.time()
-        ph = Phase(object_id, stage, kind, s0, s0, w0, w0, False)
+        ph = Phase(object_id, stage, kind, s0, s0, w0, w0, None)   # the body may set ok False (a handled failure)
         try:
             yield ph
-            ph.ok = True
+            ph.ok = ph.ok is not False
         except Exception as err:
+            ph.ok = False
             ph.detail = ph.detail or str(err)
             raise
         finally:
@@ -176,10 +183,13 @@ class Mission:
         rospy.logwarn("node_a: [ID %s] recovery (%s): " + text, self._current or "-", key, *args)
 
     def _call(self, client, goal, what, timeout, feedback_cb=None):
-        """Send a goal through a ResilientClient; returns (succeeded, result, text). MissionError when lost."""
+        """Send a goal through a ResilientClient; returns (succeeded, result, text).
+
+        :raises MissionError: the server was lost for good. :raises GoalTimeout: no result in time.
+        """
         try:
             state, result, text = client.call(goal, float(timeout), feedback_cb)
-        except (ServerLost, GoalTimeout) as err:
+        except ServerLost as err:
             raise MissionError("%s: %s" % (what, err))
         text = text or getattr(result, "message", "")
         return state == GoalStatus.SUCCEEDED, result, "%s (%s)" % (STATE_NAMES.get(state, state), text)
@@ -201,10 +211,19 @@ class Mission:
         if detect:
             half = math.radians(float(self.cfg["laser_half_window_deg"]))
             goal.angle_min, goal.angle_max = -half, half
-        ok, result, text = self._call(self.move_detect, goal, "navigation to %s" % name, self.timeouts["move_detect"])
-        if not ok or not result.success:
-            raise MissionError("navigation to %s: %s" % (name, text))
-        return result
+        attempts = int(self.cfg.get("max_navigation_attempts", 1))
+        for attempt in range(1, attempts + 1):
+            try:
+                ok, result, text = self._call(self.move_detect, goal, "navigation to %s" % name,
+                                              self.timeouts["move_detect"])
+            except GoalTimeout as err:
+                ok, result, text = False, None, str(err)
+            if ok and result.success:
+                return result
+            if attempt < attempts:
+                self._retry("navigation", "navigation to %s failed (%s): sending it again (%d/%d)", name, text,
+                            attempt + 1, attempts)
+        raise MissionError("navigation to %s: %s" % (name, text))
 
     def _moves(self, object_id, names):
         for move in self.wp.moves(names):
@@ -276,6 +295,7 @@ class Mission:
             if not ok:
                 if check:
                     raise MissionError("%s: %s" % (label, text))
+                ph.ok = False
                 ph.detail = "failed at %s: %s" % (recovery.base_stage(result.stage) if result else "?", text)
             return ok, result, text
 
@@ -301,20 +321,27 @@ class Mission:
         reach = self.cfg["reach"]
         with self.phase(object_id, label, "detection") as ph:
             goal = DetectionGoal(target_id=object_id, timeout=float(self.timeouts["detection"]))
-            ok, det, text = self._call(self.detection, goal, "detection", float(self.timeouts["detection"]) + 10.0)
+            try:
+                # Node B ends the goal itself after its timeout; this longer bound only catches a server that hangs
+                ok, det, text = self._call(self.detection, goal, "detection",
+                                           3.0 * float(self.timeouts["detection"]) + 10.0)
+            except GoalTimeout as err:
+                ok, det, text = False, None, str(err)
             if not ok:
+                ph.ok = False
                 ph.detail = "nothing seen (%s)" % text
                 return None, False
             reachable = False
             if det.found:
+                self._remember(object_id, det)
                 p = det.poses[det.target_index].pose.position
                 reachable = in_reach(p.x, p.y, reach["min_x"], reach["max_x"], reach["max_abs_y"])
             ph.detail = "tags %s; target %s" % (list(det.ids), "in reach" if reachable else (
                 "seen out of reach" if det.found else "not seen"))
             return det, reachable
 
-    def _look(self, object_id, where):
-        """Head down at the table and detect; when the target is not seen, sweep the head (config offsets).
+    def _look(self, object_id, where, last_side=False):
+        """Head down at the table and detect; when the target is not seen where expected, sweep the head.
 
         :returns: (detection result to use or None, target within reach).
         """
@@ -324,10 +351,13 @@ class Mission:
         first, reachable = self._detect_once(object_id, where, "detect at %s" % where)
         if first is not None and first.found:
             return first, reachable
+        why = recovery.sweep_reason(first is not None, self._expected_here(object_id), last_side)
+        if why is None:
+            return first, False
         sweep = self.cfg.get("detection_sweep", [])
         for i, (dpan, dtilt) in enumerate(sweep, 1):
-            self._retry("detection", "ID %d not seen at %s: head sweep %d/%d, pan %+.2f tilt %+.2f rad",
-                        object_id, where, i, len(sweep), dpan, dtilt)
+            self._retry("detection", "ID %d not seen at %s (%s): head sweep %d/%d, pan %+.2f tilt %+.2f rad",
+                        object_id, where, why, i, len(sweep), dpan, dtilt)
             with self.phase(object_id, "sweep head at %s (%d)" % (where, i), "perception"):
                 self._head(pan0 + float(dpan), tilt0 + float(dtilt))
             det, reachable = self._detect_once(object_id, where, "detect at %s (sweep %d)" % (where, i))
@@ -335,6 +365,22 @@ class Mission:
                 return det, reachable
             first = first or det
         return first, False
+
+    def _remember(self, object_id, det):
+        """Keep where the target was last seen (map x, y), to know at which side it should be seen again."""
+        try:
+            p = self.tf_buffer.transform(det.poses[det.target_index], "map", rospy.Duration(1.0)).pose.position
+            self._seen_map[object_id] = (p.x, p.y)
+        except tf2_ros.TransformException as err:
+            rospy.logwarn("node_a: cannot keep where ID %d was seen (%s)", object_id, err)
+
+    def _expected_here(self, object_id):
+        """Was the target seen before at a place within reach (plus a margin) of where the robot is now?"""
+        if object_id not in self._seen_map:
+            return False
+        p = self._to_base(*self._seen_map[object_id]).pose.position
+        r, m = self.cfg["reach"], 0.1
+        return in_reach(p.x, p.y, r["min_x"] - m, r["max_x"] + m, r["max_abs_y"] + m)
 
     def _pick_goal(self, object_id, det):
         goal = ManipulationGoal(mode=ManipulationGoal.PICK, target_id=object_id)
@@ -368,7 +414,9 @@ class Mission:
                 if not recovery.pick_retry_allowed(stage, attempt, max_attempts, self.cfg["pick_retry_stages"]):
                     raise ObjectFailed("pick of ID %d at %s failed at stage %s after %d attempt(s): %s"
                                        % (object_id, where, stage or "?", attempt, text))
-                self._retry("pick", "pick at %s failed at stage %s (%s): re-detecting, attempt %d/%d next",
+                # verify_grasp: Node C saw the fingers close on nothing after the close or the lift (a slip)
+                self._retry("slip_recovered" if stage == "verify_grasp" else "pick",
+                            "pick at %s failed at stage %s (%s): re-detecting, attempt %d/%d next",
                             where, stage, text, attempt + 1, max_attempts)
             det, reachable = self._look(object_id, where)
             if not reachable:
@@ -385,7 +433,7 @@ class Mission:
             self._moves(object_id, names)
             previous = waypoints.table_name(side)
             self._side = side
-            det, reachable = self._look(object_id, previous)
+            det, reachable = self._look(object_id, previous, last_side=side == self.wp.n_sides - 1)
             if reachable and self._pick_here(object_id, previous, det):
                 return side
             if det is not None:
@@ -431,7 +479,11 @@ class Mission:
         goal.place_pose.pose.position.x, goal.place_pose.pose.position.y, goal.place_pose.pose.position.z = point
         goal.place_pose.pose.orientation.w = 1.0
         goal.cylinders = [self._to_base(x, y, h) for x, y in ordered]
-        self._manipulate(object_id, goal, "place on cylinder %d" % index)
+        ok, result, text = self._manipulate(object_id, goal, "place on cylinder %d" % index, check=False)
+        if not ok:
+            if recovery.base_stage(result.stage if result else "") == "verify_grasp":
+                raise Slipped("Node C found the gripper empty before placing ID %d: %s" % (object_id, text))
+            raise MissionError("place on cylinder %d: %s" % (index, text))
         outcome.placed = True
 
     def _laser_cylinders(self, res):
@@ -510,7 +562,7 @@ class Mission:
             self.report.success = not failed
             self.report.reason = "; ".join("ID %d not placed: %s" % (o.object_id, o.reason or "unknown")
                                            for o in failed)
-        except (MissionError, ObjectFailed, Slipped) as err:
+        except (MissionError, ObjectFailed, Slipped, GoalTimeout) as err:
             self.report.success, self.report.reason = False, str(err)
             if self._current in self.report.outcomes and not self.report.outcomes[self._current].reason:
                 self.report.outcomes[self._current].reason = str(err)
@@ -526,15 +578,32 @@ class Mission:
             self._write_report()
         return self.report
 
+    def _ask_for_final_positions(self, json_path):
+        """Let mission_report_truth add the objects' final positions to the report (Node A never reads /sim/*):
+        publish the path, wait a few wall seconds for its answer; without that node the report goes without."""
+        if self._truth_pub.get_num_connections() == 0:
+            time.sleep(1.0)      # the publisher was made at start: a truth node would be connected by now
+        if self._truth_pub.get_num_connections() == 0:
+            rospy.loginfo("node_a: no mission_report_truth node: the report has no final positions")
+            return
+        self._truth_done.clear()
+        self._truth_pub.publish(String(data=json_path))
+        if self._truth_done.wait(float(self.timeouts.get("report_truth_wall", 10.0))):
+            rospy.loginfo("node_a: mission_report_truth added the final positions to %s", json_path)
+        else:
+            rospy.logwarn("node_a: mission_report_truth did not answer: the report may lack final positions")
+
+    def _on_truth_answer(self, msg):
+        self._truth_done.set()
+
     def _write_report(self):
-        offset = (self.world or {}).get("map_offset", [6.58, -1.37])
-        finals = final_positions.read(offset)
         try:
-            jp, pp, tp = self.report.write(self.report_path, self.world, finals)
+            jp, pp, tp = self.report.write(self.report_path, self.world)
             rospy.loginfo("node_a: report written to %s, %s and %s", jp, pp, tp)
+            self._ask_for_final_positions(jp)
         except OSError as err:
             rospy.logerr("node_a: cannot write the report to %s: %s", self.report_path, err)
-        rospy.loginfo("node_a: summary per object:\n%s", summary_table(self.report.to_dict(finals)))
+        rospy.loginfo("node_a: summary per object:\n%s", summary_table(self.report.to_dict()))
         t = self.report.totals()
         rospy.loginfo("node_a: summary: %s; mission sim %.1f s wall %.1f s; navigation %.1f / detection %.1f / "
                       "manipulation %.1f s wall", "SUCCESS" if self.report.success else "FAILED: " +

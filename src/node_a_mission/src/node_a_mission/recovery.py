@@ -12,9 +12,11 @@ from dataclasses import asdict, dataclass
 class Retries:
     """Recovery actions used for one object (the report's ``retries``; the benchmark reads these key names)."""
     detection: int = 0        # extra Detection goals of a head sweep
-    pick: int = 0             # picks resent after Node C failed at a grasp-type stage
+    pick: int = 0             # picks resent after Node C failed at a grasp-type stage (not verify_grasp)
     server_resend: int = 0    # goals resent after their action server died and came back
-    slip_recovered: int = 0   # slips seen from the finger positions, each followed by a re-detect and re-pick
+    slip_recovered: int = 0   # slips (Node C's verify_grasp failing, or Node A's finger check after the pick, at
+    #                           S0 or before placing), each followed by a re-detect and re-pick
+    navigation: int = 0       # /move_detect goals sent again after they failed (e.g. move_base "no progress")
 
     def as_dict(self):
         return asdict(self)
@@ -49,3 +51,20 @@ def pick_retry_allowed(stage, attempt, max_attempts, retry_stages):
     re-detect and another pick; bad goals (``goal``, ``collision_objects``) would fail the same way again.
     """
     return attempt < max_attempts and base_stage(stage) in set(retry_stages)
+
+
+def sweep_reason(detection_ok, expected_here, last_side):
+    """Why the head should sweep for a target the first look at a table side did not see, or None (move on).
+
+    Not seeing a target at a side is normal (it may be hidden from there, or out of the frame while within reach of
+    another side), so the sweep is kept for the cases where it was expected: the detection saw no tag at all (a
+    table view always shows some: a dropped or failed frame), the target was seen before at a place within reach
+    from here, or this is the last side (the last chance to find it).
+    """
+    if not detection_ok:
+        return "no tag seen at all"
+    if expected_here:
+        return "seen before within reach of this side"
+    if last_side:
+        return "last table side"
+    return None

@@ -2,8 +2,9 @@
 
 Times: every phase carries sim time (s, from /clock) and wall time (s, time.time()) at its start and end.
 Positions: map frame (m). The picture draws the world description (walls, pick table, cylinders; world frame
-converted to map), the robot's path as Node A estimated it from TF (points [x, y, sim t]), and, when given, the objects' final positions
-read from /sim/model_states by the report writer only (never used to decide anything).
+converted to map), the robot's path as Node A estimated it from TF (points [x, y, sim t]), and, when given, the
+objects' final positions, which the separate mission_report_truth node adds from /sim/model_states after Node A
+wrote the report (Node A never reads them). Per object, ``retries`` counts the recovery actions used.
 """
 import json
 import math

@@ -21,6 +21,7 @@ TERMINAL = (GoalStatus.SUCCEEDED, GoalStatus.ABORTED, GoalStatus.PREEMPTED, Goal
 POLL_WALL = 0.2          # s: how often a running goal is looked at
 MASTER_CHECK_WALL = 2.0  # s: how often the master is asked whether the server is still registered
 ACK_TIMEOUT_WALL = 10.0  # s: a goal still PENDING this long while the server publishes status was not received
+RESULT_TIMEOUT_WALL = 10.0   # s: a goal whose status is terminal but whose result does not come was lost
 SETTLE_WALL = 1.0        # s: after a fresh server's first status, before resending (its goal subscriber connects)
 
 
@@ -132,12 +133,18 @@ class ResilientClient:
         deadline = rospy.Time.now() + rospy.Duration(float(timeout))
         next_master = time.time() + MASTER_CHECK_WALL
         goal_id = self.client.gh.comm_state_machine.action_goal.goal_id.id if self.client.gh else ""
+        status_end_wall = None
         while not rospy.is_shutdown():
             state = self.client.get_state()
-            if state in TERMINAL:
-                return self._judge_end(state)
-            if state == GoalStatus.LOST:
+            if state == GoalStatus.LOST:   # (actionlib marks a lost goal DONE too)
                 return "goal LOST: the server's status no longer lists it (restarted?)"
+            if self.client.simple_state == actionlib.SimpleGoalState.DONE:   # the result message has arrived
+                return self._judge_end(state)
+            if state in TERMINAL:
+                # the status says it ended; the result follows unless the server died in between
+                status_end_wall = status_end_wall or time.time()
+                if time.time() - status_end_wall > RESULT_TIMEOUT_WALL:
+                    return "goal ended %s but its result never arrived" % STATE_NAMES[state]
             if (state == GoalStatus.PENDING and time.time() - sent_wall > ACK_TIMEOUT_WALL
                     and self._last_status_wall > sent_wall and goal_id not in self._last_status_ids):
                 return "goal not acknowledged within %.0f s (wall) by a server publishing status" % ACK_TIMEOUT_WALL
@@ -162,6 +169,3 @@ class ResilientClient:
         if self._registered() is False:
             return "goal %s and the server vanished right after" % STATE_NAMES[state]
         return None
-
-    def cancel(self):
-        self.client.cancel_all_goals()

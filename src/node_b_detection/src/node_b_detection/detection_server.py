@@ -7,6 +7,7 @@ the target is among them. No tag within the timeout: abort with a text that says
 """
 import math
 import threading
+import time
 
 import actionlib
 import rospy
@@ -18,6 +19,8 @@ from geometry_msgs.msg import PoseStamped
 from pick_place_msgs.msg import DetectionAction, DetectionFeedback, DetectionResult
 
 TOPIC = "/tag_detections"
+# s of wall time the first /tag_detections message gets however fast sim time runs (see _wait_for_tags)
+FIRST_MESSAGE_WALL_S = 5.0
 
 
 def known_tag_ids(tags_yaml):
@@ -83,10 +86,18 @@ class DetectionServer:
         sub = rospy.Subscriber(TOPIC, AprilTagDetectionArray, callback, queue_size=5)
         try:
             deadline = rospy.Time.now() + rospy.Duration(timeout)
-            while not rospy.is_shutdown() and rospy.Time.now() < deadline:
+            wall_start = time.monotonic()
+            while not rospy.is_shutdown():
                 with lock:
                     if state["msg"] is not None:
                         break
+                    nothing_yet = state["count"] == 0
+                # the first message comes through a wall-time chain (this subscription, the detector's camera
+                # subscription, a rendered frame): while none came, wait at least FIRST_MESSAGE_WALL_S of wall time
+                # even when sim time (up to 15x faster) has run out
+                if rospy.Time.now() >= deadline and not (nothing_yet and
+                                                         time.monotonic() - wall_start < FIRST_MESSAGE_WALL_S):
+                    break
                 if self.server.is_preempt_requested():
                     return None, -1
                 rospy.sleep(0.02)
