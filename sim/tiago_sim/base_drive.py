@@ -43,6 +43,11 @@ class BaseDrive:
         self._cmd, self._cmd_time = clipped, now
         return clipped
 
+    @property
+    def command_time(self) -> float:
+        """Sim time (s) at which the command in force arrived (-inf: none yet, or dropped by :meth:`stop`)."""
+        return self._cmd_time
+
     def target(self, now: float) -> tuple[float, float]:
         """The command in force at ``now``: zero once it is older than the timeout."""
         return self._cmd if now - self._cmd_time <= self.limits.timeout else (0.0, 0.0)

@@ -2,7 +2,9 @@
 
 The projection reproduces the pinhole K (ROS convention: pixel i's centre at coordinate i), so a point X in
 xtion_rgb_optical_frame lands at column u = fx X/Z + cx, row v = fy Y/Z + cy. Rendering costs tens of ms:
-the caller renders only on demand.
+the caller renders only on demand, and may pass a ``scene_key`` (the state of what is in view that may move and of
+what poses the camera, see :meth:`tiago_sim.simulation.Simulation.render_camera`): while the key is unchanged the
+previous image is returned again (a copy), which is what a fresh render draws.
 """
 from __future__ import annotations
 
@@ -46,9 +48,25 @@ class Camera:
     def __init__(self, cid: int, spec: CameraSpec = CameraSpec()):
         self.cid, self.spec = cid, spec
         self._proj = spec.projection()
+        self._cached = None        # (key, image) of the last render made with a scene key
+        self.renders = 0           # frames rendered, and frames answered from the cache (for profiling)
+        self.reused = 0
 
-    def render(self, position, quaternion) -> np.ndarray:
-        """RGB uint8 image (height x width x 3) seen from the optical frame at ``position``/``quaternion``."""
+    def render(self, position, quaternion, scene_key=None) -> np.ndarray:
+        """RGB uint8 image (height x width x 3) seen from the optical frame at ``position``/``quaternion``.
+
+        :param scene_key: hashable state of what is in view that may move and of what poses the camera
+            (so it determines ``position`` and ``quaternion``); None = always render.
+        """
+        if scene_key is not None and self._cached is not None and self._cached[0] == scene_key:
+            self.reused += 1
+            return self._cached[1].copy()
+        rgb = self._render(position, quaternion)
+        self.renders += 1
+        self._cached = None if scene_key is None else (scene_key, rgb.copy())
+        return rgb
+
+    def _render(self, position, quaternion) -> np.ndarray:
         rot = np.array(pb.getMatrixFromQuaternion(quaternion)).reshape(3, 3)
         eye = np.asarray(position)
         view = pb.computeViewMatrix(eye.tolist(), (eye + rot[:, 2]).tolist(), (-rot[:, 1]).tolist())

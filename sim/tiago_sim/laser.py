@@ -4,6 +4,11 @@ Rays start at ``range_min`` from the laser origin and only hit world bodies (the
 another collision group), so the base's hull never shadows the scan. A beam without a hit reads +inf (REP 117).
 ``spurious``: centres (x, y, world) of round obstacles that only the laser sees (the laser_spurious fault),
 merged into the ranges before the noise is added.
+
+A scan costs ~3-4 ms of CPU (the batch ray cast), the sim loop's main sensor cost also while the base stands still
+(manipulation, detection). A caller that passes a ``scene_key`` (the state of what the rays can hit that may move
+and of what poses the laser, see :meth:`tiago_sim.simulation.Simulation.scan`) gets the previous noise-free ranges
+again while the key is unchanged, which is what a fresh cast returns; the noise is drawn anew for every scan.
 """
 from __future__ import annotations
 
@@ -44,9 +49,31 @@ class Laser:
         self.spurious = list(spurious)
         a = spec.angles()
         self._dirs = np.stack([np.cos(a), np.sin(a), np.zeros_like(a)], axis=1)
+        self._cached = None        # (key, noise-free ranges) of the last cast made with a scene key
+        self.casts = 0             # ray casts made, and scans answered from the cache (for profiling)
+        self.reused = 0
 
-    def scan(self, position, quaternion) -> np.ndarray:
-        """Ranges (m) of one scan from the laser at world ``position``/``quaternion`` (x, y, z, w)."""
+    def scan(self, position, quaternion, scene_key=None) -> np.ndarray:
+        """Ranges (m) of one scan from the laser at world ``position``/``quaternion`` (x, y, z, w).
+
+        :param scene_key: hashable state of what the rays can hit that may move and of what poses the laser
+            (so it determines ``position`` and ``quaternion``); None = always cast.
+        """
+        if scene_key is not None and self._cached is not None and self._cached[0] == scene_key:
+            self.reused += 1
+            ranges = self._cached[1].copy()
+        else:
+            ranges = self._cast(position, quaternion)
+            self.casts += 1
+            self._cached = None if scene_key is None else (scene_key, ranges.copy())
+        if self.noise > 0:
+            hit = np.isfinite(ranges)
+            ranges[hit] += self.rng.normal(0.0, self.noise, hit.sum())
+            ranges[hit] = np.clip(ranges[hit], self.spec.range_min, self.spec.range_max)
+        return ranges
+
+    def _cast(self, position, quaternion) -> np.ndarray:
+        """Noise-free ranges (m, +inf = no return), spurious obstacles merged."""
         rot = np.array(pb.getMatrixFromQuaternion(quaternion)).reshape(3, 3)
         dirs = self._dirs @ rot.T
         origin = np.asarray(position)
@@ -62,8 +89,4 @@ class Laser:
                 t = ray_circle_ranges(origin, world_angles, centre, SPURIOUS_RADIUS)
                 t[(t < self.spec.range_min) | (t > self.spec.range_max)] = np.inf
                 ranges = np.minimum(ranges, t)
-        if self.noise > 0:
-            hit = np.isfinite(ranges)
-            ranges[hit] += self.rng.normal(0.0, self.noise, hit.sum())
-            ranges[hit] = np.clip(ranges[hit], self.spec.range_min, self.spec.range_max)
         return ranges

@@ -35,6 +35,10 @@ ROBOT_MODEL = "tiago"
 # head are dynamic links; their contacts are resolved by the physics and reported by the monitor).
 BASE_RIGID_LINKS = ("base_footprint", "torso_lift_link")   # body links (the fixed ones are merged in)
 GRASP_LINKS = ("gripper_link", "gripper_left_finger_link", "gripper_right_finger_link")
+# Resolution (m, rad, quaternion units) of the scene state that keys the sensor caches (:meth:`Simulation.scan`,
+# :meth:`Simulation.render_camera`): a change below it is not a change. 1e-6 rad is 1/2000 of a camera pixel
+# (1/522 rad) and 1e-6 m a thousandth of the smallest laser noise used; resting bodies move far less.
+SCENE_RESOLUTION = 1e-6
 # Names reported in model states (the course world's models), in this order.
 MODEL_STATE_NAMES = ("tiago", "pick_table", "Hexagon", "Triangle", "cube", "Obstacle0", "Obstacle1", "Obstacle2",
                      "Obstacle3", "place_table_r", "place_table_g", "place_table_b", "construction_cone_1",
@@ -102,6 +106,7 @@ class Simulation:
         self.contacts.robot_links = dict(self.robot.link_name)
         self._static_ids = {self.bodies.ids[n] for n in self.bodies.static}
         self._object_ids = {self.bodies.ids[n] for n in self.bodies.objects}
+        self._object_order = sorted(self._object_ids)
         self._rigid_links = [self.robot.link_index[n] for n in BASE_RIGID_LINKS]
         self._grasp_links = {self.robot.link_index[self.robot.body_link_of[n]] for n in GRASP_LINKS}
         self._events: list = []
@@ -135,6 +140,7 @@ class Simulation:
         hit = self._base_collision()
         if hit is None:
             self.base_pose = new
+            self._carry_attached(old, new)
             if self.drifting_odom is not None:
                 self.drifting_odom.moved(old, new)
             return
@@ -144,6 +150,24 @@ class Simulation:
         ev = ContactEvent(ROBOT_MODEL, self.robot.link_name[link_r], self.bodies.name_of(body),
                           self.bodies.link_name(body, link_o), tuple(pos), self.time)
         self._events += self.contacts.report(self.time, ("base", link_r, body, link_o), ev)
+
+    def _carry_attached(self, old, new) -> None:
+        """Move the attached objects with a base step (world poses (x, y, yaw) ``old`` -> ``new``).
+
+        The base is teleported each step; the object's constraint alone would pull it after the gripper a step late,
+        and the force-limited fingers closing on it squeezed into it by that lag (measured: 15 mm at 0.25 m/s,
+        28 mm at 0.5 m/s, through the 5 cm cube at 0.8 m/s). Carried rigidly, it stays where the gripper holds it.
+        """
+        names = self.attachments.attached()
+        if not names:
+            return
+        def pose(x, y, yaw):
+            return (x, y, 0.0), pb.getQuaternionFromEuler([0.0, 0.0, yaw])
+        step = pb.multiplyTransforms(*pose(*new), *pb.invertTransform(*pose(*old)))
+        for name in names:
+            body = self.bodies.ids[name]
+            p, q = pb.getBasePositionAndOrientation(body, physicsClientId=self.cid)
+            pb.resetBasePositionAndOrientation(body, *pb.multiplyTransforms(*step, p, q), physicsClientId=self.cid)
 
     def _base_collision(self):
         """First (body, robot link, other link, position) where a base-rigid link penetrates a static obstacle."""
@@ -248,14 +272,28 @@ class Simulation:
         return ""
 
     # ------------------------------------------------------------------ sensors
+    def scene_key(self, joints: bool) -> tuple:
+        """The state of everything a sensor sees that can move, in units of :data:`SCENE_RESOLUTION`: the base pose,
+        every object's pose and, with ``joints`` (the camera: it rides on the head and sees the arm), the robot's
+        joint positions. Walls, tables, cylinders, cones and the spurious laser obstacles never move."""
+        parts = [self.base_pose]
+        for body in self._object_order:
+            p, q = pb.getBasePositionAndOrientation(body, physicsClientId=self.cid)
+            parts += [p, q]
+        if joints:
+            parts.append(self.robot.joint_state()[1])
+        return tuple(np.rint(np.concatenate(parts) / SCENE_RESOLUTION).astype(np.int64).tolist())
+
     def render_camera(self) -> np.ndarray:
         """RGB image (480 x 640 x 3, uint8) from xtion_rgb_optical_frame.
 
-        With tag jitter, each tag quad is drawn with a fresh pose error in its own frame (the objects do not
-        move); the quads are put back on their true poses afterwards.
+        While nothing in view moved since the last frame (:meth:`scene_key`), the last frame is returned again
+        instead of rendering it anew (same pixels, no ~70-150 ms render). With tag jitter, each tag quad is drawn
+        with a fresh pose error in its own frame (the objects do not move) and every frame is rendered; the quads
+        are put back on their true poses afterwards.
         """
         if not self.bodies.tag_bodies:
-            return self.camera.render(*self.robot.link_pose("xtion_rgb_optical_frame"))
+            return self.camera.render(*self.robot.link_pose("xtion_rgb_optical_frame"), self.scene_key(joints=True))
         names = sorted(self.bodies.tag_bodies)
         dpos, drot = self.tag_jitter.draw([self.bodies.tag_bodies[n][3] for n in names])
         for name, dp, dr in zip(names, dpos, drot):
@@ -288,8 +326,11 @@ class Simulation:
         return self.camera_drop.drop()
 
     def scan(self) -> np.ndarray:
-        """Laser ranges (m, +inf = no return) from base_laser_link, angles ``self.laser.spec.angles()``."""
-        return self.laser.scan(*self.robot.link_pose("base_laser_link"))
+        """Laser ranges (m, +inf = no return) from base_laser_link, angles ``self.laser.spec.angles()``.
+
+        The rays are cast again only when the base or an object moved since the last scan (:meth:`scene_key`;
+        the robot's own links are invisible to the laser); the noise is drawn for every scan."""
+        return self.laser.scan(*self.robot.link_pose("base_laser_link"), self.scene_key(joints=False))
 
     def finger_contacts(self) -> set:
         """Names of the objects touched by both gripper fingers (what a closing gripper holds)."""

@@ -1,88 +1,46 @@
 #!/usr/bin/env python3
-"""Benchmark: the whole mission headless, N seeds x each place mode, through the launcher (run_mission).
+"""Benchmark: the whole mission headless (rtf 0), N seeds x each place mode, one mission at a time.
 
-Prints, per place mode: success rate, median and p95 of the mission's sim and wall time (from each run's report),
-the real-time factor (sim / wall), and the wall time per phase kind: navigation, detection, perception (head and
-camera), and Node C's planning vs execution (from its feedback stages). Runs one mission at a time.
+Prints per run its outcome, and per place mode: success rate (Node A's report says success AND ground truth,
+read by the benchmark only, has all three objects on their cylinders), median and p95 of the mission's sim and
+wall time (report: first phase start to last phase end; the whole run with start-up is shown too), the real-time
+factor, sim and wall time per phase (navigation, detection, perception = head and camera, Node C's planning and
+execution), and the CPU seconds of each process of the run (what bounds the wall time). A run that does not end
+within ``--timeout`` wall seconds is stopped and counts as a failure.
 
-    python tests/bench/mission.py [--seeds 10] [--modes laser fixed] [--timeout 1800] [--out /tmp/mission_bench]
+    python tests/bench/mission.py [--seeds 10] [--modes laser fixed] [--timeout 600] [--out /tmp/mission_bench]
 """
 import argparse
-import json
 import os
-import statistics
-import subprocess
 import sys
-import time
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-LAUNCHER = os.path.join(HERE, "..", "..", "src", "node_a_mission", "scripts", "run_mission")
-
-
-def pct(values, q):
-    if not values:
-        return float("nan")
-    s = sorted(values)
-    return s[min(len(s) - 1, int(round(q * (len(s) - 1))))]
-
-
-def run_one(mode, seed, out, timeout):
-    report = os.path.join(out, "%s_seed%d" % (mode, seed))
-    t0 = time.time()
-    proc = subprocess.run([sys.executable, LAUNCHER, "place_mode:=%s" % mode, "seed:=%d" % seed,
-                           "report:=%s" % report, "--timeout", str(timeout), "--log", report + ".log"],
-                          stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    wall = time.time() - t0
-    try:
-        data = json.load(open(report + ".json"))
-    except (OSError, ValueError):
-        data = None
-    line = proc.stdout.strip().splitlines()[-1] if proc.stdout.strip() else ""
-    return {"mode": mode, "seed": seed, "exit": proc.returncode, "launcher_wall": wall, "report": data, "line": line}
-
-
-def phase_split(report):
-    """Wall seconds by kind, with manipulation split into Node C planning and execution."""
-    out = {"navigation": 0.0, "detection": 0.0, "perception": 0.0, "planning": 0.0, "execution": 0.0}
-    for ph in report["phases"]:
-        if ph["kind"] in ("navigation", "detection", "perception"):
-            out[ph["kind"]] += ph["wall_duration"]
-    for stage, seconds in report["totals"].get("manipulation_substages_wall", {}).items():
-        out["planning" if stage.endswith(": planning") else "execution"] += seconds
-    return out
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from mission_runs import run_line, run_mission, summary  # noqa: E402
 
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--seeds", type=int, default=10)
+    parser.add_argument("--seeds", type=int, default=10, help="seeds 0..N-1 per mode (default 10)")
     parser.add_argument("--modes", nargs="+", default=["laser", "fixed"], choices=["laser", "fixed"])
-    parser.add_argument("--timeout", type=float, default=1800.0, help="wall s per mission")
-    parser.add_argument("--out", default="/tmp/mission_bench")
+    parser.add_argument("--timeout", type=float, default=600.0, help="wall s per run, start-up included (600)")
+    parser.add_argument("--out", default="/tmp/mission_bench", help="reports, logs and ground truth per run")
     args = parser.parse_args()
+    if args.seeds < 1 or args.timeout <= 0:
+        parser.error("--seeds must be >= 1 and --timeout > 0")
     os.makedirs(args.out, exist_ok=True)
+    print("mission bench: %d seed(s) x %s, timeout %.0f s per run, load average %.1f on %d cores"
+          % (args.seeds, "/".join(args.modes), args.timeout, os.getloadavg()[0], os.cpu_count()), flush=True)
+    results = {}
     for mode in args.modes:
-        runs = []
+        results[mode] = []
         for seed in range(args.seeds):
-            r = run_one(mode, seed, args.out, args.timeout)
-            runs.append(r)
-            rep = r["report"]
-            t = rep["totals"]["mission"] if rep else {"sim": float("nan"), "wall": float("nan")}
-            print("%-5s seed %2d: exit %d  sim %7.1f s  wall %7.1f s  %s" % (mode, seed, r["exit"], t["sim"],
-                                                                               t["wall"], r["line"]), flush=True)
-        ok = [r for r in runs if r["exit"] == 0 and r["report"] and r["report"]["success"]]
-        sims = [r["report"]["totals"]["mission"]["sim"] for r in ok]
-        walls = [r["report"]["totals"]["mission"]["wall"] for r in ok]
-        print("\n== place_mode %s: %d/%d missions succeeded" % (mode, len(ok), len(runs)))
-        if ok:
-            print("   mission sim time  median %7.1f s  p95 %7.1f s" % (statistics.median(sims), pct(sims, 0.95)))
-            print("   mission wall time median %7.1f s  p95 %7.1f s" % (statistics.median(walls), pct(walls, 0.95)))
-            print("   real-time factor  median %7.2f" % statistics.median([s / w for s, w in zip(sims, walls)]))
-            splits = [phase_split(r["report"]) for r in ok]
-            for kind in ("navigation", "detection", "perception", "planning", "execution"):
-                values = [s[kind] for s in splits]
-                print("   %-11s wall median %7.1f s  p95 %7.1f s" % (kind, statistics.median(values),
-                                                                    pct(values, 0.95)))
-        print(flush=True)
+            run = run_mission(mode, seed, args.out, args.timeout)
+            results[mode].append(run)
+            print(run_line(run), flush=True)
+    print()
+    for mode, runs in results.items():
+        print("\n".join(summary(runs, "place_mode %s" % mode)) + "\n", flush=True)
+    print("load average at the end %.1f" % os.getloadavg()[0])
 
 
 if __name__ == "__main__":

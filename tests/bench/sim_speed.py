@@ -5,7 +5,8 @@ and the cost of one laser scan and one rendered camera frame (median and p95, wa
 Part 1 reproduces sim_node's workload without ROS: 240 Hz physics, joint states read every step, the laser
 at 10 Hz, the camera at 6 Hz while streaming. Part 2 (``--ros``) runs the real sim_node (rtf 0, with
 robot_state_publisher) on a private master and measures its real-time factor from /clock in the same three
-situations. Run: ``python tests/bench/sim_speed.py [--seconds 10] [--ros]``.
+situations (idle and the still camera are paced at sim_node's IDLE_RTF: nothing moves there).
+Run: ``python tests/bench/sim_speed.py [--seconds 10] [--ros]``.
 """
 import argparse
 import math
@@ -26,7 +27,10 @@ STEPS_PER_FRAME = 40
 
 
 def run(sim, seconds, drive=False, camera=False):
+    """(RTF, RTF cpu, scan times, frame times, (casts, reused scans, renders, reused frames)) of one scenario;
+    scans and frames go through the simulation's caches, as in sim_node (a still scene reuses them)."""
     scans, frames = [], []
+    counts0 = (sim.laser.casts, sim.laser.reused, sim.camera.renders, sim.camera.reused)
     n = int(round(seconds / TIMESTEP))
     c0, t0 = time.process_time(), time.perf_counter()
     for k in range(1, n + 1):
@@ -43,7 +47,9 @@ def run(sim, seconds, drive=False, camera=False):
             sim.render_camera()
             frames.append(time.perf_counter() - t)
     wall, cpu = time.perf_counter() - t0, time.process_time() - c0
-    return seconds / wall, seconds / cpu, scans, frames
+    counts = tuple(b - a for a, b in zip(counts0, (sim.laser.casts, sim.laser.reused, sim.camera.renders,
+                                                   sim.camera.reused)))
+    return seconds / wall, seconds / cpu, scans, frames, counts
 
 
 def ms(values):
@@ -130,11 +136,12 @@ def main():
     print(f"tiago_sim speed, {args.seconds:.0f} s of sim time per scenario (240 Hz physics, laser 10 Hz)")
     print("RTF = sim s / wall s; RTF cpu = sim s / CPU s of this process (what it would be on an idle core)")
     print(f"{'scenario':<22}{'RTF':>7}{'RTF cpu':>9}{'scan ms med':>13}{'scan p95':>10}{'frame ms med':>14}"
-          f"{'frame p95':>11}")
-    for name, rtf, rtf_cpu, scans, frames in rows:
+          f"{'frame p95':>11}  casts/reused scans, renders/reused frames")
+    for name, rtf, rtf_cpu, scans, frames, counts in rows:
         s_med, s_p95 = ms(scans)
         f_med, f_p95 = ms(frames)
-        print(f"{name:<22}{rtf:>7.1f}{rtf_cpu:>9.1f}{s_med:>13}{s_p95:>10}{f_med:>14}{f_p95:>11}")
+        print(f"{name:<22}{rtf:>7.1f}{rtf_cpu:>9.1f}{s_med:>13}{s_p95:>10}{f_med:>14}{f_p95:>11}  "
+              f"{counts[0]}/{counts[1]}, {counts[2]}/{counts[3]}")
     if args.ros:
         print(f"\nsim_node through ROS (rtf 0, camera 6 Hz when subscribed), {args.seconds:.0f} s wall each")
         for name, rtf in ros_rtf(args.seconds):

@@ -1,5 +1,7 @@
-# move_base_lite parameters (private namespace of the node). Limits from facts/tiago.md, kept below TIAGo's
-# (1.0 m/s, 2.09 rad/s) so that a command held for a few sim-time steps at a high real-time factor stays safe.
+# move_base_lite parameters (private namespace of the node). Limits from facts/tiago.md: the accelerations are
+# TIAGo's (1.0 m/s^2, 2.09 rad/s^2); the speeds stay below its 1.0 m/s and 2.09 rad/s because the 1.07 m corridor
+# leaves the centre only +-0.2 m and pure pursuit with a 0.45 m lookahead cuts bends more at higher speed. A late
+# controller (a loaded machine at rtf 0) no longer lets its last command run on: sim_node waits for it (CMD_LAG).
 global_frame: map
 robot_frame: base_footprint
 controller_frequency: 20.0     # Hz, sim time
@@ -20,10 +22,10 @@ laser_marks:
   min_hits: 2                  # scans that must see a cell
   median_beams: 5
 controller:
-  max_vel_x: 0.5
-  max_vel_theta: 1.0
-  acc_lim_x: 0.8
-  acc_lim_theta: 1.5
+  max_vel_x: 0.8
+  max_vel_theta: 1.5
+  acc_lim_x: 1.0
+  acc_lim_theta: 2.09
   lookahead: 0.45
   rotate_threshold: 0.9
   xy_goal_tolerance: 0.05      # m

@@ -77,6 +77,11 @@ class JointGroupController:
         self._now = 0.0
         self._q: dict = {}
 
+    @property
+    def active(self) -> bool:
+        """True while a trajectory is followed or a new goal waits to be taken (sim loop thread)."""
+        return self._exec is not None or self._fjt_flag.is_set() or self._ph_flag.is_set()
+
     def start(self) -> None:
         self._fjt.start()
         if self._ph is not None:

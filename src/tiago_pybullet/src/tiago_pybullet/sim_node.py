@@ -13,10 +13,17 @@ a subscriber there does not switch the camera on, so a bag holds the frames the 
 
 Faults (issue 7, :mod:`tiago_sim.faults`) are applied by the simulation; a dropped camera frame is neither
 rendered nor published, and fault events (grasp slips) go to this node's log only.
+
+Speed (rtf 0): the loop publishes without rospy's per-message GIL yield (:mod:`~tiago_pybullet.publish_yield`),
+the simulation re-casts the laser and re-renders the camera only when something they see moved, the loop waits
+for a base controller that is late (:data:`CMD_LAG`) and paces idle phases at :data:`IDLE_RTF`, and every
+:data:`PROFILE_PERIOD` s of sim time the node logs where the loop's wall time went
+(:mod:`~tiago_pybullet.loop_profile`).
 """
 from __future__ import annotations
 
 import math
+import threading
 import time
 
 import numpy as np
@@ -38,8 +45,9 @@ from tiago_sim.world_model import load_world
 from tiago_pybullet.msg import Contact, ModelStates
 from tiago_pybullet.srv import Reset, ResetResponse, SetModelState, SetModelStateResponse
 
-from . import messages, preview
+from . import messages, preview, publish_yield
 from .controllers import JointGroupController
+from .loop_profile import LoopProfile
 from .requests import RequestQueue, RequestTimeout
 from .trajectory import Limit
 
@@ -47,6 +55,20 @@ STEPS_PER_STATE = 4          # 240 / 4 = 60 Hz: /clock, /joint_states, odometry,
 STEPS_PER_SCAN = 24          # 10 Hz
 STEPS_PER_MODEL_STATES = 12  # 20 Hz
 STEPS_PER_FRAME_COUNT = 240  # 1 Hz
+PROFILE_PERIOD = 100.0       # s of sim time between two loop profile lines in the log (a mission: ~6)
+# The base's closed loops run in other processes (move_base_lite at 20 Hz, Node A's manoeuvres at 25 Hz, sim time).
+# While a non-zero command is in force and none came for CMD_LAG s of sim time, the loop waits up to CMD_WAIT s of
+# wall time for the next one before stepping on: a controller that a loaded machine delays then sees the sim wait
+# for it (as a real base would not run away from its controller) instead of its last command running on for many
+# sim steps. A controller that stopped sending costs one wait, then its command times out (0.25 s) as before.
+CMD_LAG = 0.1                # s sim: two periods of move_base_lite's controller
+CMD_WAIT = 0.25              # s wall
+# While nothing moves (no joint trajectory followed, base at rest without a command) the mission waits on other
+# processes (planning, a detection, a scan subscription, a goal in flight): wall time bounds those phases, and
+# racing sim time through them at 15x only burns a core they need and turns their sim-time timeouts into a
+# fraction of a wall second. Such idle phases are paced at IDLE_RTF (the real-time factor the mission ran at and
+# its timeouts were set for before the loop got cheaper); any motion runs as fast as the machine allows again.
+IDLE_RTF = 3.0
 GROUPS = {
     "arm_controller": [f"arm_{i}_joint" for i in range(1, 8)],
     "torso_controller": ["torso_lift_joint"],
@@ -75,6 +97,9 @@ class SimNode:
             rospy.loginfo("sim_node: laser_spurious fault: obstacles (r %.2f m) only the laser sees at %s (world)",
                           SPURIOUS_RADIUS, ", ".join(f"({x:.3f}, {y:.3f})" for x, y in self.sim.spurious))
         self.requests = RequestQueue()
+        self._cmd_arrived = threading.Event()     # set by each cmd_vel message (see CMD_LAG)
+        self._waited_for = None                   # command_time of the command the loop last waited after
+        self.command_waits = 0                    # waits made (for the loop profile)
         self.kin = UrdfKinematics()
         self._pub_clock = rospy.Publisher("/clock", Clock, queue_size=10)
         self._pub_js = rospy.Publisher("/joint_states", JointState, queue_size=10)
@@ -109,6 +134,8 @@ class SimNode:
         self._pub_map.publish(messages.occupancy_grid(0.0, build_grid(self.sim.world)))
         self._tf_static.sendTransform(messages.transform(0.0, "map", "odom"))
         self.frames_rendered = 0
+        self.profile = LoopProfile(PROFILE_PERIOD)
+        self._counted = (0, 0, 0, 0, 0)  # laser casts / reuses, camera renders / reuses, cmd_vel waits so far
         for c in self.controllers:
             c.start()
 
@@ -116,6 +143,7 @@ class SimNode:
     def _on_cmd_vel(self, msg: Twist) -> None:
         v, w = msg.linear.x, msg.angular.z
         self.requests.post(lambda: self.sim.command_base(v, w))
+        self._cmd_arrived.set()
 
     def _on_attach(self, req, attach: bool) -> AttachResponse:
         fn = self.sim.attach if attach else self.sim.detach
@@ -195,11 +223,16 @@ class SimNode:
 
     # ----------------------------------------------------------------- the loop
     def spin(self) -> None:
-        """Step and publish until ROS shuts down, pacing to ``rtf`` when it is > 0."""
-        sim = self.sim
-        wall0, sim0 = time.monotonic(), sim.time
+        """Step and publish until ROS shuts down, pacing to ``rtf`` when it is > 0 and to IDLE_RTF at most while
+        nothing moves."""
+        sim, prof = self.sim, self.profile
+        rospy.loginfo("sim_node: %s", publish_yield.install())
+        wall0, sim0, pace = time.monotonic(), sim.time, self.rtf
         while not rospy.is_shutdown():
             self.requests.run_pending()
+            prof.lap("requests")
+            self._await_base_command()
+            prof.lap("waiting for cmd_vel")
             names, q, qd, _ = sim.robot.joint_state()
             qs, qds = dict(zip(names, q)), dict(zip(names, qd))
             pos, vel = {}, {}
@@ -215,14 +248,60 @@ class SimNode:
                     vel.update(out[1])
             if pos:
                 sim.set_joint_targets(pos, vel)
+            prof.lap("controllers")
             sim.step()
+            prof.lap("physics")
             self._publish(sim.steps)
-            if self.rtf > 0:
-                ahead = (sim.time - sim0) / self.rtf - (time.monotonic() - wall0)
+            prof.lap("camera")          # the end of _publish: the camera (other sections lap inside)
+            rate = self._pace()
+            if rate != pace:         # a new pace counts from now: no burst to catch up, no stall
+                wall0, sim0, pace = time.monotonic(), sim.time, rate
+            if pace > 0:
+                ahead = (sim.time - sim0) / pace - (time.monotonic() - wall0)
                 if ahead > 0:
                     time.sleep(ahead)
                 elif ahead < -0.5:   # fell behind (loaded machine): do not try to catch up in a burst
                     wall0, sim0 = time.monotonic(), sim.time
+                prof.lap("pacing" if pace == self.rtf else "idle pacing")
+            if sim.steps % STEPS_PER_FRAME_COUNT == 0:
+                self._log_profile()
+
+    def _pace(self) -> float:
+        """The real-time factor to pace this step at (0 = as fast as possible): ``rtf``, capped at IDLE_RTF while
+        nothing moves."""
+        drive = self.sim.drive
+        idle = (drive.v == 0.0 and drive.w == 0.0 and drive.target(self.sim.time) == (0.0, 0.0)
+                and not any(c.active for c in self.controllers))
+        if not idle:
+            return self.rtf
+        return min(self.rtf, IDLE_RTF) if self.rtf > 0 else IDLE_RTF
+
+    def _await_base_command(self) -> None:
+        """Wait (wall time, bounded) for the base controller's next command when it is late (see CMD_LAG)."""
+        drive, now = self.sim.drive, self.sim.time
+        cmd_time = drive.command_time
+        if now - cmd_time <= CMD_LAG or drive.target(now) == (0.0, 0.0) or self._waited_for == cmd_time:
+            return
+        self._waited_for = cmd_time
+        self._cmd_arrived.clear()
+        self.requests.run_pending()          # applies a command that arrived before the clear
+        if drive.command_time == cmd_time:   # none newer yet: one that comes after the clear sets the event
+            self.command_waits += 1
+            self._cmd_arrived.wait(CMD_WAIT)
+            self.requests.run_pending()
+
+    def _log_profile(self) -> None:
+        sim, prof = self.sim, self.profile
+        prof.count("scans cast", sim.laser.casts - self._counted[0])
+        prof.count("scans reused", sim.laser.reused - self._counted[1])
+        prof.count("frames rendered", sim.camera.renders - self._counted[2])
+        prof.count("frames reused", sim.camera.reused - self._counted[3])
+        prof.count("cmd_vel waits", self.command_waits - self._counted[4])
+        self._counted = (sim.laser.casts, sim.laser.reused, sim.camera.renders, sim.camera.reused, self.command_waits)
+        line = prof.report(sim.time)
+        if line:
+            rospy.loginfo("sim_node: %s", line)
+        prof.lap("profile")
 
     def _publish(self, step: int) -> None:
         sim, now = self.sim, self.sim.time
@@ -233,19 +312,23 @@ class SimNode:
             pose, twist = sim.odometry()
             self._pub_odom.publish(messages.odometry(now, pose, twist))
             self._tf.sendTransform(messages.transform(now, "odom", "base_footprint", *pose))
+            self.profile.lap("publish state")
         for text in sim.pop_fault_events():
             rospy.logwarn("sim_node: %s", text)
         for ev in sim.pop_contacts():
             rospy.loginfo("contact: %s/%s with %s/%s at t=%.3f", ev.model_a, ev.link_a, ev.model_b, ev.link_b,
                           ev.time)
             self._pub_contacts.publish(messages.contact(ev))
+        self.profile.lap("publish other")
         # sensors and ground truth are computed only while someone listens (a scan costs ~4 ms of CPU)
         if step % STEPS_PER_SCAN == 0 and self._pub_scan.get_num_connections() > 0:
             self._pub_scan.publish(messages.laser_scan(now, sim.laser.spec, sim.scan(), STEPS_PER_SCAN * TIMESTEP))
+            self.profile.lap("laser")
         if step % STEPS_PER_MODEL_STATES == 0 and self._pub_models.get_num_connections() > 0:
             self._pub_models.publish(messages.model_states(sim.model_states()))
         if step % STEPS_PER_FRAME_COUNT == 0:
             self._pub_frames.publish(UInt32(self.frames_rendered))
+        self.profile.lap("publish other")
         if step % self.steps_per_frame == 0:
             if self._pub_image.get_num_connections() > 0:
                 if not sim.drop_camera_frame():   # camera_drop_rate fault: a dropped frame is not published
