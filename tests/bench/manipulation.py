@@ -5,9 +5,9 @@ Run:  python tests/bench/manipulation.py [--rounds 1] [--ids 1,2,3] [--rtf 0] [-
 It starts its own roscore + tests/bench/manipulation.launch (sim, move_group, Node B, Node C) on a free port,
 then for each object and round: teleports the robot to the table side facing it, detects (Node B), picks
 (Node C), carries it to its cylinder's docking pose (teleport), places it (Node C). It prints per run the sim and
-wall time of the pick and of the place, the held object's origin in arm_tool_link, the landing offset from the
-cylinder's axis and the detected tag yaw against the object's yaw; then median and p95 over the runs and the sim
-time per feedback stage. Ground truth from /sim/model_states (benchmark only; the nodes never read it).
+wall time of the pick and of the place, the held object's origin in arm_tool_link, the object's offset from the
+cylinder's axis at each stage of the place, robot contacts (/sim/contacts) during the place, the landing offset and
+the detected tag yaw against the object's yaw; then median and p95 over the runs and the sim time per stage. Ground truth from /sim/model_states (benchmark only; the nodes never read it).
 """
 import argparse
 import collections
@@ -72,6 +72,7 @@ def bench(rounds, ids, yaw_offset):
     times = collections.defaultdict(list)
     stage_sim = collections.defaultdict(list)
     landing, yaw_err, fails = collections.defaultdict(list), collections.defaultdict(list), 0
+    from tiago_pybullet.msg import Contact
     from tiago_pybullet.srv import SetModelState
     set_state = rospy.ServiceProxy("/sim/set_model_state", SetModelState)
     for r in range(rounds):
@@ -101,8 +102,17 @@ def bench(rounds, ids, yaw_offset):
             def on_stage(stage, tag_id=tag_id):
                 if stage.endswith(": planning") or stage == "detach":
                     track.append("%s %.3f" % (stage.split(":")[0], mt.landing_offset(tag_id)))
+                if stage == "release: executing":     # where the held object and the base are at the release
+                    track.append("(held in tool %s, base drift %.3f m)" % (
+                        "(%.3f, %.3f, %.3f)" % mt.held_in_tool(tf_buffer, tag_id), mt.base_drift(tf_buffer)))
+            contacts = []
+            sub = rospy.Subscriber("/sim/contacts", Contact, lambda c: contacts.append(
+                "%s/%s-%s/%s at %s" % (c.model_1, c.link_1, c.model_2, c.link_2, track[-1].split()[0] if track else "-")))
             state, text, sim, wall, stages = run_goal(man, goal, on_stage=on_stage)
             rospy.sleep(2.0)
+            sub.unregister()
+            if contacts:
+                print("    robot contacts during the place: " + "; ".join(contacts), flush=True)
             print("    offset from the axis (m) at the start of each stage: " + ", ".join(track), flush=True)
             off = mt.landing_offset(tag_id)
             print("round %d ID %d place: %s, sim %.1f s, wall %.1f s, landed %.3f m from the axis: %s"
@@ -122,8 +132,9 @@ def bench(rounds, ids, yaw_offset):
     for k, v in landing.items():
         print("landing offset ID %d: %s" % (k, stats(np.asarray(v) * 100, "cm")))
     for k, v in sorted(yaw_err.items()):
-        print("tag %d yaw - offset %.0f deg - object yaw: median %.1f deg (n=%d)"
-              % (k, yaw_offset, np.median(v), len(v)))
+        r = np.radians(v)
+        print("tag %d yaw - offset %.0f deg - object yaw: circular mean %.1f deg, max |.| %.1f deg (n=%d)"
+              % (k, yaw_offset, np.degrees(np.arctan2(np.sin(r).mean(), np.cos(r).mean())), np.abs(v).max(), len(v)))
     print("sim time per stage (sum over the runs / runs):")
     for k, v in sorted(stage_sim.items(), key=lambda kv: -sum(kv[1])):
         print("  %-32s %6.1f s" % (k, sum(v) / max(rounds, 1)))

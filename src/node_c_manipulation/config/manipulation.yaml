@@ -21,10 +21,12 @@ scale_factor: 2.5
 min_height: 0.05
 # Collision objects start this far above the table so a resting or lifted object is not "in" the table box.
 bottom_clearance: 0.01
-# The apriltag_ros frame of each tag is turned by this much about its z relative to the object's frame (the tag
-# image is mounted upside down with respect to the object's x axis, as the detector tests measure); the object's
-# yaw is the tag's yaw minus this.
-tag_yaw_offset_deg: 180.0
+# The apriltag_ros frame of each tag is turned by this much about its z relative to the object's frame; the object's
+# yaw is the tag's yaw minus this. 0: the sim draws the tag images in the official AprilTag orientation (tags.py),
+# so the detected tag frame is the object's frame. Measured by ground truth (tests/bench/manipulation.py and
+# tests/integration/node_c_goals.test): detected tag yaw - object yaw = -0.2..+1.6 deg for IDs 1-7 (it was 180
+# while the textures were drawn turned by pi, which put the triangle's grasp 3 cm off its centre).
+tag_yaw_offset_deg: 0.0
 # Where the tag sits on the object, in the object's frame (x, y): the triangle's is 1.5 cm off its axis.
 tag_offsets: {2: [0.015, 0.0]}
 # Top grasps: the fingers close along this axis of the object's frame (deg): across the triangle's 0.07 m width
@@ -43,13 +45,24 @@ top_offsets: {n: 0.315, m: 0.10}
 side_offsets: {n: 0.08, m: 0.07, p: -0.26, q: 0.06}
 
 # Joint configurations [torso, arm_1..arm_7] (facts/tiago.md): "extended" is unfold_arm, "tucked" is home.
+# IDs for which the place starts from the extended configuration (not in the report): from extended, IK (seeded by
+# the current state) finds the pick's arm posture, in which the wrist holds a top-grasped object's weight; from
+# tucked it may choose one that loads arm_5 (3 N m) beyond what it can hold (measured: arm_5 sags 0.5 rad).
+place_extend_first_ids: [2, 3]
 # For the blue cylinder (ID 1) the extended configuration is bent at arm_4 to keep the arm clear of the wall W17.
 place_extended_id1: [0.30, 0.21, -0.2, -2.2, 1.6, -1.57, 0.2, 0.0]
 # Side-grasped objects (the hexagon): release heights tried in turn above the requested one (m); IK for a low
-# horizontal tool 0.45 m ahead sometimes fails (measured), a little higher it rarely does.
-side_place_raises: [0.0, 0.02, 0.04]
-# After releasing, the tool backs off this far (up for top grasps, back for side) before the arm folds.
+# horizontal tool 0.45 m ahead fails at the requested height (measured, every run), a little higher it rarely does;
+# the lower the release, the less the object bounces off centre when it drops onto the top.
+side_place_raises: [0.0, 0.01, 0.02, 0.04]
+# After releasing, the tool backs off this far (up for top grasps) before the arm folds.
 retreat: 0.08
+# Side grasps (the hexagon) back off up, then back (m): the fingertips reach 0.05 m past the object's axis, so a
+# horizontal back-off of 0.08 left them at its near face and the arm's fold dragged it 9 cm off the cylinder's
+# axis (measured, tests/bench/manipulation.py: centred until the fold, 8.8 cm off after). Going up by 0.10 clears
+# its top (0.05 above the tool), then 0.05 back takes the fingertips off its top (a longer straight back-off
+# reaches the workspace edge close to the body: IK fails).
+side_retreat: {up: 0.10, back: 0.05}
 
 # Links the held object may touch in the planning scene (TIAGo MoveIt's gripper links and the wrist).
 touch_links: [gripper_link, gripper_left_finger_link, gripper_right_finger_link, gripper_grasping_frame,
@@ -61,14 +74,37 @@ gripper_closed: 0.0
 # Placing cylinders as collision objects: r 0.21, h 0.69 (facts/world.md), padded by 2 cm.
 cylinder: {radius: 0.21, height: 0.69, margin: 0.02}
 
-# Planning (moveit_lite): time per plan (s), attempts, velocity/acceleration scaling, Cartesian step (m), and how
-# many times a failed plan is retried (IK restarts are random, so a second try often succeeds).
-# Velocity scaling 0.5: moveit_lite's limits are MoveIt's override (arm_3/4 4.58 rad/s), which the simulated
-# controllers refuse above the URDF's (arm_3/4 2.35, arm_1 1.95); 0.5 keeps every joint under the URDF limit.
-planning: {time: 5.0, attempts: 3, velocity_scaling: 0.5, acceleration_scaling: 0.8, eef_step: 0.01,
-           min_cartesian_fraction: 0.95, retries: 3, execution_tolerance: 0.02}
+# Planning (moveit_lite): attempts per request, velocity/acceleration scaling, Cartesian step (m).
+# Velocity scaling 1.0: moveit_lite caps its limits at the URDF's that the simulated controllers enforce (arm_1 1.95,
+# arm_3/4 2.35 rad/s), so full speed is within what the controllers accept (it was 0.5 while the MoveIt overrides,
+# 4.58 rad/s, were above them). Acceleration scaling 1.0: moveit_lite's joint_limits accelerations (3 rad/s^2 arm,
+# 0.2 m/s^2 torso) are the ones its config says the sim's position controllers track.
+# A failed plan is retried (each attempt logged, the abort message lists them): with each planning time of `times`
+# (s wall; IK restarts and OMPL are random, so a second try often succeeds), then each alternative target of the
+# stage (approach_raises below, side_place_raises, the finger turns of a top grasp), then each of
+# `fallback_planners` (OMPL geometric planners moveit_lite offers) on the nominal target with the longest time.
+# A plan whose execution fails counts as a failed attempt; the next plans from where the arm stopped.
+# (PRM is not among the fallbacks: a moveit_lite PRM request with 10 s allowed did not return within 200 s.)
+# place_fold_velocity_scaling: the fold after a place (extended, tucked), beside the cylinders: at 1.0 the fingers
+# touched a cylinder in 3 of 12 place folds (tests/bench/manipulation.py, /sim/contacts), at 0.5 in none of 4.
+planning: {times: [5.0, 10.0], fallback_planners: [BKPIECE1, RRT], attempts: 3, velocity_scaling: 1.0,
+           place_fold_velocity_scaling: 0.5, acceleration_scaling: 1.0, eef_step: 0.01, min_cartesian_fraction: 0.95,
+           execution_tolerance: 0.02}
 # execution_tolerance (rad): a trajectory the controller calls failed is still accepted when every joint ended within
 # this of its end point (the wrist, 3 N m, holding an object ends a few mrad off: measured 3.4 mrad).
+# Pick approach alternatives: extra height (m) of the approach pose above the report's n, tried in turn when the
+# nominal one cannot be planned (the descent then starts higher; it ends at the same grasp pose).
+approach_raises: [0.0, 0.04]
+# When the straight descent from the approach pose is not feasible (the approach's IK chose a posture from which
+# it meets a joint limit), go to the extended configuration and approach again, this many times; then plan the
+# descent in joint space (a narrow passage between the open fingers and the object: slow, often times out).
+descend_reapproaches: 1
+
+# Grasp verification (gap = distance between the fingers, sum of both finger joints, /joint_states): after closing,
+# a gap below min_gap means the fingers met (the object was missed: the objects are 0.05-0.07 wide); once held, a
+# gap that closed by more than max_closing since the grasp means the object slipped out (the fingers, still
+# commanded closed, close on nothing at 0.05 m/s each).
+grasp_check: {min_gap: 0.01, max_closing: 0.006}
 
 # Physical attachment (/link_attacher_node/attach): robot model and link (the course's), object links by tag ID.
 attach: {robot_model: tiago, robot_link: arm_7_link,

@@ -6,17 +6,22 @@ Frames: model poses from /sim/model_states are in the world frame; map = world +
 """
 import math
 import os
+import time
 
+import actionlib
 import numpy as np
 import rospkg
 import rospy
 import tf2_geometry_msgs  # noqa: F401  (PoseStamped transforms)
 import yaml
+from control_msgs.msg import FollowJointTrajectoryAction, FollowJointTrajectoryGoal
 from gazebo_ros_link_attacher.srv import Attach, AttachRequest
 from geometry_msgs.msg import Pose, PoseStamped
 from pick_place_msgs.msg import DetectionGoal, ManipulationGoal
+from sensor_msgs.msg import JointState
 from tf.transformations import euler_from_quaternion, quaternion_from_matrix
 from tiago_pybullet.srv import SetModelState
+from trajectory_msgs.msg import JointTrajectoryPoint
 
 from node_a_mission.place import docking_pose, place_point
 from perception_nav_truth import (OBJECT_OF_TAG, model_states, move_joints, place_robot_map, pose_matrix,
@@ -28,6 +33,7 @@ MODEL = {1: "Hexagon", 2: "Triangle", 3: "cube"}
 CYLINDER = {1: (12.587, -0.354), 2: (11.587, -0.354), 3: (10.587, -0.354)}   # blue, green, red (map)
 HALF_WIDTH = {1: 0.03, 2: 0.035, 3: 0.025}
 CYL_R, CYL_H = 0.21, 0.69
+FINGERS = ["gripper_left_finger_joint", "gripper_right_finger_joint"]
 TABLE_MAP = (7.369, 8.281, -3.440, -2.527)      # pick table top, x and y bounds in map
 
 
@@ -57,11 +63,27 @@ def go_to_table_side(tag_id):
     rospy.sleep(0.5)
 
 
-def detect(det_client, tag_id, timeout=60.0):
-    """A Node B goal for ``tag_id``; returns its result (asserts it came back)."""
-    det_client.send_goal(DetectionGoal(target_id=tag_id, timeout=10.0))
-    assert det_client.wait_for_result(rospy.Duration(timeout)), "no /detection result"
-    return det_client.get_result()
+def detect(det_client, tag_id, timeout=60.0, tries=3):
+    """A Node B goal for ``tag_id``, sent again (up to ``tries``) while the target is not found (the first frames
+    after the camera starts can come late on a loaded machine); returns the last result."""
+    for _ in range(tries):
+        det_client.send_goal(DetectionGoal(target_id=tag_id, timeout=10.0))
+        assert wait_wall(det_client, timeout), "no /detection result within %.0f s" % timeout
+        result = det_client.get_result()
+        if result is not None and result.found:
+            return result
+        rospy.logwarn("detect: ID %d not found (%s); asking again", tag_id, det_client.get_goal_status_text())
+    return result
+
+
+def wait_wall(client, seconds):
+    """Wait for an action result up to ``seconds`` of wall time (sim time runs several times faster while nodes
+    plan, so a sim-time timeout would end early); True when it came."""
+    deadline = time.time() + seconds
+    while time.time() < deadline:
+        if client.wait_for_result(rospy.Duration(0.1)):
+            return True
+    return False
 
 
 def pick_goal(tag_id, detection):
@@ -69,12 +91,38 @@ def pick_goal(tag_id, detection):
                             poses=detection.poses)
 
 
+_gripper = []
+
+
+def command_fingers(positions, duration, wall_timeout=20.0):
+    """One gripper_controller goal (finger positions, m) on a client kept for the whole test, waited for in wall
+    time and sent once more if it got lost (a goal sent right after a client connects can be)."""
+    if not _gripper:
+        _gripper.append(actionlib.SimpleActionClient("/gripper_controller/follow_joint_trajectory",
+                                                     FollowJointTrajectoryAction))
+        assert _gripper[0].wait_for_server(rospy.Duration(30.0)), "gripper_controller not available"
+    goal = FollowJointTrajectoryGoal()
+    goal.trajectory.joint_names = list(FINGERS)
+    goal.trajectory.points = [JointTrajectoryPoint(positions=list(positions),
+                                                   time_from_start=rospy.Duration(duration))]
+    for _ in range(2):
+        _gripper[0].send_goal(goal)
+        if wait_wall(_gripper[0], wall_timeout / 2):
+            return
+    raise AssertionError("gripper_controller did not finish a %s goal" % list(positions))
+
+
 def carry_to(tag_id, x, y, yaw):
     """Teleport the robot holding object ``tag_id`` to map pose (x, y, yaw) (test hook instead of driving).
 
     A teleport would leave the held object behind, dragged through the walls by its fixed constraint, so the
     physical attachment is lifted for the jump and remade with the object at the same pose relative to the base.
+    The fingers are held where they are meanwhile (they are commanded closed, and would close on the empty space
+    the object leaves for an instant), then commanded closed again, as Node C left them.
     """
+    js = rospy.wait_for_message("/joint_states", JointState, timeout=10.0)
+    q = dict(zip(js.name, js.position))
+    command_fingers([q[f] for f in FINGERS], 0.1)
     poses, _ = model_states()
     rel = np.linalg.inv(pose_matrix(poses["tiago"])) @ pose_matrix(poses[MODEL[tag_id]])
     req = AttachRequest("tiago", "arm_7_link", MODEL[tag_id], MODEL[tag_id] + "_link")
@@ -89,6 +137,7 @@ def carry_to(tag_id, x, y, yaw):
     res = rospy.ServiceProxy("/sim/set_model_state", SetModelState)(model_name=MODEL[tag_id], pose=pose)
     assert res.success, res.status_message
     assert rospy.ServiceProxy("/link_attacher_node/attach", Attach)(req).ok
+    command_fingers([0.0, 0.0], 1.2)
     rospy.sleep(1.0)
 
 
@@ -152,3 +201,11 @@ def tag_yaw_errors(detection, tf_buffer, offset_deg):
         err = math.degrees(tag_yaw - math.radians(offset_deg) - obj_yaw)
         out[int(tag_id)] = (err + 180.0) % 360.0 - 180.0
     return out
+
+
+def base_drift(tf_buffer):
+    """Distance (m) between where TF (map -> base_footprint) and the ground truth put the robot's base."""
+    t = tf_buffer.lookup_transform("map", "base_footprint", rospy.Time(0), rospy.Duration(5.0)).transform.translation
+    p = pose_of("tiago")[0].position
+    x, y = world_to_map(p.x, p.y)
+    return math.hypot(t.x - x, t.y - y)

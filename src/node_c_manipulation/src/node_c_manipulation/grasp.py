@@ -141,3 +141,12 @@ def retreat_pose(tag_id, pose, distance):
         return Pose((x, y, z + distance), pose.orientation)
     yaw = math.atan2(y, x)
     return Pose((x - distance * math.cos(yaw), y - distance * math.sin(yaw), z), pose.orientation)
+
+
+def side_retreat_poses(pose, up, back):
+    """After releasing a side-grasped object: tool straight up by ``up`` (the open fingers slide off its sides and
+    clear its top), then back by ``back`` along the approach direction, at that height (m, base_footprint)."""
+    x, y, z = pose.position
+    yaw = math.atan2(y, x)
+    return [Pose((x, y, z + up), pose.orientation),
+            Pose((x - back * math.cos(yaw), y - back * math.sin(yaw), z + up), pose.orientation)]

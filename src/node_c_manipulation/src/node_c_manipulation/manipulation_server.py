@@ -1,32 +1,49 @@
 """The Manipulation action server (``/manipulation``, pick_place_msgs/Manipulation) on moveit_lite.
 
 Modes: COLLISIONS_ONLY adds this view's collision objects; PICK adds them and runs the report's pick routine on
-``arm_torso``; PLACE adds the placing cylinders and runs the place routine. Every failure ends the goal aborted
-with the stage and the reason; feedback names the stage (``<stage>: planning`` / ``<stage>: executing`` while a
-motion is planned and run). Poses are ``arm_tool_link`` targets in base_footprint.
+``arm_torso``; PLACE adds the placing cylinders and runs the place routine. Poses are ``arm_tool_link`` targets in
+base_footprint.
+
+Every goal ends in a terminal state with a text: a malformed goal (unknown mode or ID, NaN poses, arrays of
+different lengths, frames TF cannot transform, a place of an object not held) is aborted at stage ``goal`` before
+anything moves or the planning scene changes; a failed stage aborts with that stage and the reason; a cancel ends
+preempted with the stage it interrupted, the arm stopped. Feedback names the stage (``<stage>: planning`` /
+``<stage>: executing`` while a motion is planned and run).
+
+Grasp verification (stage ``verify_grasp``) reads the finger gap on /joint_states after the close, after the lift
+and at the end of the pick, and before a place. On a miss or a slip the robot is left safe (gripper open, object
+detached in the scene and physically, arm tucked) and the goal is aborted at ``verify_grasp``: the caller
+re-detects and sends the pick again.
 """
 import math
 import time
+from collections import OrderedDict
 
 import actionlib
 import moveit_lite as moveit_commander
 import rospy
 import tf2_ros
+from actionlib_msgs.msg import GoalStatus
 from control_msgs.msg import FollowJointTrajectoryAction, FollowJointTrajectoryGoal
 from gazebo_ros_link_attacher.srv import Attach, AttachRequest
+from moveit_lite.errors import ErrorCode
+from moveit_lite.msg import ExecuteTrajectoryAction, ExecuteTrajectoryGoal
 from pick_place_msgs.msg import ManipulationAction, ManipulationFeedback, ManipulationGoal, ManipulationResult
 from tf.transformations import quaternion_from_euler
 from trajectory_msgs.msg import JointTrajectoryPoint
 
-from node_c_manipulation import grasp
+from node_c_manipulation import grasp, grasp_check
+from node_c_manipulation.attempts import planning_attempts
 from node_c_manipulation.collision_objects import (CollisionObject, detected_object, estimated_height, object_centre,
                                                    object_name, place_cylinder, table_box)
+from node_c_manipulation.fingers import FINGER_JOINTS, FingerGauge
+from node_c_manipulation.goal_check import GoalError, check_goal
 from node_c_manipulation.scene import Scene, pose_stamped
 
 EEF = "arm_tool_link"
-GRIPPER_JOINTS = ("gripper_left_finger_joint", "gripper_right_finger_joint")
 GRIPPER_TIME = 1.2        # s: 0.044 m at the fingers' 0.05 m/s
 FRAME = "base_footprint"
+TF_TIMEOUT = 2.0          # s (sim) to wait for a transform of a goal's pose
 
 
 class StageError(Exception):
@@ -52,6 +69,7 @@ class ManipulationServer:
         self.held = None
         self.tf_buffer = tf2_ros.Buffer(rospy.Duration(30.0))
         self.tf_listener = tf2_ros.TransformListener(self.tf_buffer)
+        self.fingers = FingerGauge()
         self._connect(connect_timeout)
         self.scene = Scene(self.scene_interface, self.tf_buffer, FRAME)
         self._add_table()
@@ -60,7 +78,8 @@ class ManipulationServer:
         self.server = actionlib.SimpleActionServer("/manipulation", ManipulationAction, execute_cb=self.execute,
                                                    auto_start=False)
         self._stage = ""
-        self._stage_started = time.time()
+        self._marks = []
+        self._recovering = False
         self.server.start()
         rospy.loginfo("node_c: /manipulation ready")
 
@@ -73,19 +92,22 @@ class ManipulationServer:
                 self.robot = moveit_commander.RobotCommander()
                 self.scene_interface = moveit_commander.PlanningSceneInterface()
                 self.arm = moveit_commander.MoveGroupCommander("arm_torso")
-                self.gripper = moveit_commander.MoveGroupCommander("gripper")
                 break
             except Exception as err:   # moveit_lite raises when move_group is not up yet
                 if time.time() > deadline or rospy.is_shutdown():
                     raise RuntimeError("node_c: move_group not available after %.0f s: %s" % (timeout, err))
                 rospy.logwarn_throttle(10.0, "node_c: waiting for move_group: %s" % err)
                 time.sleep(1.0)
+        # Trajectories are executed through move_group's action directly (what MoveGroupCommander.execute sends) so
+        # that a cancel of the goal can stop the arm mid-motion.
+        self.exec_client = actionlib.SimpleActionClient("/move_group/execute_trajectory", ExecuteTrajectoryAction)
         self.gripper_client = actionlib.SimpleActionClient("/gripper_controller/follow_joint_trajectory",
                                                            FollowJointTrajectoryAction)
-        if not self.gripper_client.wait_for_server(rospy.Duration(30.0)):
-            raise RuntimeError("node_c: /gripper_controller/follow_joint_trajectory not available")
+        for client in (self.exec_client, self.gripper_client):
+            if not client.wait_for_server(rospy.Duration(30.0)):
+                raise RuntimeError("node_c: %s not available" % client.action_client.ns)
         plan = self.cfg["planning"]
-        self.arm.set_planning_time(float(plan["time"]))
+        self.planner = self.arm.get_planner_id()
         self.arm.set_num_planning_attempts(int(plan["attempts"]))
         self.arm.set_max_velocity_scaling_factor(float(plan["velocity_scaling"]))
         self.arm.set_max_acceleration_scaling_factor(float(plan["acceleration_scaling"]))
@@ -113,98 +135,173 @@ class ManipulationServer:
     # -- helpers ------------------------------------------------------------------------------------------------
     def _feedback(self, stage):
         self._stage = stage
+        self._marks.append((stage.split(":")[0], rospy.Time.now().to_sec()))
         self.server.publish_feedback(ManipulationFeedback(stage=stage))
 
+    def _stage_summary(self, end):
+        """'stage s, ...' of the sim time spent in each stage of this goal (stages merged by name)."""
+        spent = OrderedDict()
+        for (stage, t), nxt in zip(self._marks, [m[1] for m in self._marks[1:]] + [end]):
+            spent[stage] = spent.get(stage, 0.0) + nxt - t
+        return ", ".join("%s %.1f" % kv for kv in spent.items())
+
+    def _preempt_requested(self):
+        """A cancel is honoured except while recovering from a failed pick (which leaves the robot safe)."""
+        return not self._recovering and (self.server.is_preempt_requested() or rospy.is_shutdown())
+
     def _check_preempt(self):
-        if self.server.is_preempt_requested() or rospy.is_shutdown():
-            self.arm.stop()
+        if self._preempt_requested():
             raise Preempted()
 
-    def _go_target(self, stage, set_target):
-        """Plan to a target set by ``set_target(arm)`` and execute it; raises StageError on failure."""
-        retries = int(self.cfg["planning"].get("retries", 1))
-        for attempt in range(1, retries + 1):
-            self._check_preempt()
-            self._feedback("%s: planning" % stage)
-            set_target(self.arm)
-            ok, traj, planning_time, error = self.arm.plan()
-            self.arm.clear_pose_targets()
-            if ok:
-                break
-            rospy.logwarn("node_c: %s: planning attempt %d/%d failed (error %s)", stage, attempt, retries,
-                          getattr(error, "val", error))
-        else:
-            raise StageError(stage, "planning failed %d times (last error %s, %.2f s)"
-                             % (retries, getattr(error, "val", error), planning_time))
-        self._execute(stage, traj, "the planned trajectory")
+    def _go_target(self, stage, targets):
+        """Plan to one of ``targets`` and execute it; raises StageError when every attempt fails.
+
+        :param targets: list of (label, set_target(arm)); the first is the nominal target, the others alternatives
+            (another approach offset). Attempts follow :func:`~node_c_manipulation.attempts.planning_attempts`:
+            more planning time, then the alternatives, then the fallback planners. A plan whose execution fails
+            (e.g. the torque-limited wrist could not hold the posture IK chose) counts as a failed attempt too: the
+            next one plans from where the arm stopped. Returns the index of the target reached.
+        """
+        plan = self.cfg["planning"]
+        attempts = planning_attempts(self.planner, plan["times"], len(targets), plan.get("fallback_planners", []))
+        labels = [label for label, _ in targets]
+        tried = []
+        try:
+            for n, a in enumerate(attempts, 1):
+                self._check_preempt()
+                self._feedback("%s: planning" % stage)
+                self.arm.set_planner_id(a.planner)
+                self.arm.set_planning_time(a.time)
+                targets[a.target][1](self.arm)
+                ok, traj, _, error = self.arm.plan()
+                self.arm.clear_pose_targets()
+                if ok:
+                    try:
+                        self._execute(stage, traj, "the planned trajectory")
+                    except StageError as err:
+                        tried.append("%s: %s" % (a.describe(labels), err))
+                    else:
+                        if n > 1:
+                            rospy.loginfo("node_c: %s: reached at attempt %d/%d (%s) after %s", stage, n,
+                                          len(attempts), a.describe(labels), "; ".join(tried))
+                        return a.target
+                else:
+                    tried.append("%s: %s" % (a.describe(labels), ErrorCode.name(getattr(error, "val", error))))
+                rospy.logwarn("node_c: %s: attempt %d/%d failed (%s)", stage, n, len(attempts), tried[-1])
+        finally:
+            self.arm.set_planner_id(self.planner)
+        raise StageError(stage, "failed after %d attempts: %s" % (len(attempts), "; ".join(tried)))
 
     def _execute(self, stage, traj, what):
-        """Run a trajectory. A controller that ends a hair off its goal (the torque-limited wrist holding an
-        object sags a few mrad) is accepted when every joint is within ``execution_tolerance`` rad of the end."""
+        """Run a trajectory through move_group, stopping it when the goal is cancelled. A controller that ends a
+        hair off its goal (the torque-limited wrist holding an object sags a few mrad) is accepted when every joint
+        is within ``execution_tolerance`` rad of the end."""
         self._check_preempt()
         self._feedback("%s: executing" % stage)
-        if self.arm.execute(traj, wait=True):
+        points = traj.joint_trajectory.points
+        if not points:
+            raise StageError(stage, "%s is empty" % what)
+        self.exec_client.send_goal(ExecuteTrajectoryGoal(trajectory=traj))
+        deadline = rospy.Time.now() + points[-1].time_from_start + rospy.Duration(30.0)
+        while not self.exec_client.wait_for_result(rospy.Duration(0.05)):
+            if self._preempt_requested():
+                self.exec_client.cancel_goal()
+                self.exec_client.wait_for_result(rospy.Duration(5.0))
+                raise Preempted()
+            if rospy.Time.now() > deadline:
+                self.exec_client.cancel_goal()
+                raise StageError(stage, "execution of %s did not end within its duration + 30 s" % what)
+        if self.exec_client.get_state() == GoalStatus.SUCCEEDED:
             return
-        end = traj.joint_trajectory.points[-1].positions if traj.joint_trajectory.points else []
+        result = self.exec_client.get_result()
+        reason = result.message if result else self.exec_client.get_goal_status_text()
+        end = points[-1].positions
         current = dict(zip(self.arm.get_active_joints(), self.arm.get_current_joint_values()))
         errors = [abs(current[n] - v) for n, v in zip(traj.joint_trajectory.joint_names, end) if n in current]
         tolerance = float(self.cfg["planning"]["execution_tolerance"])
         if errors and max(errors) <= tolerance:
-            rospy.logwarn("node_c: %s: controller reported a failure but the arm is %.4f rad from the end: accepted",
-                          stage, max(errors))
+            rospy.logwarn("node_c: %s: controller reported '%s' but the arm is %.4f rad from the end: accepted",
+                          stage, reason, max(errors))
             return
-        raise StageError(stage, "execution of %s failed (%s)" % (
-            what, "the arm is %.3f rad from its end" % max(errors) if errors else "no end state"))
+        raise StageError(stage, "execution of %s failed (%s; %s)" % (
+            what, reason, "the arm is %.3f rad from its end" % max(errors) if errors else "no end state"))
+
+    def _go_poses(self, stage, alternatives):
+        """Plan to the first reachable of ``alternatives`` [(label, grasp.Pose)]; returns its index."""
+        return self._go_target(stage, [(label, lambda arm, p=pose: arm.set_pose_target(
+            pose_stamped(FRAME, p.position, p.orientation), EEF)) for label, pose in alternatives])
 
     def _go_pose(self, stage, pose):
-        self._go_target(stage, lambda arm: arm.set_pose_target(
-            pose_stamped(FRAME, pose.position, pose.orientation), EEF))
+        self._go_poses(stage, [("", pose)])
 
     def _go_named(self, stage, name):
-        self._go_target(stage, lambda arm: arm.set_named_target(name))
+        self._go_target(stage, [("", lambda arm: arm.set_named_target(name))])
 
     def _go_joints(self, stage, values):
-        self._go_target(stage, lambda arm: arm.set_joint_value_target([float(v) for v in values]))
+        self._go_target(stage, [("", lambda arm: arm.set_joint_value_target([float(v) for v in values]))])
 
-    def _go_linear(self, stage, poses):
-        """Straight-line tool motion through ``poses`` (Cartesian path); falls back to planning to the last."""
+    def _go_linear(self, stage, poses, detour=None):
+        """Straight-line tool motion through ``poses`` (Cartesian path). When it cannot be followed to the end:
+        the straight line through ``detour`` (poses ending where ``poses`` end, e.g. back along the way the tool
+        came), then planning to each pose."""
         self._check_preempt()
         self._feedback("%s: planning" % stage)
         plan = self.cfg["planning"]
-        waypoints = [pose_stamped(FRAME, p.position, p.orientation).pose for p in poses]
-        traj, fraction = self.arm.compute_cartesian_path(waypoints, float(plan["eef_step"]), 0.0)
-        if fraction >= float(plan["min_cartesian_fraction"]):
-            self._execute(stage, traj, "the Cartesian path")
-            return
-        rospy.logwarn("node_c: %s: Cartesian path reached only %.0f %%, planning to the end pose instead",
-                      stage, 100 * fraction)
+        for n, path in enumerate([poses] + ([detour] if detour else [])):
+            waypoints = [pose_stamped(FRAME, p.position, p.orientation).pose for p in path]
+            traj, fraction = self.arm.compute_cartesian_path(waypoints, float(plan["eef_step"]), 0.0)
+            if fraction >= float(plan["min_cartesian_fraction"]):
+                self._execute(stage, traj, "the Cartesian path")
+                return
+            rospy.logwarn("node_c: %s: %s Cartesian path reached only %.0f %%", stage,
+                          "the detour's" if n else "the", 100 * fraction)
+        rospy.logwarn("node_c: %s: planning to the end pose instead", stage)
         for pose in poses:
             self._go_pose(stage, pose)
 
+    def _linear_if_possible(self, stage, poses):
+        """Straight-line tool motion through ``poses`` when the whole Cartesian path is feasible; False (and no
+        motion) otherwise."""
+        self._check_preempt()
+        self._feedback("%s: planning" % stage)
+        waypoints = [pose_stamped(FRAME, p.position, p.orientation).pose for p in poses]
+        traj, fraction = self.arm.compute_cartesian_path(waypoints, float(self.cfg["planning"]["eef_step"]), 0.0)
+        if fraction < float(self.cfg["planning"]["min_cartesian_fraction"]):
+            rospy.logwarn("node_c: %s: the Cartesian path reached only %.0f %%: skipped", stage, 100 * fraction)
+            return False
+        self._execute(stage, traj, "the Cartesian path")
+        return True
+
     def _gripper(self, stage, opening):
-        """Move both fingers to ``opening`` (m) through the gripper controller; returns the measured opening.
+        """Move both fingers to ``opening`` (m each) through the gripper controller; returns the measured gap (m).
 
         Straight to the controller, not through planning: closed fingers intersect the held object's collision
         object, so a planned close would be refused. Fingers that stop on the object end the goal short of its
-        target; the measured opening tells whether they did.
+        target; the measured gap tells whether they did.
         """
         self._check_preempt()
         self._feedback("%s: executing" % stage)
         goal = FollowJointTrajectoryGoal()
-        goal.trajectory.joint_names = list(GRIPPER_JOINTS)
+        goal.trajectory.joint_names = list(FINGER_JOINTS)
         goal.trajectory.points = [JointTrajectoryPoint(positions=[float(opening)] * 2,
                                                        time_from_start=rospy.Duration(GRIPPER_TIME))]
         self.gripper_client.send_goal(goal)
-        if not self.gripper_client.wait_for_result(rospy.Duration(GRIPPER_TIME + 10.0)):
-            self.gripper_client.cancel_goal()
-            raise StageError(stage, "the gripper controller did not finish within %.0f s" % (GRIPPER_TIME + 10))
+        deadline = rospy.Time.now() + rospy.Duration(GRIPPER_TIME + 10.0)
+        while not self.gripper_client.wait_for_result(rospy.Duration(0.05)):
+            if self._preempt_requested():
+                self.gripper_client.cancel_goal()
+                raise Preempted()
+            if rospy.Time.now() > deadline:
+                self.gripper_client.cancel_goal()
+                raise StageError(stage, "the gripper controller did not finish within %.0f s" % (GRIPPER_TIME + 10))
         rospy.sleep(0.2)
-        return self._finger_gap()
+        return self._gap(stage)
 
-    def _finger_gap(self):
-        """Per-finger opening (m) as the robot measures it (/joint_states, through moveit_lite)."""
-        values = self.gripper.get_current_joint_values()
-        return sum(values) / len(values)
+    def _gap(self, stage):
+        try:
+            return self.fingers.gap()
+        except RuntimeError as err:
+            raise StageError(stage, str(err))
 
     def _attach_service(self, service, stage, tag_id):
         model, link = self.cfg["attach"]["objects"][int(tag_id)]
@@ -217,7 +314,17 @@ class ManipulationServer:
         except (rospy.ServiceException, rospy.ROSException) as err:
             raise StageError(stage, "%s failed: %s" % (service.resolved_name, err))
 
-    # -- collision objects ------------------------------------------------------------------------------------
+    # -- goal input -----------------------------------------------------------------------------------------------
+    def _in_frame(self, ps, what):
+        """``ps`` in base_footprint (an empty frame means base_footprint); GoalError when TF cannot say."""
+        if ps.header.frame_id in ("", FRAME):
+            return ps
+        try:
+            return self.tf_buffer.transform(ps, FRAME, rospy.Duration(TF_TIMEOUT))
+        except tf2_ros.TransformException as err:
+            raise GoalError("%s in frame '%s' cannot be transformed to %s: %s"
+                            % (what, ps.header.frame_id, FRAME, err))
+
     def _estimate(self, tag_id, pose):
         """(centre, height, yaw) of a detected object from its tag pose (base_footprint)."""
         p, q = pose.pose.position, pose.pose.orientation
@@ -226,19 +333,16 @@ class ManipulationServer:
         offset = self.cfg.get("tag_offsets", {}).get(int(tag_id), (0.0, 0.0))
         return object_centre((p.x, p.y, p.z), yaw, offset, height, self.table_z), height, yaw
 
-    def _view_objects(self, goal):
-        """Clear earlier views, re-add the table where it is now, add this view's objects; returns estimates."""
+    def _view_objects(self, ids, sizes, poses):
+        """Clear earlier views, re-add the table where it is now, add this view's objects; returns estimates.
+
+        ``poses`` are already in base_footprint, so nothing here can fail half-way for a bad frame."""
         self._feedback("collision_objects")
-        if len(goal.ids) != len(goal.sizes) or len(goal.ids) != len(goal.poses):
-            raise StageError("collision_objects", "ids (%d), sizes (%d) and poses (%d) differ in length"
-                             % (len(goal.ids), len(goal.sizes), len(goal.poses)))
         estimates = {}
         try:
             self.scene.clear_world()
             self._add_table()
-            for tag_id, size, pose in zip(goal.ids, goal.sizes, goal.poses):
-                if pose.header.frame_id not in ("", FRAME):
-                    pose = self.tf_buffer.transform(pose, FRAME, rospy.Duration(2.0))
+            for tag_id, size, pose in zip(ids, sizes, poses):
                 if self.held is not None and int(tag_id) == self.held["id"]:
                     continue
                 centre, height, yaw = self._estimate(tag_id, pose)
@@ -250,45 +354,132 @@ class ManipulationServer:
             raise StageError("collision_objects", str(err))
         return estimates
 
+    # -- grasp verification and recovery ----------------------------------------------------------------------
+    def _verify_held(self, when):
+        """Raise StageError('verify_grasp') when the held object has slipped out (finger gap, /joint_states)."""
+        self._feedback("verify_grasp")
+        gap = self._gap("verify_grasp")
+        g = self.cfg["grasp_check"]
+        reason = grasp_check.while_held(gap, self.held["gap"], g["min_gap"], g["max_closing"])
+        rospy.loginfo("node_c: verify_grasp %s: finger gap %.1f mm (%.1f mm at the grasp)", when, gap * 1e3,
+                      self.held["gap"] * 1e3)
+        if reason:
+            raise StageError("verify_grasp", "%s: %s" % (when, reason))
+
+    def _forget_if_slipped(self):
+        """A pick sent while an object is held: when the fingers show it is gone (it slipped after the pick ended,
+        e.g. while driving, and the caller noticed), let go of it in the scene and physically so the pick can go on;
+        a truly held object stays held (and the pick is refused)."""
+        try:
+            self._verify_held("before a new pick")
+        except StageError as err:
+            rospy.logwarn("node_c: ID %d is no longer held (%s): releasing it for the new pick", self.held["id"], err)
+            self._recovering = True
+            try:
+                for problem in self._let_go(self.held["id"], True):
+                    rospy.logwarn("node_c: releasing the slipped object: %s", problem)
+            finally:
+                self._recovering = False
+
+    def _let_go(self, tag_id, attached):
+        """Leave nothing held: open the fingers, and if ``attached`` undo both attachments. Returns problems."""
+        problems = []
+        try:
+            self._gripper("release", self.cfg["gripper_open"])
+        except StageError as err:
+            problems.append("open: %s" % err)
+        if attached:
+            try:
+                self._attach_service(self.detach_srv, "release", tag_id)
+            except StageError as err:
+                problems.append("detach: %s" % err)
+            self.scene_interface.remove_attached_object(EEF, object_name(tag_id))
+            self.scene_interface.remove_world_object(object_name(tag_id))
+        self.held = None
+        return problems
+
+    @staticmethod
+    def _attempt(stage, move):
+        """Run one recovery motion; returns [] or [its failure] (a recovery goes on after a failed step)."""
+        try:
+            move()
+            return []
+        except StageError as err:
+            rospy.logwarn("node_c: %s: %s", stage, err)
+            return ["%s: %s" % (stage, err)]
+
+    def _abandon_pick(self, err, tag_id, attached, back_off=None):
+        """After a failed pick: let go, back off the object (``back_off`` poses, straight line: the way the tool came
+        down) and tuck, so the camera sees the table again; ``err`` gets what the recovery could not do appended."""
+        rospy.logwarn("node_c: abandoning the pick of ID %d after %s: %s", tag_id, err.stage, err)
+        self._recovering = True
+        try:
+            problems = self._let_go(tag_id, attached)
+            if back_off:
+                problems += self._attempt("recover_lift", lambda: self._go_linear("recover_lift", back_off))
+            tuck_problems = self._attempt("recover_tuck", lambda: self._go_named("recover_tuck", "home"))
+        finally:
+            self._recovering = False
+        if tuck_problems:
+            suffix = "; recovery incomplete (%s)" % "; ".join(problems + tuck_problems)
+        elif problems:
+            suffix = "; arm tucked, but %s" % "; ".join(problems)
+        else:
+            suffix = "; robot left with the gripper open and the arm tucked"
+        return StageError(err.stage, str(err) + suffix)
+
     # -- routines -----------------------------------------------------------------------------------------------
-    def _pick(self, goal, estimates):
-        tag_id = int(goal.target_id)
-        if tag_id not in estimates:
-            raise StageError("collision_objects", "target ID %d is not among the detections %s"
-                             % (tag_id, list(goal.ids)))
-        if tag_id not in self.cfg["attach"]["objects"]:
-            raise StageError("collision_objects", "no object model is known for ID %d (only %s can be picked)"
-                             % (tag_id, sorted(self.cfg["attach"]["objects"])))
-        if self.held is not None:
-            raise StageError("collision_objects", "already holding ID %d" % self.held["id"])
-        centre, height, yaw, obj = estimates[tag_id]
+    def _pick_alternatives(self, tag_id, centre, height, yaw, axis, symmetric):
+        """[(label, pick poses)] to try: the nominal approach, then higher approaches; for top grasps each also with
+        the closing axis turned by pi (the same grasp for two alike fingers)."""
         top = grasp.is_top_grasp(tag_id)
         offsets = self.top if top else self.side
+        out = []
+        for dz in self.cfg["approach_raises"]:
+            for flip in ([0.0, math.pi] if top else [0.0]):
+                poses = grasp.pick_poses(tag_id, centre, height, yaw + flip, offsets, axis, symmetric)
+                a = poses["approach"]
+                poses["approach"] = grasp.Pose((a.position[0], a.position[1], a.position[2] + dz), a.orientation)
+                out.append(("approach +%.0f cm%s" % (dz * 100, ", fingers turned" if flip else ""), poses))
+        return out
+
+    def _pick(self, goal, estimates):
+        tag_id = int(goal.target_id)
+        centre, height, yaw, obj = estimates[tag_id]
+        top = grasp.is_top_grasp(tag_id)
         axis = math.radians(self.cfg.get("closing_axis_deg", {}).get(tag_id, 0.0))
         symmetric = tag_id in self.cfg.get("symmetric_ids", [])
         if top:
             self._go_named("extend", "unfold_arm")
         gap = self._gripper("open_gripper", self.cfg["gripper_open"])
-        if gap < self.cfg["gripper_open"] - 0.005:
-            raise StageError("open_gripper", "the fingers opened only to %.1f mm" % (gap * 1000))
-        # Top grasps: the closing axis and its opposite are the same grasp; try the other if IK/planning fails.
-        candidates = [0.0, math.pi] if top else [0.0]
-        last = None
-        for flip in candidates:
-            poses = grasp.pick_poses(tag_id, centre, height, yaw + flip, offsets, axis, symmetric)
-            try:
-                self._go_pose("approach", poses["approach"])
-                break
-            except StageError as err:
-                last = err
-        else:
-            raise last
-        self._go_linear("descend", [poses["grasp"]])
-        gap = self._gripper("grasp", self.cfg["gripper_closed"])
-        if gap < 0.004:
-            raise StageError("grasp", "the fingers closed to %.1f mm: nothing between them" % (gap * 1000))
-        if gap > self.cfg["gripper_open"] - 0.004:
-            raise StageError("grasp", "the fingers did not close (%.1f mm)" % (gap * 1000))
+        if gap < 2 * self.cfg["gripper_open"] - 0.01:
+            raise StageError("open_gripper", "the fingers opened only to a %.1f mm gap" % (gap * 1e3))
+        alternatives = self._pick_alternatives(tag_id, centre, height, yaw, axis, symmetric)
+        poses = None
+        try:
+            for tries_left in range(int(self.cfg["descend_reapproaches"]), -1, -1):
+                chosen = self._go_poses("approach", [(label, p["approach"]) for label, p in alternatives])
+                poses = alternatives[chosen][1]
+                if self._linear_if_possible("descend", [poses["grasp"]]):
+                    break
+                if tries_left:
+                    # IK chose an arm posture from which the straight descent meets a joint limit (measured); from
+                    # another start state the approach's IK lands in another posture.
+                    rospy.logwarn("node_c: descend: not feasible from this approach posture: approaching again from "
+                                  "the extended configuration")
+                    self._go_named("extend", "unfold_arm")
+            else:
+                self._go_linear("descend", [poses["grasp"]])
+            gap = self._gripper("grasp", self.cfg["gripper_closed"])
+        except StageError as err:       # leave the arm tucked, clear of the table, for a retry
+            raise self._abandon_pick(err, tag_id, False, [poses["approach"]] if poses else None)
+        self._feedback("verify_grasp")
+        g = self.cfg["grasp_check"]
+        reason = grasp_check.after_close(gap, g["min_gap"], 2 * self.cfg["gripper_open"])
+        rospy.loginfo("node_c: verify_grasp after closing on ID %d: finger gap %.1f mm", tag_id, gap * 1e3)
+        if reason:
+            raise self._abandon_pick(StageError("verify_grasp", "after closing: " + reason), tag_id, False,
+                                     [poses["approach"]])
         self._feedback("remove_collision_object")
         self.scene.remove(object_name(tag_id))
         self._feedback("attach")
@@ -297,100 +488,121 @@ class ManipulationServer:
         object_pose = pose_stamped(FRAME, obj.centre, quaternion_from_euler(0.0, 0.0, obj.yaw))
         self.scene_interface.attach_box(EEF, obj.name, object_pose, size=tuple(size),
                                         touch_links=self.cfg["touch_links"])
-        self.held = {"id": tag_id, "height": height, "closing": grasp.closing_yaw_for(yaw, axis, symmetric)}
+        self.held = {"id": tag_id, "height": height, "closing": grasp.closing_yaw_for(yaw, axis, symmetric),
+                     "gap": gap, "size": tuple(size)}
         try:
             self._attach_service(self.attach_srv, "attach", tag_id)
-            self._go_linear("lift", poses["lift"])
-            self._go_named("extend", "unfold_arm")
+            # A side grasp's lift (back by q, then up by m) can reach the arm's workspace edge low and close to the
+            # body (IK fails: measured); then the tool goes back the straight way it descended, to the same end.
+            self._go_linear("lift", poses["lift"], None if top else [poses["approach"]])
+            self._verify_held("after the lift")
+            if top:             # the report's step 6 repeats step 1 (extended, for IDs 2 and 3 only)
+                self._go_named("extend", "unfold_arm")
             self._go_named("tuck", "home")
-        except StageError:
-            self._release(tag_id)
-            raise
-        return "picked ID %d" % tag_id
-
-    def _release(self, tag_id):
-        """After a failed pick: let the object go (both attachments, open fingers) so nothing is left held."""
-        rospy.logwarn("node_c: releasing ID %d after a failed pick", tag_id)
-        try:
-            self._attach_service(self.detach_srv, "release", tag_id)
+            self._verify_held("at the end of the pick")
         except StageError as err:
-            rospy.logwarn("node_c: %s", err)
-        self.scene_interface.remove_attached_object(EEF, object_name(tag_id))
-        self.scene_interface.remove_world_object(object_name(tag_id))
-        self._gripper("release", self.cfg["gripper_open"])
-        self.held = None
+            raise self._abandon_pick(err, tag_id, True)
+        return "picked ID %d (finger gap %.1f mm)" % (tag_id, gap * 1e3)
 
-    def _place(self, goal):
+    def _place(self, goal, place_pose, cylinders):
         tag_id = int(goal.target_id)
-        if self.held is None or self.held["id"] != tag_id:
-            raise StageError("collision_objects", "asked to place ID %d but holding %s"
-                             % (tag_id, "nothing" if self.held is None else "ID %d" % self.held["id"]))
+        try:
+            self._verify_held("before the place")
+        except StageError as err:
+            self._recovering = True
+            try:
+                problems = self._let_go(tag_id, True)
+            finally:
+                self._recovering = False
+            raise StageError(err.stage, str(err) + ("; gripper opened, object detached" if not problems else
+                                                    "; " + "; ".join(problems)))
         self._feedback("collision_objects")
         try:
             self.scene.clear_world()
             self._add_table()
             c = self.cfg["cylinder"]
-            for i, top in enumerate(goal.cylinders):
-                if top.header.frame_id not in ("", FRAME):
-                    top = self.tf_buffer.transform(top, FRAME, rospy.Duration(2.0))
+            for i, top in enumerate(cylinders):
                 p = top.pose.position
                 self.scene.add(place_cylinder(i, (p.x, p.y, p.z), c["radius"], c["height"], c["margin"]))
         except (ValueError, tf2_ros.TransformException) as err:
             raise StageError("collision_objects", str(err))
-        target = goal.place_pose
-        if target.header.frame_id not in ("", FRAME):
-            target = self.tf_buffer.transform(target, FRAME, rospy.Duration(2.0))
-        tp = target.pose.position
-        offsets = self.top if grasp.is_top_grasp(tag_id) else self.side
-        if grasp.is_top_grasp(tag_id):
-            # As at pick: from the extended configuration, IK (seeded by the current state) finds the same arm
-            # posture as the pick's, in which the wrist holds the object's weight; from tucked it may choose one
-            # that loads arm_5 (3 N m) beyond what it can hold (measured: arm_5 sags 0.5 rad).
+        tp = place_pose.pose.position
+        top = grasp.is_top_grasp(tag_id)
+        offsets = self.top if top else self.side
+        if tag_id in self.cfg["place_extend_first_ids"]:
             self._go_named("extend", "unfold_arm")
-        # Fallbacks when IK or planning fails: other finger yaws for a top grasp (any is fine on a cylinder), a
+        # Alternatives when IK or planning fails: other finger yaws for a top grasp (any is fine on a cylinder), a
         # slightly higher release for a side grasp (a low horizontal tool close to the body is hard to reach).
-        if grasp.is_top_grasp(tag_id):
+        if top:
             candidates = [(turn, 0.0) for turn in (0.0, math.pi / 2, math.pi, -math.pi / 2)]
         else:
             candidates = [(0.0, dz) for dz in self.cfg["side_place_raises"]]
-        last = None
-        for turn, dz in candidates:
-            pose = grasp.place_pose(tag_id, (tp.x, tp.y, tp.z + dz), self.held["height"], offsets,
-                                    self.held["closing"] + turn)
-            try:
-                self._go_pose("approach_place", pose)
-                break
-            except StageError as err:
-                last = err
-        else:
-            raise last
+        alternatives = [("fingers %+.0f deg, %+.0f cm" % (math.degrees(turn), dz * 100),
+                         grasp.place_pose(tag_id, (tp.x, tp.y, tp.z + dz), self.held["height"], offsets,
+                                          self.held["closing"] + turn)) for turn, dz in candidates]
+        chosen = self._go_poses("approach_place", alternatives)
+        pose = alternatives[chosen][1]
+        dz = candidates[chosen][1]
+        if dz > 0:
+            # Reached only a higher release: go down to the requested one along a straight line (IK seeded by the
+            # current state often reaches what IK from random restarts did not); an object dropped from higher can
+            # bounce off centre.
+            low = grasp.place_pose(tag_id, (tp.x, tp.y, tp.z), self.held["height"], offsets, self.held["closing"])
+            if self._linear_if_possible("lower", [low]):
+                pose, dz = low, 0.0
         self._gripper("release", self.cfg["gripper_open"])
         self._feedback("detach")
         self._attach_service(self.detach_srv, "detach", tag_id)
         self.scene_interface.remove_attached_object(EEF, object_name(tag_id))
         self.scene_interface.remove_world_object(object_name(tag_id))
-        self.held = None
-        self._go_linear("retreat", [grasp.retreat_pose(tag_id, pose, self.cfg["retreat"])])
-        if tag_id == 1:
-            self._go_joints("extend", self.cfg["place_extended_id1"])
-        self._go_named("tuck", "home")
+        size, self.held = self.held["size"], None
+        # The placed object goes back into the scene where it was released (its box fits between the open fingers),
+        # so the planned motions that fold the arm avoid it.
+        self.scene.add(CollisionObject(object_name(tag_id), "box", size, (tp.x, tp.y, tp.z + dz)))
+        if top:
+            self._go_linear("retreat", [grasp.retreat_pose(tag_id, pose, self.cfg["retreat"])])
+        else:
+            r = self.cfg["side_retreat"]
+            self._go_linear("retreat", grasp.side_retreat_poses(pose, r["up"], r["back"]))
+        # The fold beside the cylinders runs slower (measured at full speed: the fingers touched a cylinder in 3 of
+        # 12 place folds; none at 0.5).
+        self.arm.set_max_velocity_scaling_factor(float(self.cfg["planning"]["place_fold_velocity_scaling"]))
+        try:
+            if tag_id == 1:
+                self._go_joints("extend", self.cfg["place_extended_id1"])
+            self._go_named("tuck", "home")
+        finally:
+            self.arm.set_max_velocity_scaling_factor(float(self.cfg["planning"]["velocity_scaling"]))
         return "placed ID %d" % tag_id
 
     def execute(self, goal):
         result = ManipulationResult(success=False)
-        started = time.time()
+        started, sim_started = time.time(), rospy.Time.now().to_sec()
+        self._marks = []
+        self._stage = "goal"
         try:
-            if goal.mode not in (ManipulationGoal.COLLISIONS_ONLY, ManipulationGoal.PICK, ManipulationGoal.PLACE):
-                raise StageError("goal", "unknown mode %d (0 collisions only, 1 pick, 2 place)" % goal.mode)
+            self._feedback("goal")
+            if goal.mode == ManipulationGoal.PICK and self.held is not None:
+                self._forget_if_slipped()
+            check_goal(goal, None if self.held is None else self.held["id"], set(self.cfg["attach"]["objects"]))
             if goal.mode == ManipulationGoal.PLACE:
-                text = self._place(goal)
+                place_pose = self._in_frame(goal.place_pose, "place_pose")
+                cylinders = [self._in_frame(c, "cylinders[%d]" % i) for i, c in enumerate(goal.cylinders)]
+                text = self._place(goal, place_pose, cylinders)
             else:
-                estimates = self._view_objects(goal)
+                poses = [self._in_frame(p, "pose of tag %d" % i) for i, p in zip(goal.ids, goal.poses)]
+                estimates = self._view_objects(goal.ids, goal.sizes, poses)
                 text = "added %d collision objects %s" % (len(estimates), sorted(estimates))
                 if goal.mode == ManipulationGoal.PICK:
                     text = self._pick(goal, estimates) + "; " + text
+        except GoalError as err:
+            result.stage, result.message = "goal", "goal: %s" % err
+            rospy.logwarn("node_c: goal (mode %d, ID %d) rejected: %s", goal.mode, goal.target_id, err)
+            self.server.set_aborted(result, result.message)
+            return
         except Preempted:
             result.stage, result.message = self._stage, "preempted during %s" % self._stage
+            rospy.logwarn("node_c: goal (mode %d, ID %d) %s", goal.mode, goal.target_id, result.message)
             self.server.set_preempted(result, result.message)
             return
         except StageError as err:
@@ -399,6 +611,8 @@ class ManipulationServer:
                           result.message)
             self.server.set_aborted(result, result.message)
             return
-        result.success, result.message = True, "%s (%.1f s wall)" % (text, time.time() - started)
-        rospy.loginfo("node_c: %s", result.message)
+        now = rospy.Time.now().to_sec()
+        result.success = True
+        result.message = "%s (%.1f s sim, %.1f s wall)" % (text, now - sim_started, time.time() - started)
+        rospy.loginfo("node_c: %s; sim s per stage: %s", result.message, self._stage_summary(now))
         self.server.set_succeeded(result, result.message)
