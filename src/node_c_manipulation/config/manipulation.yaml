@@ -85,10 +85,11 @@ cylinder: {radius: 0.21, height: 0.69, margin: 0.02}
 # `fallback_planners` (OMPL geometric planners moveit_lite offers) on the nominal target with the longest time.
 # A plan whose execution fails counts as a failed attempt; the next plans from where the arm stopped.
 # (PRM is not among the fallbacks: a moveit_lite PRM request with 10 s allowed did not return within 200 s.)
-# place_fold_velocity_scaling: the fold after a place (extended, tucked), beside the cylinders: at 1.0 the fingers
-# touched a cylinder in 3 of 12 place folds (tests/bench/manipulation.py, /sim/contacts), at 0.5 in none of 4.
+# swing_velocity_scaling: whole-arm moves to a configuration (extended, tucked) sweep past the table, walls and
+# cylinders: at 1.0 the fingers touched a cylinder in 3 of 12 place folds (tests/bench/manipulation.py, /sim/contacts)
+# and the table top in the cube's pick at T3 (mission_respawn.test); at 0.5 neither was seen.
 planning: {times: [5.0, 10.0], fallback_planners: [BKPIECE1, RRT], attempts: 3, velocity_scaling: 1.0,
-           place_fold_velocity_scaling: 0.5, acceleration_scaling: 1.0, eef_step: 0.01, min_cartesian_fraction: 0.95,
+           swing_velocity_scaling: 0.5, acceleration_scaling: 1.0, eef_step: 0.01, min_cartesian_fraction: 0.95,
            execution_tolerance: 0.02}
 # execution_tolerance (rad): a trajectory the controller calls failed is still accepted when every joint ended within
 # this of its end point (the wrist, 3 N m, holding an object ends a few mrad off: measured 3.4 mrad).

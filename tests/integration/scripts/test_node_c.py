@@ -63,7 +63,9 @@ class TestNodeC(unittest.TestCase):
             stages_seen.append(stage)
         stages_seen = []
         _, stages = self.manipulate(mt.pick_goal(tag_id, d), on_feedback=on_feedback)
-        for stage in ("collision_objects", "approach: planning", "descend: executing", "grasp: executing",
+        # (not the goal's first stages: actionlib's SimpleActionClient drops feedback that arrives before send_goal
+        # has returned its goal handle, "Got a feedback callback on a goal handle that we're not tracking")
+        for stage in ("approach: planning", "descend: executing", "grasp: executing",
                       "verify_grasp", "attach", "lift: executing", "tuck: executing"):
             self.assertIn(stage, stages)
         self.assertTrue(lifted, "no stage after the lift")

@@ -235,10 +235,22 @@ class ManipulationServer:
         self._go_poses(stage, [("", pose)])
 
     def _go_named(self, stage, name):
-        self._go_target(stage, [("", lambda arm: arm.set_named_target(name))])
+        self._swing(stage, [("", lambda arm: arm.set_named_target(name))])
 
     def _go_joints(self, stage, values):
-        self._go_target(stage, [("", lambda arm: arm.set_joint_value_target([float(v) for v in values]))])
+        self._swing(stage, [("", lambda arm: arm.set_joint_value_target([float(v) for v in values]))])
+
+    def _swing(self, stage, targets):
+        """A whole-arm move to a configuration (extended, tucked) at ``swing_velocity_scaling``: these sweep the
+        arm past the table, the walls and the cylinders, and at full speed the controllers' tracking lag let the
+        fingers touch them (measured on /sim/contacts: the table top in the pick at T3, a cylinder in 3 of 12 place
+        folds); tool moves near the object keep ``velocity_scaling``."""
+        plan = self.cfg["planning"]
+        self.arm.set_max_velocity_scaling_factor(float(plan["swing_velocity_scaling"]))
+        try:
+            self._go_target(stage, targets)
+        finally:
+            self.arm.set_max_velocity_scaling_factor(float(plan["velocity_scaling"]))
 
     def _go_linear(self, stage, poses, detour=None):
         """Straight-line tool motion through ``poses`` (Cartesian path). When it cannot be followed to the end:
@@ -564,15 +576,9 @@ class ManipulationServer:
         else:
             r = self.cfg["side_retreat"]
             self._go_linear("retreat", grasp.side_retreat_poses(pose, r["up"], r["back"]))
-        # The fold beside the cylinders runs slower (measured at full speed: the fingers touched a cylinder in 3 of
-        # 12 place folds; none at 0.5).
-        self.arm.set_max_velocity_scaling_factor(float(self.cfg["planning"]["place_fold_velocity_scaling"]))
-        try:
-            if tag_id == 1:
-                self._go_joints("extend", self.cfg["place_extended_id1"])
-            self._go_named("tuck", "home")
-        finally:
-            self.arm.set_max_velocity_scaling_factor(float(self.cfg["planning"]["velocity_scaling"]))
+        if tag_id == 1:
+            self._go_joints("extend", self.cfg["place_extended_id1"])
+        self._go_named("tuck", "home")
         return "placed ID %d" % tag_id
 
     def execute(self, goal):
