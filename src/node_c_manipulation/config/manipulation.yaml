@@ -87,8 +87,10 @@ cylinder: {radius: 0.21, height: 0.69, margin: 0.02}
 # (PRM is not among the fallbacks: a moveit_lite PRM request with 10 s allowed did not return within 200 s.)
 # swing_velocity_scaling: whole-arm moves to a configuration (extended, tucked) sweep past the table, walls and
 # cylinders: at 1.0 the fingers touched a cylinder in 3 of 12 place folds (tests/bench/manipulation.py, /sim/contacts)
-# and the table top in the cube's pick at T3 (mission_respawn.test); at 0.5 neither was seen.
-planning: {times: [5.0, 10.0], fallback_planners: [BKPIECE1, RRT], attempts: 3, velocity_scaling: 1.0,
+# and the table top in the cube's pick at T3 (mission_respawn.test). velocity_scaling (every other arm motion) is 0.5
+# too: at 1.0 the arm still touched the table's west edge in the cube's pick at T3 (mission_fixed.test, seed 3), with
+# the swings at 0.5; at 0.5 throughout the mission tests ran without contacts (the previous days' CI runs).
+planning: {times: [5.0, 10.0], fallback_planners: [BKPIECE1, RRT], attempts: 3, velocity_scaling: 0.5,
            swing_velocity_scaling: 0.5, acceleration_scaling: 1.0, eef_step: 0.01, min_cartesian_fraction: 0.95,
            execution_tolerance: 0.02}
 # execution_tolerance (rad): a trajectory the controller calls failed is still accepted when every joint ended within

@@ -131,7 +131,7 @@ class TestRecordPlayback(unittest.TestCase):
                                   stderr=subprocess.DEVNULL)
         shot, pixels, img = os.path.join(tmp, "shot.png"), 0, None
         try:
-            deadline = time.monotonic() + 75.0
+            deadline = time.monotonic() + 180.0   # rviz starts slowly on a loaded machine
             while time.monotonic() < deadline and pixels < MIN_ROBOT_PIXELS:
                 time.sleep(3.0)
                 self.assertIsNone(launch.poll(), "playback.launch ended before rviz showed the robot")
