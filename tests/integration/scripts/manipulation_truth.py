@@ -13,11 +13,12 @@ import numpy as np
 import rospkg
 import rospy
 import tf2_geometry_msgs  # noqa: F401  (PoseStamped transforms)
+import tf2_ros
 import yaml
 from control_msgs.msg import FollowJointTrajectoryAction, FollowJointTrajectoryGoal
 from gazebo_ros_link_attacher.srv import Attach, AttachRequest
 from geometry_msgs.msg import Pose, PoseStamped
-from pick_place_msgs.msg import DetectionGoal, ManipulationGoal
+from pick_place_msgs.msg import DetectionAction, DetectionGoal, ManipulationAction, ManipulationGoal
 from sensor_msgs.msg import JointState
 from tf.transformations import euler_from_quaternion, quaternion_from_matrix
 from tiago_pybullet.srv import SetModelState
@@ -35,6 +36,18 @@ HALF_WIDTH = {1: 0.03, 2: 0.035, 3: 0.025}
 CYL_R, CYL_H = 0.21, 0.69
 FINGERS = ["gripper_left_finger_joint", "gripper_right_finger_joint"]
 TABLE_MAP = (7.369, 8.281, -3.440, -2.527)      # pick table top, x and y bounds in map
+
+
+def connect(test_class, node_name):
+    """The common set-up of Node C's tests: the node, a TF buffer (30 s) and the /detection and /manipulation
+    clients, set as ``tf``, ``listener``, ``det`` and ``man`` on ``test_class``; waits for both servers."""
+    rospy.init_node(node_name)
+    test_class.tf = tf2_ros.Buffer(rospy.Duration(30.0))
+    test_class.listener = tf2_ros.TransformListener(test_class.tf)
+    test_class.det = actionlib.SimpleActionClient("/detection", DetectionAction)
+    test_class.man = actionlib.SimpleActionClient("/manipulation", ManipulationAction)
+    assert test_class.det.wait_for_server(rospy.Duration(180.0)), "/detection not available"
+    assert test_class.man.wait_for_server(rospy.Duration(300.0)), "/manipulation not available"
 
 
 def pose_of(name):

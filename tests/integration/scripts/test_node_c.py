@@ -11,12 +11,9 @@ across this test's teleport of the robot), so a 2 cm bound on it would make this
 import math
 import unittest
 
-import actionlib
 import rospy
 import rostest
-import tf2_ros
 from actionlib_msgs.msg import GoalStatus
-from pick_place_msgs.msg import DetectionAction, ManipulationAction
 
 import manipulation_truth as mt
 
@@ -27,13 +24,7 @@ LANDING_TOLERANCE = {1: mt.CYL_R - mt.HALF_WIDTH[1], 2: 0.02, 3: 0.02}
 class TestNodeC(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
-        rospy.init_node("test_node_c")
-        cls.tf = tf2_ros.Buffer(rospy.Duration(30.0))
-        cls.listener = tf2_ros.TransformListener(cls.tf)
-        cls.det = actionlib.SimpleActionClient("/detection", DetectionAction)
-        cls.man = actionlib.SimpleActionClient("/manipulation", ManipulationAction)
-        assert cls.det.wait_for_server(rospy.Duration(180.0)), "/detection not available"
-        assert cls.man.wait_for_server(rospy.Duration(300.0)), "/manipulation not available"
+        mt.connect(cls, "test_node_c")
         cls.rest = {i: mt.pose_of(m)[0].position.z for i, m in mt.MODEL.items()}   # resting height on the table
 
     def manipulate(self, goal, timeout=400.0, on_feedback=None):

@@ -12,17 +12,15 @@ import os
 import time
 import unittest
 
-import actionlib
 import numpy as np
 import rospkg
 import rospy
 import rostest
-import tf2_ros
 import yaml
 from actionlib_msgs.msg import GoalStatus
 from geometry_msgs.msg import PoseStamped
 from moveit_lite import PlanningSceneInterface
-from pick_place_msgs.msg import DetectionAction, ManipulationAction, ManipulationGoal
+from pick_place_msgs.msg import ManipulationGoal
 from sensor_msgs.msg import JointState
 
 import manipulation_truth as mt
@@ -39,13 +37,7 @@ def joint_state():
 class TestNodeCGoals(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
-        rospy.init_node("test_node_c_goals")
-        cls.tf = tf2_ros.Buffer(rospy.Duration(30.0))
-        cls.listener = tf2_ros.TransformListener(cls.tf)
-        cls.det = actionlib.SimpleActionClient("/detection", DetectionAction)
-        cls.man = actionlib.SimpleActionClient("/manipulation", ManipulationAction)
-        assert cls.det.wait_for_server(rospy.Duration(180.0)), "/detection not available"
-        assert cls.man.wait_for_server(rospy.Duration(300.0)), "/manipulation not available"
+        mt.connect(cls, "test_node_c_goals")
         cls.scene = PlanningSceneInterface()
         mt.go_to_table_side(1)
         cls.view = mt.detect(cls.det, 1)

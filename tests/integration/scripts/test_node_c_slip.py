@@ -8,15 +8,12 @@ import os
 import re
 import unittest
 
-import actionlib
 import rospkg
 import rospy
 import rostest
-import tf2_ros
 import yaml
 from actionlib_msgs.msg import GoalStatus
 from moveit_lite import PlanningSceneInterface
-from pick_place_msgs.msg import DetectionAction, ManipulationAction
 from sensor_msgs.msg import JointState
 from tiago_pybullet.srv import SetModelState
 
@@ -29,13 +26,7 @@ HOME = dict(zip(TIAGO["groups"]["arm_torso"]["joints"], TIAGO["named_targets"]["
 class TestNodeCSlip(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
-        rospy.init_node("test_node_c_slip")
-        cls.tf = tf2_ros.Buffer(rospy.Duration(30.0))
-        cls.listener = tf2_ros.TransformListener(cls.tf)
-        cls.det = actionlib.SimpleActionClient("/detection", DetectionAction)
-        cls.man = actionlib.SimpleActionClient("/manipulation", ManipulationAction)
-        assert cls.det.wait_for_server(rospy.Duration(180.0)), "/detection not available"
-        assert cls.man.wait_for_server(rospy.Duration(300.0)), "/manipulation not available"
+        mt.connect(cls, "test_node_c_slip")
         cls.rest = {i: mt.pose_of(m)[0] for i, m in mt.MODEL.items()}
 
     def tearDown(self):

@@ -240,6 +240,16 @@ class ManipulationServer:
     def _go_joints(self, stage, values):
         self._swing(stage, [("", lambda arm: arm.set_joint_value_target([float(v) for v in values]))])
 
+    def _raise_torso(self, stage, name):
+        """The torso up to the height of the named configuration first, the arm as it is: unfolding the arm from the
+        tucked pose at the low torso brushed the table top's edge at T3, 0.42 m from the robot (mission_fixed.test,
+        seed 3, /sim/contacts); from the raised torso the arm unfolds above the table."""
+        target = self.arm.get_named_target_values(name)
+        torso = self.arm.get_active_joints()[0]
+        current = self.arm.get_current_joint_values()
+        if current[0] < target[torso] - 0.01:
+            self._swing(stage, [("", lambda arm: arm.set_joint_value_target([target[torso]] + list(current[1:])))])
+
     def _swing(self, stage, targets):
         """A whole-arm move to a configuration (extended, tucked) at ``swing_velocity_scaling``: these sweep the
         arm past the table, the walls and the cylinders, and at full speed the controllers' tracking lag let the
@@ -462,6 +472,7 @@ class ManipulationServer:
         axis = math.radians(self.cfg.get("closing_axis_deg", {}).get(tag_id, 0.0))
         symmetric = tag_id in self.cfg.get("symmetric_ids", [])
         if top:
+            self._raise_torso("extend", "unfold_arm")
             self._go_named("extend", "unfold_arm")
         gap = self._gripper("open_gripper", self.cfg["gripper_open"])
         if gap < 2 * self.cfg["gripper_open"] - 0.01:
