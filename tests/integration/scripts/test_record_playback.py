@@ -15,6 +15,7 @@ import subprocess
 import tempfile
 import time
 import unittest
+from xmlrpc.client import ServerProxy
 
 import cv2
 import numpy as np
@@ -29,6 +30,7 @@ from tiago_pybullet import preview
 
 REPLAY_TOPICS = ["/tf", "/tf_static", "/joint_states", "/mobile_base_controller/odom", "/scan", "/map",
                  "/xtion/rgb/image_raw/compressed"]
+PREVIEW_TOPIC = "/xtion/rgb/image_raw/compressed"
 LOOK_S = 3.0          # sim s the test keeps the camera on
 
 
@@ -46,9 +48,12 @@ class TestRecordPlayback(unittest.TestCase):
 
         rospy.Subscriber("/sim/camera_frames", UInt32, on_count)
         rospy.wait_for_message("/clock", rospy.AnyMsg, timeout=60.0)
-        # rosbag record subscribes at start; wait for it so the look is in the bag
+        # rosbag record subscribes at start; wait until sim_node's publisher is connected to it (registration with
+        # the master comes first, the TCP connection later on a loaded machine) so the whole look is in the bag
         deadline = time.time() + 60.0
-        while not cls._recorder_listening() and time.time() < deadline:
+        while not cls._recorder_connected():
+            if time.time() > deadline:
+                raise AssertionError(f"rosbag record did not connect to sim_node's {PREVIEW_TOPIC} within 60 s")
             time.sleep(0.2)
         sub = rospy.Subscriber("/xtion/rgb/image_raw", Image, cls.frames.append, queue_size=50)
         start = rospy.get_time()
@@ -58,10 +63,14 @@ class TestRecordPlayback(unittest.TestCase):
         cls.bag_path = cls._wait_for_bag(timeout=240.0)
 
     @classmethod
-    def _recorder_listening(cls):
-        _, subscribers, _ = rospy.get_master().getSystemState()[2]
-        return any(topic == "/xtion/rgb/image_raw/compressed" and any("record" in n for n in nodes)
-                   for topic, nodes in subscribers)
+    def _recorder_connected(cls):
+        """sim_node's bus info lists a live outbound connection of the preview topic to the recorder."""
+        code, _, uri = rospy.get_master().lookupNode("/sim_node")
+        if code != 1:
+            return False
+        _, _, connections = ServerProxy(uri).getBusInfo(rospy.get_name())
+        return any(c[2] == "o" and c[4] == PREVIEW_TOPIC and "record" in c[1] and (len(c) < 6 or c[5])
+                   for c in connections)
 
     @classmethod
     def _wait_for_bag(cls, timeout):
@@ -94,7 +103,7 @@ class TestRecordPlayback(unittest.TestCase):
     def test_previews_are_the_rendered_frames(self):
         self.assertGreater(len(self.frames), 5, "the camera published too few frames during the look")
         with rosbag.Bag(self.bag_path) as bag:
-            previews = [m for _, m, _ in bag.read_messages(topics=["/xtion/rgb/image_raw/compressed"])]
+            previews = [m for _, m, _ in bag.read_messages(topics=[PREVIEW_TOPIC])]
         # one preview per rendered frame (the recorder may miss the first while subscribing); the camera goes off
         # within a frame or two of the look's end (the sim sees the unsubscription late), so ~35 s without any
         last_frame = max(f.header.stamp.to_sec() for f in self.frames)

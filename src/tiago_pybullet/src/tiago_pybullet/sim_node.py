@@ -107,7 +107,8 @@ class SimNode:
         self._pub_scan = rospy.Publisher("/scan", LaserScan, queue_size=5)
         self._pub_image = rospy.Publisher("/xtion/rgb/image_raw", Image, queue_size=2)
         self._pub_info = rospy.Publisher("/xtion/rgb/camera_info", CameraInfo, queue_size=2)
-        self._pub_preview = rospy.Publisher("/xtion/rgb/image_raw/compressed", CompressedImage, queue_size=2)
+        # the bag's copy of each frame: a deeper queue than the live image's, so a busy recorder loses none
+        self._pub_preview = rospy.Publisher("/xtion/rgb/image_raw/compressed", CompressedImage, queue_size=20)
         self._pub_models = rospy.Publisher("/sim/model_states", ModelStates, queue_size=5)
         self._pub_contacts = rospy.Publisher("/sim/contacts", Contact, queue_size=100)
         self._pub_map = rospy.Publisher("/map", OccupancyGrid, queue_size=1, latch=True)
