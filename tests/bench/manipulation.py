@@ -11,6 +11,7 @@ the detected tag yaw against the object's yaw; then median and p95 over the runs
 """
 import argparse
 import collections
+import contextlib
 import os
 import pathlib
 import subprocess
@@ -55,6 +56,29 @@ def run_goal(client, goal, timeout=600.0, on_stage=None):
     return client.get_state(), client.get_goal_status_text(), s1 - s0, w1 - w0, stages
 
 
+@contextlib.contextmanager
+def robot_contacts(stage_now):
+    """Collect /sim/contacts of the robot while the block runs (and 2 s after), each as 'a/link-b/link at <stage>'
+    with ``stage_now()`` naming the stage it came in; contacts with the tagged objects (the gripper's job) are not
+    reported."""
+    import rospy
+    import manipulation_truth as mt
+    from tiago_pybullet.msg import Contact
+    contacts = []
+
+    def on_contact(c):
+        other = c.model_2 if c.model_1 == "tiago" else c.model_1 if c.model_2 == "tiago" else None
+        if other is not None and other not in mt.MODEL.values():
+            contacts.append("%s/%s-%s/%s (world %.3f, %.3f, %.3f) at %s" % (
+                c.model_1, c.link_1, c.model_2, c.link_2, c.position.x, c.position.y, c.position.z, stage_now()))
+    sub = rospy.Subscriber("/sim/contacts", Contact, on_contact, queue_size=100)
+    try:
+        yield contacts
+        rospy.sleep(2.0)
+    finally:
+        sub.unregister()
+
+
 def bench(rounds, ids, yaw_offset):
     import actionlib
     import rospy
@@ -72,7 +96,6 @@ def bench(rounds, ids, yaw_offset):
     times = collections.defaultdict(list)
     stage_sim = collections.defaultdict(list)
     landing, yaw_err, fails = collections.defaultdict(list), collections.defaultdict(list), 0
-    from tiago_pybullet.msg import Contact
     from tiago_pybullet.srv import SetModelState
     set_state = rospy.ServiceProxy("/sim/set_model_state", SetModelState)
     for r in range(rounds):
@@ -84,7 +107,12 @@ def bench(rounds, ids, yaw_offset):
             d = mt.detect(det, tag_id)
             for k, v in mt.tag_yaw_errors(d, tf_buffer, yaw_offset).items():
                 yaw_err[k].append(v)
-            state, text, sim, wall, stages = run_goal(man, mt.pick_goal(tag_id, d))
+            pick_stage = ["-"]
+            with robot_contacts(lambda: pick_stage[0]) as contacts:
+                state, text, sim, wall, stages = run_goal(man, mt.pick_goal(tag_id, d),
+                                                          on_stage=lambda s: pick_stage.__setitem__(0, s))
+            if contacts:
+                print("    robot contacts during the pick: " + "; ".join(contacts), flush=True)
             print("round %d ID %d pick: %s, sim %.1f s, wall %.1f s: %s"
                   % (r + 1, tag_id, "ok" if state == GoalStatus.SUCCEEDED else "FAIL", sim, wall, text), flush=True)
             if state != GoalStatus.SUCCEEDED:
@@ -105,12 +133,8 @@ def bench(rounds, ids, yaw_offset):
                 if stage == "release: executing":     # where the held object and the base are at the release
                     track.append("(held in tool %s, base drift %.3f m)" % (
                         "(%.3f, %.3f, %.3f)" % mt.held_in_tool(tf_buffer, tag_id), mt.base_drift(tf_buffer)))
-            contacts = []
-            sub = rospy.Subscriber("/sim/contacts", Contact, lambda c: contacts.append(
-                "%s/%s-%s/%s at %s" % (c.model_1, c.link_1, c.model_2, c.link_2, track[-1].split()[0] if track else "-")))
-            state, text, sim, wall, stages = run_goal(man, goal, on_stage=on_stage)
-            rospy.sleep(2.0)
-            sub.unregister()
+            with robot_contacts(lambda: track[-1].split()[0] if track else "-") as contacts:
+                state, text, sim, wall, stages = run_goal(man, goal, on_stage=on_stage)
             if contacts:
                 print("    robot contacts during the place: " + "; ".join(contacts), flush=True)
             print("    offset from the axis (m) at the start of each stage: " + ", ".join(track), flush=True)

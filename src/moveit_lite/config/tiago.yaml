@@ -62,6 +62,12 @@ execution:
   goal_tolerance: 0.003               # rad / m per joint at the trajectory's end (sent to the controllers)
   goal_time_tolerance: 2.0            # s of sim time the controllers may take to settle after the end
   settle_velocity: 0.02               # rad/s, m/s: execution ends once every joint is this slow at the goal
+  # s of sim time between sending the controllers' parts of a trajectory and their common start stamp. A part that
+  # arrives after the stamp starts late and out of step with the others (the torso lagging the arm lowers the
+  # whole arm): under load, with sim time running ~3x wall, goals arrived up to 0.94 s (sim) after a 0.05 s lead
+  # (sim_node's warnings) and the arm unfolding at T3 caught the table's edge. 0.5 s covers what was measured
+  # but that worst case; a late part is still logged by sim_node.
+  start_delay: 0.5
 
 planning:
   default_planner_id: RRTConnect      # any OMPL geometric planner: RRTConnect, RRT, RRTstar, PRM, KPIECE1, ...

@@ -31,6 +31,7 @@ from tiago_pybullet import preview
 REPLAY_TOPICS = ["/tf", "/tf_static", "/joint_states", "/mobile_base_controller/odom", "/scan", "/map",
                  "/xtion/rgb/image_raw/compressed"]
 PREVIEW_TOPIC = "/xtion/rgb/image_raw/compressed"
+CAMERA_OFF_LAG = 5.0  # sim s after the look's last frame by which the previews have stopped
 LOOK_S = 3.0          # sim s the test keeps the camera on
 
 
@@ -105,11 +106,12 @@ class TestRecordPlayback(unittest.TestCase):
         with rosbag.Bag(self.bag_path) as bag:
             previews = [m for _, m, _ in bag.read_messages(topics=[PREVIEW_TOPIC])]
         # one preview per rendered frame (the recorder may miss the first while subscribing); the camera goes off
-        # within a frame or two of the look's end (the sim sees the unsubscription late), so ~35 s without any
+        # soon after the look's end: the sim sees the unsubscription late, by up to ~1.5 s of sim time on a loaded
+        # machine (sim time runs ~3x wall), so the 35 s of the bag after the look hold at most a few seconds of them
         last_frame = max(f.header.stamp.to_sec() for f in self.frames)
         self.assertLessEqual(len(previews), self.rendered)
         self.assertGreaterEqual(len(previews), len(self.frames) - 2)
-        self.assertLessEqual(max(p.header.stamp.to_sec() for p in previews), last_frame + 1.0)
+        self.assertLessEqual(max(p.header.stamp.to_sec() for p in previews), last_frame + CAMERA_OFF_LAG)
         by_stamp = {f.header.stamp.to_sec(): f for f in self.frames}
         compared = 0
         for p in previews:

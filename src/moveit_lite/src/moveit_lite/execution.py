@@ -1,7 +1,8 @@
 """Trajectory execution through FollowJointTrajectory controllers (arm, torso, gripper) started together.
 
 A trajectory over several controllers' joints is split by controller; the parts share one start stamp so
-the sim's controllers follow them in sync (arm_torso = arm_controller + torso_controller). ``stop`` cancels
+the sim's controllers follow them in sync (arm_torso = arm_controller + torso_controller) when each arrives before
+that stamp (``start_delay`` after sending). ``stop`` cancels
 every active goal (the controllers then hold their position).
 """
 import threading
@@ -18,8 +19,10 @@ from moveit_lite.errors import ErrorCode
 class TrajectoryExecutor:
     """Sends trajectories to ``/<controller>/follow_joint_trajectory`` for the controllers of the config."""
 
-    def __init__(self, controllers, goal_tolerance=0.003, goal_time_tolerance=2.0, server_timeout=5.0):
+    def __init__(self, controllers, goal_tolerance=0.003, goal_time_tolerance=2.0, server_timeout=5.0,
+                 start_delay=0.05):
         self.controllers = controllers              # name -> joint names
+        self.start_delay = float(start_delay)       # s (sim) from sending to the parts' common start stamp
         self.goal_tolerance = goal_tolerance        # rad / m each joint must reach at the end
         self.goal_time_tolerance = goal_time_tolerance  # s (sim) allowed after the end to settle
         self.clients = {}
@@ -77,7 +80,7 @@ class TrajectoryExecutor:
             if client is None:
                 return ErrorCode.CONTROL_FAILED, "controller /%s/follow_joint_trajectory not available" % name
             clients[name] = client
-        stamp = rospy.Time.now() + rospy.Duration(0.05)
+        stamp = rospy.Time.now() + rospy.Duration(self.start_delay)
         with self._lock:
             self._stopped = False
             self._active = list(clients.values())

@@ -50,7 +50,7 @@ class MoveGroupNode:
         self.tf_listener = tf2_ros.TransformListener(self.tf_buffer)
         ex = pipeline.config.get("execution", {})
         self.executor = TrajectoryExecutor(self.model.controllers, ex.get("goal_tolerance", 0.003),
-                                           ex.get("goal_time_tolerance", 2.0))
+                                           ex.get("goal_time_tolerance", 2.0), start_delay=ex.get("start_delay", 0.05))
         self.allowed_start_tolerance = ex.get("allowed_start_tolerance", 0.01)
         self.settle_velocity = ex.get("settle_velocity", 0.02)
         self.markers_pub = rospy.Publisher(ns + "/planning_scene_markers", MarkerArray, queue_size=1, latch=True)

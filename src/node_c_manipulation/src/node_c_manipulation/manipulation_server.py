@@ -15,6 +15,7 @@ and at the end of the pick, and before a place. On a miss or a slip the robot is
 detached in the scene and physically, arm tucked) and the goal is aborted at ``verify_grasp``: the caller
 re-detects and sends the pick again.
 """
+import copy
 import math
 import time
 from collections import OrderedDict
@@ -32,7 +33,7 @@ from pick_place_msgs.msg import ManipulationAction, ManipulationFeedback, Manipu
 from tf.transformations import quaternion_from_euler
 from trajectory_msgs.msg import JointTrajectoryPoint
 
-from node_c_manipulation import grasp, grasp_check
+from node_c_manipulation import back_out, grasp, grasp_check
 from node_c_manipulation.attempts import planning_attempts
 from node_c_manipulation.collision_objects import (CollisionObject, detected_object, estimated_height, object_centre,
                                                    object_name, place_cylinder, table_box)
@@ -195,12 +196,36 @@ class ManipulationServer:
     def _execute(self, stage, traj, what):
         """Run a trajectory through move_group, stopping it when the goal is cancelled. A controller that ends a
         hair off its goal (the torque-limited wrist holding an object sags a few mrad) is accepted when every joint
-        is within ``execution_tolerance`` rad of the end."""
+        is within ``execution_tolerance`` rad of the end. An arm stopped part-way goes back along the path it
+        followed (:mod:`~node_c_manipulation.back_out`) before the stage fails, so it is not left stuck."""
         self._check_preempt()
         self._feedback("%s: executing" % stage)
         points = traj.joint_trajectory.points
         if not points:
             raise StageError(stage, "%s is empty" % what)
+        reason = self._run_trajectory(stage, traj, what)
+        if reason is None:
+            return
+        end = points[-1].positions
+        names = traj.joint_trajectory.joint_names
+        current = self._current(names)
+        errors = [abs(c - v) for c, v in zip(current, end)]
+        tolerance = float(self.cfg["planning"]["execution_tolerance"])
+        if errors and max(errors) <= tolerance:
+            rospy.logwarn("node_c: %s: controller reported '%s' but the arm is %.4f rad from the end: accepted",
+                          stage, reason, max(errors))
+            return
+        why = "execution of %s failed (%s; %s)" % (
+            what, reason, "the arm is %.3f rad from its end" % max(errors) if errors else "no end state")
+        raise StageError(stage, why + self._back_out(stage, traj, current))
+
+    def _current(self, names):
+        current = dict(zip(self.arm.get_active_joints(), self.arm.get_current_joint_values()))
+        return [current[n] for n in names if n in current]
+
+    def _run_trajectory(self, stage, traj, what):
+        """Execute ``traj`` to its end; None when it succeeded, else the controller's reason."""
+        points = traj.joint_trajectory.points
         self.exec_client.send_goal(ExecuteTrajectoryGoal(trajectory=traj))
         deadline = rospy.Time.now() + points[-1].time_from_start + rospy.Duration(30.0)
         while not self.exec_client.wait_for_result(rospy.Duration(0.05)):
@@ -212,19 +237,27 @@ class ManipulationServer:
                 self.exec_client.cancel_goal()
                 raise StageError(stage, "execution of %s did not end within its duration + 30 s" % what)
         if self.exec_client.get_state() == GoalStatus.SUCCEEDED:
-            return
+            return None
         result = self.exec_client.get_result()
-        reason = result.message if result else self.exec_client.get_goal_status_text()
-        end = points[-1].positions
-        current = dict(zip(self.arm.get_active_joints(), self.arm.get_current_joint_values()))
-        errors = [abs(current[n] - v) for n, v in zip(traj.joint_trajectory.joint_names, end) if n in current]
-        tolerance = float(self.cfg["planning"]["execution_tolerance"])
-        if errors and max(errors) <= tolerance:
-            rospy.logwarn("node_c: %s: controller reported '%s' but the arm is %.4f rad from the end: accepted",
-                          stage, reason, max(errors))
-            return
-        raise StageError(stage, "execution of %s failed (%s; %s)" % (
-            what, reason, "the arm is %.3f rad from its end" % max(errors) if errors else "no end state"))
+        return result.message if result else self.exec_client.get_goal_status_text()
+
+    def _back_out(self, stage, traj, current):
+        """Take the arm back along the part of ``traj`` it followed, to the trajectory's start; returns the text
+        the stage's error gets appended."""
+        names = traj.joint_trajectory.joint_names
+        if len(current) != len(names):
+            return ""
+        way_back = back_out.reversed_prefix(traj.joint_trajectory, current)
+        if way_back is None:
+            return "; the arm had not left its start"
+        rospy.logwarn("node_c: %s: the arm stopped part-way: going back along the %d points it followed", stage,
+                      len(way_back.points) - 1)
+        back = copy.deepcopy(traj)
+        back.joint_trajectory = way_back
+        reason = self._run_trajectory(stage, back, "the way back")
+        if reason is None:
+            return "; the arm went back along its path to the start of the motion"
+        return "; going back along its path failed too (%s)" % reason
 
     def _go_poses(self, stage, alternatives):
         """Plan to the first reachable of ``alternatives`` [(label, grasp.Pose)]; returns its index."""
@@ -472,8 +505,11 @@ class ManipulationServer:
         axis = math.radians(self.cfg.get("closing_axis_deg", {}).get(tag_id, 0.0))
         symmetric = tag_id in self.cfg.get("symmetric_ids", [])
         if top:
-            self._raise_torso("extend", "unfold_arm")
-            self._go_named("extend", "unfold_arm")
+            try:
+                self._raise_torso("extend", "unfold_arm")
+                self._go_named("extend", "unfold_arm")
+            except StageError as err:   # tucked again, out of the camera's view, for a retry
+                raise self._abandon_pick(err, tag_id, False)
         gap = self._gripper("open_gripper", self.cfg["gripper_open"])
         if gap < 2 * self.cfg["gripper_open"] - 0.01:
             raise StageError("open_gripper", "the fingers opened only to a %.1f mm gap" % (gap * 1e3))

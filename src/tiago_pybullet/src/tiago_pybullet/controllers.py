@@ -26,6 +26,7 @@ from .trajectory import (GOAL_TOLERANCE_VIOLATED, PATH_TOLERANCE_VIOLATED, Point
 DEFAULT_GOAL_TOLERANCE = 0.01     # rad (m for prismatic groups: see ``tolerance``), when the goal gives none
 DEFAULT_GOAL_TIME = 1.0           # s of sim time allowed after the trajectory's end to settle
 FEEDBACK_PERIOD = 0.1             # s of sim time between feedback messages
+LATE_WARNING = 0.005              # s of sim time: a trajectory that starts later than its stamp by more is logged
 POINT_HEAD_VELOCITY = 1.0         # rad/s when a PointHead goal gives no max_velocity
 
 
@@ -79,8 +80,11 @@ class JointGroupController:
 
     @property
     def active(self) -> bool:
-        """True while a trajectory is followed or a new goal waits to be taken (sim loop thread)."""
-        return self._exec is not None or self._fjt_flag.is_set() or self._ph_flag.is_set()
+        """True while a trajectory is followed or a new goal waits to be taken (sim loop thread). A trajectory
+        waiting for its start stamp is not: the sim then runs idle-paced, so the other parts of a trajectory sent
+        with the same stamp (arm_torso) get the wall time to arrive before it."""
+        waiting = self._exec is not None and self._now < self._exec.start
+        return (self._exec is not None and not waiting) or self._fjt_flag.is_set() or self._ph_flag.is_set()
 
     def start(self) -> None:
         self._fjt.start()
@@ -89,6 +93,12 @@ class JointGroupController:
 
     # ----------------------------------------------------------------- goal intake (sim loop thread)
     def _start_time(self, stamp) -> float:
+        """A trajectory starts at its stamp, or now when that has passed (no jump ahead to catch up). Parts of one
+        trajectory sent to several controllers with one stamp (arm_torso) stay in step only if each arrives in
+        time: a late one is logged, with how late."""
+        late = self._now - stamp.to_sec()
+        if stamp.to_sec() > 0 and late > LATE_WARNING:
+            rospy.logwarn("%s: trajectory arrived %.3f s (sim) after its start stamp; started now", self.name, late)
         return max(stamp.to_sec(), self._now)
 
     def _replace(self, new: _Execution | None, why: str) -> None:

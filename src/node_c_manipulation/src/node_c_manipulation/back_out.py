@@ -1,0 +1,45 @@
+"""The way back along a trajectory whose execution failed part-way (the arm stopped against something).
+
+An arm stopped against the real table is inside the planning scene's padded table box, so moveit_lite refuses to
+plan from there (START_STATE_IN_COLLISION) and the arm would stay stuck, in front of the camera. The part of the
+trajectory it had already followed was collision-free in the plan: going back along it, from where the arm is to
+the trajectory's start, needs no planning. Pure functions on trajectory_msgs/JointTrajectory.
+"""
+import numpy as np
+from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
+
+import rospy
+
+REJOIN_SPEED = 0.2      # rad/s (m/s for the torso) for the first leg, from the stopped state to the path
+
+
+def nearest_index(points, current):
+    """Index of the trajectory point closest (max-norm) to ``current`` (joint values in the trajectory's order)."""
+    q = np.asarray(current, dtype=float)
+    return int(np.argmin([np.max(np.abs(np.asarray(p.positions) - q)) for p in points]))
+
+
+def reversed_prefix(traj, current, rejoin_speed=REJOIN_SPEED):
+    """A JointTrajectory from ``current`` back to ``traj``'s first point along the points already passed.
+
+    The first point is ``current`` (so the controllers' start check passes), then the nearest point of ``traj``
+    after ``rejoin_speed`` allows the largest joint's move, then the earlier points in reverse with their original
+    spacing in time (the timing was within the joints' limits forwards, so it is backwards) and negated velocities.
+    Returns None when the arm has not left the first point.
+    """
+    points = traj.points
+    k = nearest_index(points, current)
+    if k == 0:
+        return None
+    q = np.asarray(current, dtype=float)
+    rejoin = max(float(np.max(np.abs(np.asarray(points[k].positions) - q))) / rejoin_speed, 0.1)
+    out = JointTrajectory(joint_names=list(traj.joint_names))
+    out.points.append(JointTrajectoryPoint(positions=list(q), velocities=[0.0] * len(q),
+                                           time_from_start=rospy.Duration(0.0)))
+    t_k = points[k].time_from_start.to_sec()
+    for i in range(k, -1, -1):
+        p = points[i]
+        v = [-x for x in p.velocities] if i not in (0, k) and p.velocities else [0.0] * len(q)
+        out.points.append(JointTrajectoryPoint(positions=list(p.positions), velocities=v,
+                                               time_from_start=rospy.Duration(rejoin + t_k - p.time_from_start.to_sec())))
+    return out
