@@ -25,19 +25,6 @@ HALF_WIDTH = {1: 0.03, 2: 0.035, 3: 0.025}
 RADIUS, TOP = 0.21, 0.69
 HUMAN = re.compile(r"human_node: asked for all objects -> \[([\d, ]+)\]")
 FORBIDDEN = re.compile(r"^(W\d+|pick_table|place_table_[rgb]|Obstacle\d|construction_cone_\d)$")
-# KNOWN DEFECT (issue 6, open): in some runs the arm or fingers brush the pick table top's edge while unfolding for
-# the cube at T3 (the lane by wall W7, 0.42 m from the table); the pick still succeeds. Until it is fixed those
-# contacts, and only those (arm/gripper links with pick_table/top), are reported in the test log instead of failing;
-# the base, the table's column and foot, walls, cylinders, cones and obstacles stay forbidden.
-TOLERATED = (re.compile(r"^(arm_\d|gripper_.*)_link$"), "pick_table", "top")
-
-
-def _tolerated(contact):
-    """Whether a robot contact is the known arm-on-table-top brush of :data:`TOLERATED`."""
-    links, model, link = TOLERATED
-    robot_link, other = ((contact.link_1, (contact.model_2, contact.link_2)) if contact.model_1 == "tiago"
-                         else (contact.link_2, (contact.model_1, contact.link_1)))
-    return bool(links.match(robot_link)) and other == (model, link)
 
 
 class TestMission(unittest.TestCase):
@@ -128,11 +115,6 @@ class TestMission(unittest.TestCase):
         with self.lock:
             bad = [c for c in self.contacts if c.model_1 == "tiago" and FORBIDDEN.match(c.model_2)
                    or c.model_2 == "tiago" and FORBIDDEN.match(c.model_1)]
-        tolerated = [c for c in bad if _tolerated(c)]
-        if tolerated:
-            rospy.logwarn("known defect (issue 6): %d arm contacts with the pick table top, first at %.1f s",
-                          len(tolerated), tolerated[0].header.stamp.to_sec())
-        bad = [c for c in bad if not _tolerated(c)]
         self.assertEqual(bad, [], "robot contacts: %s" % ["%s/%s-%s/%s at %.1f s" % (
             c.model_1, c.link_1, c.model_2, c.link_2, c.header.stamp.to_sec()) for c in bad[:10]])
 

@@ -96,3 +96,25 @@ def test_held_object_resting_in_the_table_lifts_off():
     up[2, 3] += 0.05
     lift = p.cartesian("arm_torso", state, [up], 0.01)
     assert lift.fraction == 1.0, lift.message
+
+
+def test_objects_added_after_a_detach_collide_with_the_touch_links():
+    """PyBullet hands a removed body's id to the next body created, pair filters included: the table re-added
+    after a held object was removed must still collide with the fingers (in the mission it did not, and the unfold
+    at T3 was planned with the fingers through the table)."""
+    p = make_pipeline(with_objects=False)
+    state = named_state(p.model, "unfold_arm", gripper=0.02)
+    grip = p.link_pose(GRIP, state)
+    far = tft.translation_matrix([5.0, 5.0, 5.0])
+    for k in range(4):
+        p.scene.add("filler_%d" % k, BOX, [0.02] * 3, far)
+    p.scene.attach("held", GRIP, p.model.gripper_touch_links, grip, BOX, [0.02] * 3, tft.translation_matrix([0.1, 0, 0]))
+    for k in range(4):
+        p.scene.remove("filler_%d" % k)
+    p.scene.detach("held", lambda link: far)        # placed: back in the world, far away, then cleared
+    p.scene.remove("held")
+    for k in range(6):          # the ids freed above come back in turn, for the exact and the padded bodies
+        p.scene.add("probe", BOX, [0.03] * 3, grip)
+        pairs = p.state_collisions(state)
+        assert any("gripper_link" in pair and "probe" in pair for pair in pairs), (k, pairs)
+        p.scene.remove("probe")

@@ -129,8 +129,13 @@ class CollisionWorld:
                 if body is not None:
                     self._remove_body(body)
         if obj_id in self.attached:
-            self._remove_body(self.attached.pop(obj_id)[0])
-            self.touch_links.pop(obj_id, None)
+            body = self.attached.pop(obj_id)[0]
+            # PyBullet keeps pair filters by body id after removeBody and hands the id to the next body created: a
+            # world object (the table's padded body, in the mission) would inherit "never collide with the touch
+            # links" and the planner would route the fingers through it. Re-enable the pairs first.
+            for i in self.touch_links.pop(obj_id, ()):
+                pb.setCollisionFilterPair(body, self.robot, -1, i, 1, physicsClientId=self.client)
+            self._remove_body(body)
 
     # ---- state
     def set_joint_positions(self, values):

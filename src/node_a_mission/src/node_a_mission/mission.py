@@ -268,10 +268,12 @@ class Mission:
         return self.bridge.imgmsg_to_cv2(got["msg"], desired_encoding="rgb8")
 
     def _to_base(self, x, y, z=0.0):
-        ps = map_pose(x, y, 0.0)
+        """A map point in base_footprint with the robot where it is now (waiting for TF to get there), not with
+        whatever transform the buffer holds newest (a listener behind under load would use an older robot pose)."""
+        ps = map_pose(x, y, 0.0, stamp=rospy.Time.now())
         ps.pose.position.z = z
         try:
-            return self.tf_buffer.transform(ps, "base_footprint", rospy.Duration(2.0))
+            return self.tf_buffer.transform(ps, "base_footprint", rospy.Duration(5.0))
         except tf2_ros.TransformException as err:
             raise MissionError("cannot transform map -> base_footprint: %s" % err)
 

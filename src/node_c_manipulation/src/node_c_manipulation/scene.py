@@ -9,6 +9,9 @@ import tf2_geometry_msgs  # noqa: F401  (registers PoseStamped with tf2's transf
 from geometry_msgs.msg import PoseStamped
 from tf.transformations import quaternion_from_euler
 
+TF_WAIT = 5.0     # s: how long a transform into the planning frame may wait for TF to catch up with now
+TF_BEHIND_WARNING = 0.5   # s: TF's newest transform older than this is logged
+
 
 def pose_stamped(frame, position, orientation=(0.0, 0.0, 0.0, 1.0), stamp=None):
     ps = PoseStamped()
@@ -35,9 +38,19 @@ class Scene:
         self.world = set()
 
     def _to_frame(self, ps):
+        """``ps`` in the planning frame. A pose in another frame (the table, the walls: map) is transformed with the
+        robot where it is now, not with whatever transform the buffer holds newest (a listener behind under load
+        would put the table where it was relative to the robot before its last move; logged when it is). Waits up
+        to TF_WAIT for TF to reach now."""
         if ps.header.frame_id == self.frame:
             return ps
-        return self.tf_buffer.transform(ps, self.frame, rospy.Duration(2.0))
+        ps.header.stamp = rospy.Time.now()
+        newest = self.tf_buffer.lookup_transform(self.frame, ps.header.frame_id, rospy.Time(0)).header.stamp
+        behind = (ps.header.stamp - newest).to_sec()
+        if behind > TF_BEHIND_WARNING:
+            rospy.logwarn("node_c: TF %s -> %s is %.2f s (sim) behind: waiting for it to place %s", ps.header.frame_id,
+                          self.frame, behind, "the scene's known objects")
+        return self.tf_buffer.transform(ps, self.frame, rospy.Duration(TF_WAIT))
 
     def add(self, obj):
         """Add one :class:`~node_c_manipulation.collision_objects.CollisionObject` (any frame TF knows)."""
