@@ -273,16 +273,6 @@ class ManipulationServer:
     def _go_joints(self, stage, values):
         self._swing(stage, [("", lambda arm: arm.set_joint_value_target([float(v) for v in values]))])
 
-    def _raise_torso(self, stage, name):
-        """The torso up to the height of the named configuration first, the arm as it is: unfolding the arm from the
-        tucked pose at the low torso brushed the table top's edge at T3, 0.42 m from the robot (mission_fixed.test,
-        seed 3, /sim/contacts); from the raised torso the arm unfolds above the table."""
-        target = self.arm.get_named_target_values(name)
-        torso = self.arm.get_active_joints()[0]
-        current = self.arm.get_current_joint_values()
-        if current[0] < target[torso] - 0.01:
-            self._swing(stage, [("", lambda arm: arm.set_joint_value_target([target[torso]] + list(current[1:])))])
-
     def _swing(self, stage, targets):
         """A whole-arm move to a configuration (extended, tucked) at ``swing_velocity_scaling``: these sweep the
         arm past the table, the walls and the cylinders, and at full speed the controllers' tracking lag let the
@@ -506,7 +496,6 @@ class ManipulationServer:
         symmetric = tag_id in self.cfg.get("symmetric_ids", [])
         if top:
             try:
-                self._raise_torso("extend", "unfold_arm")
                 self._go_named("extend", "unfold_arm")
             except StageError as err:   # tucked again, out of the camera's view, for a retry
                 raise self._abandon_pick(err, tag_id, False)
@@ -615,14 +604,15 @@ class ManipulationServer:
         self.scene_interface.remove_attached_object(EEF, object_name(tag_id))
         self.scene_interface.remove_world_object(object_name(tag_id))
         size, self.held = self.held["size"], None
-        # The placed object goes back into the scene where it was released (its box fits between the open fingers),
-        # so the planned motions that fold the arm avoid it.
-        self.scene.add(CollisionObject(object_name(tag_id), "box", size, (tp.x, tp.y, tp.z + dz)))
+        # The straight retreat leaves the released object from between the open fingers, which its padded box would
+        # touch (START_STATE_IN_COLLISION: MoveIt's pick and place allows that pair for the retreat); then the object
+        # goes back into the scene where it was released, so the motions that fold the arm avoid it.
         if top:
             self._go_linear("retreat", [grasp.retreat_pose(tag_id, pose, self.cfg["retreat"])])
         else:
             r = self.cfg["side_retreat"]
             self._go_linear("retreat", grasp.side_retreat_poses(pose, r["up"], r["back"]))
+        self.scene.add(CollisionObject(object_name(tag_id), "box", size, (tp.x, tp.y, tp.z + dz)))
         if tag_id == 1:
             self._go_joints("extend", self.cfg["place_extended_id1"])
         self._go_named("tuck", "home")
