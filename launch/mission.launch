@@ -44,7 +44,7 @@
     <param name="config" value="$(find node_c_manipulation)/config/manipulation.yaml"/>
   </node>
   <!-- Adds the objects' final positions (ground truth) to Node A's report, so Node A never reads /sim/*. -->
-  <node name="mission_report_truth" pkg="node_a_mission" type="mission_report_truth" output="log">
+  <node name="mission_report_truth" pkg="mission_report" type="mission_report_truth" output="log">
     <param name="world" value="$(arg world_file)"/>
   </node>
   <node name="node_a" pkg="node_a_mission" type="node_a" output="screen" required="$(arg node_a_required)">

@@ -55,7 +55,7 @@ def test_sweep_only_where_the_target_was_expected(ok, expected, last, want):
 
 def test_report_truth_annotates_the_json_and_redraws(tmp_path):
     import json
-    from node_a_mission.report_truth import annotate
+    from mission_report.report_truth import annotate
     r = MissionReport([1], "fixed")
     jp, pp, _ = r.write(str(tmp_path / "rep"))
     annotate(jp, {"Hexagon": [12.58, -0.35]}, None)

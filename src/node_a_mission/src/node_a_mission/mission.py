@@ -29,10 +29,10 @@ from tiago_iaslab_simulation.srv import Objs
 from trajectory_msgs.msg import JointTrajectoryPoint
 from visualization_msgs.msg import MarkerArray
 
-from node_a_mission import cylinder_fit, cylinders, markers, place, recovery, report_truth, sectors, waypoints
+from node_a_mission import cylinder_fit, cylinders, markers, place, recovery, sectors, waypoints
 from node_a_mission.base_motion import BaseMotion, MotionError
 from node_a_mission.reach import in_reach
-from node_a_mission.report import MissionReport, Phase
+from node_a_mission.report import ANNOTATED, WRITTEN, MissionReport, Phase
 from node_a_mission.report_summary import summary_table
 from node_a_mission.servers import STATE_NAMES, GoalTimeout, ResilientClient, ServerLost
 
@@ -97,9 +97,9 @@ class Mission:
         self._side = None          # table side index the robot stands at, None elsewhere
         self._seen_map = {}        # object ID -> (x, y) map where its tag was last seen
         # the report's final positions come from mission_report_truth (see _ask_for_final_positions)
-        self._truth_pub = rospy.Publisher(report_truth.WRITTEN, String, queue_size=1, latch=True)
+        self._truth_pub = rospy.Publisher(WRITTEN, String, queue_size=1, latch=True)
         self._truth_done = threading.Event()
-        rospy.Subscriber(report_truth.ANNOTATED, String, self._on_truth_answer, queue_size=1)
+        rospy.Subscriber(ANNOTATED, String, self._on_truth_answer, queue_size=1)
         self.marker_pub = rospy.Publisher("/mission/markers", MarkerArray, queue_size=1, latch=True)
         self._waypoint_markers = markers.waypoint_markers(self.wp.safe, self.wp.table)
 

@@ -16,6 +16,9 @@ from node_a_mission import report_plots
 from node_a_mission.recovery import Retries
 
 PHASE_KINDS = ("navigation", "detection", "manipulation", "perception", "other")
+# The hand-over to mission_report_truth (package mission_report): Node A publishes the written JSON's path on
+# WRITTEN (std_msgs/String, latched) and waits for the same path on ANNOTATED.
+WRITTEN, ANNOTATED = "/mission/report_written", "/mission/report_annotated"
 
 
 @dataclass

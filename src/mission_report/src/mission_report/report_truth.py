@@ -4,16 +4,17 @@ Node A must not read /sim/*, yet the report's picture shows where the objects en
 is written, publishes the JSON path on ``/mission/report_written`` (std_msgs/String, latched) and waits a few
 seconds for ``/mission/report_annotated``; this node then reads /sim/model_states once, writes the positions
 into the JSON's ``final_positions_map`` (map frame, m), redraws the top-down picture, and answers with the path.
-Nothing flows back into Node A but the path.
+Nothing flows back into Node A but the path. A package of its own (mission_report), so that nothing Node A's
+process imports touches ground truth.
 """
 import json
 
 import rospy
 from std_msgs.msg import String
 
-from node_a_mission import final_positions, report_plots
-
-WRITTEN, ANNOTATED = "/mission/report_written", "/mission/report_annotated"
+from mission_report import final_positions
+from node_a_mission import report_plots
+from node_a_mission.report import ANNOTATED, WRITTEN
 
 
 def annotate(json_path, finals, world):
