@@ -106,7 +106,6 @@ max_navigation_attempts: 2
 
 # cmd_vel manoeuvres (closed loop on /mobile_base_controller/odom): speeds well inside TIAGo's limits (1 m/s,
 # 2.09 rad/s); the loop slows to ~1.2 x the distance left near the goal, and sim_node waits for a late command
-# (its CMD_LAG) so sim time running faster than wall time does not let one run on. (At 0.5 m/s / 1.0 rad/s the
-# arm touched the table top in the cube's pick at T3, the end of the lane these legs drive: cause not found yet.)
-base_motion: {linear_speed: 0.25, angular_speed: 0.6, position_tolerance: 0.02, yaw_tolerance: 0.02,
+# (its CMD_LAG) so sim time running faster than wall time does not let one run on.
+base_motion: {linear_speed: 0.5, angular_speed: 1.0, position_tolerance: 0.02, yaw_tolerance: 0.02,
               timeout: 60.0}

@@ -275,9 +275,8 @@ class ManipulationServer:
 
     def _swing(self, stage, targets):
         """A whole-arm move to a configuration (extended, tucked) at ``swing_velocity_scaling``: these sweep the
-        arm past the table, the walls and the cylinders, and at full speed the controllers' tracking lag let the
-        fingers touch them (measured on /sim/contacts: the table top in the pick at T3, a cylinder in 3 of 12 place
-        folds); tool moves near the object keep ``velocity_scaling``."""
+        arm past the table, the walls and the cylinders, so they have a speed of their own in the config; tool
+        moves near the object keep ``velocity_scaling``."""
         plan = self.cfg["planning"]
         self.arm.set_max_velocity_scaling_factor(float(plan["swing_velocity_scaling"]))
         try:
