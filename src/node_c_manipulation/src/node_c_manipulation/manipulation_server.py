@@ -303,6 +303,26 @@ class ManipulationServer:
         for pose in poses:
             self._go_pose(stage, pose)
 
+    def _retreat(self, poses, placed):
+        """Leave the released object ``placed`` (a CollisionObject) along the straight line through ``poses``, then
+        put it into the scene so the motions that fold the arm avoid it. The straight line is followed as far as it
+        is feasible without the object in the scene: its padded box touches the open fingers it starts between
+        (START_STATE_IN_COLLISION; MoveIt's pick and place allows that pair for the retreat). What the line could
+        not reach is planned with the object in the scene (planned without it, a side retreat's fingers knocked the
+        hexagon off its cylinder: mission_fixed, seed 3)."""
+        self._check_preempt()
+        self._feedback("retreat: planning")
+        plan = self.cfg["planning"]
+        waypoints = [pose_stamped(FRAME, p.position, p.orientation).pose for p in poses]
+        traj, fraction = self.arm.compute_cartesian_path(waypoints, float(plan["eef_step"]), 0.0)
+        if len(traj.joint_trajectory.points) > 1:
+            self._execute("retreat", traj, "the straight retreat")
+        self.scene.add(placed)
+        if fraction < float(plan["min_cartesian_fraction"]):
+            rospy.logwarn("node_c: retreat: the straight line reached only %.0f %%: planning the rest with the placed "
+                          "object in the scene", 100 * fraction)
+            self._go_pose("retreat", poses[-1])
+
     def _linear_if_possible(self, stage, poses):
         """Straight-line tool motion through ``poses`` when the whole Cartesian path is feasible; False (and no
         motion) otherwise."""
@@ -603,15 +623,12 @@ class ManipulationServer:
         self.scene_interface.remove_attached_object(EEF, object_name(tag_id))
         self.scene_interface.remove_world_object(object_name(tag_id))
         size, self.held = self.held["size"], None
-        # The straight retreat leaves the released object from between the open fingers, which its padded box would
-        # touch (START_STATE_IN_COLLISION: MoveIt's pick and place allows that pair for the retreat); then the object
-        # goes back into the scene where it was released, so the motions that fold the arm avoid it.
         if top:
-            self._go_linear("retreat", [grasp.retreat_pose(tag_id, pose, self.cfg["retreat"])])
+            retreat = [grasp.retreat_pose(tag_id, pose, self.cfg["retreat"])]
         else:
             r = self.cfg["side_retreat"]
-            self._go_linear("retreat", grasp.side_retreat_poses(pose, r["up"], r["back"]))
-        self.scene.add(CollisionObject(object_name(tag_id), "box", size, (tp.x, tp.y, tp.z + dz)))
+            retreat = grasp.side_retreat_poses(pose, r["up"], r["back"])
+        self._retreat(retreat, CollisionObject(object_name(tag_id), "box", size, (tp.x, tp.y, tp.z + dz)))
         if tag_id == 1:
             self._go_joints("extend", self.cfg["place_extended_id1"])
         self._go_named("tuck", "home")
