@@ -34,8 +34,12 @@ straight_legs:
   - {from: S3, to: S0, via: [[6.95, -1.95]]}     # after a pick at T2 the forward path passes the lane too
 
 # Head (pan, tilt rad) at a table waypoint: the camera (~1.22 m high) takes in the table top from the near edge to
-# the tops of the 0.21 m gold obstacles next to the target (at -0.75 their tags leave the frame: measured).
-head_table: [0.0, -0.55]
+# the tops of the 0.21 m gold obstacles next to the target (at -0.75 their tags leave the frame: measured). Panned
+# 0.2 rad to the right, the side the arm tucks to: Node C only avoids what this view shows, and facing ahead the
+# view missed the obstacle 0.39 m right of the hexagon at T0 (bearing -32 deg, the frame's edge is at -31.5) and the
+# one 0.52 m right of the cube at T3 (-38 deg); the tuck after the hexagon's pick hit the first (node_c.test, CI).
+# Panned, the targets are at +11.5 deg and those obstacles at -20.5 and -26.5 deg.
+head_table: [-0.2, -0.55]
 # Head at the cylinder landmark: the three cylinders (tops 0.69 m high, 1.95 m away) fill the frame's width.
 head_cylinders: [0.0, -0.35]
 
@@ -107,5 +111,5 @@ max_navigation_attempts: 2
 # cmd_vel manoeuvres (closed loop on /mobile_base_controller/odom): speeds well inside TIAGo's limits (1 m/s,
 # 2.09 rad/s); the loop slows to ~1.2 x the distance left near the goal, and sim_node waits for a late command
 # (its CMD_LAG) so sim time running faster than wall time does not let one run on.
-base_motion: {linear_speed: 0.5, angular_speed: 1.0, position_tolerance: 0.02, yaw_tolerance: 0.02,
+base_motion: {linear_speed: 0.25, angular_speed: 0.6, position_tolerance: 0.02, yaw_tolerance: 0.02,
               timeout: 60.0}
