@@ -37,6 +37,9 @@ from node_a_mission.report_summary import summary_table
 from node_a_mission.servers import STATE_NAMES, GoalTimeout, ResilientClient, ServerLost
 
 
+REMEMBERED_RANGE = 1.3   # m from the robot: remembered obstacles farther than this are beyond the arm's sweep
+
+
 class MissionError(RuntimeError):
     """The mission cannot go on; the message is the one-line reason."""
 
@@ -96,6 +99,7 @@ class Mission:
         self._path_timer = None
         self._side = None          # table side index the robot stands at, None elsewhere
         self._seen_map = {}        # object ID -> (x, y) map where its tag was last seen
+        self._obstacles_map = {}   # obstacle tag ID -> (PoseStamped in map, tag size) where it was last seen
         # the report's final positions come from mission_report_truth (see _ask_for_final_positions)
         self._truth_pub = rospy.Publisher(WRITTEN, String, queue_size=1, latch=True)
         self._truth_done = threading.Event()
@@ -334,6 +338,7 @@ class Mission:
                 ph.detail = "nothing seen (%s)" % text
                 return None, False
             reachable = False
+            self._remember_obstacles(det)
             if det.found:
                 self._remember(object_id, det)
                 p = det.poses[det.target_index].pose.position
@@ -384,9 +389,47 @@ class Mission:
         r, m = self.cfg["reach"], 0.1
         return in_reach(p.x, p.y, r["min_x"] - m, r["max_x"] + m, r["max_abs_y"] + m)
 
+    def _remember_obstacles(self, det):
+        """Keep where each obstacle tag (not a mission object) was last seen, in map."""
+        objects = set(int(i) for i in self.cfg["object_colours"])
+        for tag_id, size, pose in zip(det.ids, det.sizes, det.poses):
+            if int(tag_id) in objects:
+                continue
+            try:
+                self._obstacles_map[int(tag_id)] = (self.tf_buffer.transform(pose, "map", rospy.Duration(1.0)), size)
+            except tf2_ros.TransformException as err:
+                rospy.logwarn("node_a: cannot keep where obstacle %d was seen (%s)", tag_id, err)
+
+    def _with_remembered_obstacles(self, det):
+        """(ids, sizes, poses) of this view plus the obstacles seen from earlier views but not in this one, in
+        base_footprint where they were seen. Node C avoids only what it is told of, and a view misses obstacles at
+        its edge that the arm sweeps past (at T3 the one 0.52 m right of the cube: mission.test, the unfold hit it);
+        an earlier side saw them."""
+        ids, sizes, poses = list(det.ids), list(det.sizes), list(det.poses)
+        added = []
+        for tag_id, (pose, size) in sorted(self._obstacles_map.items()):
+            if tag_id in ids:
+                continue
+            ps = PoseStamped(header=pose.header, pose=pose.pose)
+            ps.header.stamp = rospy.Time.now()
+            try:
+                base = self.tf_buffer.transform(ps, "base_footprint", rospy.Duration(5.0))
+            except tf2_ros.TransformException as err:
+                rospy.logwarn("node_a: cannot bring obstacle %d into base_footprint (%s)", tag_id, err)
+                continue
+            if math.hypot(base.pose.position.x, base.pose.position.y) > REMEMBERED_RANGE:
+                continue
+            ids.append(tag_id)
+            sizes.append(size)
+            poses.append(base)
+            added.append(tag_id)
+        if added:
+            rospy.loginfo("node_a: obstacles %s not in this view, seen from earlier ones, go to Node C too", added)
+        return ids, sizes, poses
+
     def _pick_goal(self, object_id, det):
         goal = ManipulationGoal(mode=ManipulationGoal.PICK, target_id=object_id)
-        goal.ids, goal.sizes, goal.poses = det.ids, det.sizes, det.poses
+        goal.ids, goal.sizes, goal.poses = self._with_remembered_obstacles(det)
         return goal
 
     def _pick_here(self, object_id, where, det):
