@@ -34,13 +34,12 @@ straight_legs:
   - {from: S3, to: S0, via: [[6.95, -1.95]]}     # after a pick at T2 the forward path passes the lane too
 
 # Head (pan, tilt rad) at a table waypoint: the camera (~1.22 m high) takes in the table top from the near edge to
-# the tops of the 0.21 m gold obstacles next to the target (at -0.75 their tags leave the frame: measured). Panned
-# 0.2 rad to the right, the side the arm tucks to: Node C avoids what it is told of, and facing ahead the view missed
-# the obstacle 0.39 m right of the hexagon at T0 (bearing -32 deg; the tuck after the hexagon's pick hit it in
-# node_c.test). Panned, that tag is at the frame's edge: seen in one of three looks (mission, seed 0); the obstacle
-# 0.52 m right of the cube at T3 is still not seen from there. Both come from earlier views too (Node A's
-# remembered obstacles, mission.py).
-head_table: [-0.2, -0.55]
+# the tops of the 0.21 m gold obstacles next to the target (at -0.75 their tags leave the frame: measured). It misses
+# obstacles at its right edge that the arm sweeps past (0.39 m right of the hexagon at T0, 0.52 m right of the cube
+# at T3): Node A passes Node C the ones seen from earlier views (mission.py). (Panned 0.2 rad right, the T0 one was
+# seen in one look of three, but the hexagon's grasp from that view held it through a grasp-slip release:
+# node_c_slip.test failed twice.)
+head_table: [0.0, -0.55]
 # Head at the cylinder landmark: the three cylinders (tops 0.69 m high, 1.95 m away) fill the frame's width.
 head_cylinders: [0.0, -0.35]
 

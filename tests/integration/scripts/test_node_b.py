@@ -15,7 +15,7 @@ from pick_place_msgs.msg import DetectionAction, DetectionGoal
 from perception_nav_truth import model_states, move_joints, place_robot_map, tag_truth_map
 
 T0 = (8.10, -2.01, -math.pi / 2)      # node_a's first table waypoint (config/mission.yaml), facing the hexagon
-HEAD_TABLE = (-0.2, -0.55)               # node_a's head_table (config/mission.yaml)
+HEAD_TABLE = (0.0, -0.55)                # node_a's head_table (config/mission.yaml)
 
 
 class TestNodeB(unittest.TestCase):
