@@ -20,7 +20,8 @@ SPURIOUS_MAX = 2                  # at most one per gap between the three placin
 SPURIOUS_X_SPREAD = 0.08          # m: ± along the row from the middle of a gap (gaps are 0.58 m wide)
 SPURIOUS_Y_SPREAD = 0.15          # m: ± across the row
 SLIP_DELAY = (0.5, 3.0)           # s of sim time after the attach: the release happens while lifting/carrying
-SLIP_CLEAR = 0.5                  # s: the fingers do not collide with the released object for this long
+SLIP_CLEAR = 0.5                  # s: the fingers do not collide with the released object for this long ...
+SLIP_SEPARATION = 0.01            # m: ... and until it is this far from the gripper's links
 
 
 def rng_for(seed: int, fault: str) -> np.random.Generator:

@@ -20,7 +20,7 @@ from .attachments import Attachments
 from .base_drive import BaseDrive, BaseLimits, integrate
 from .camera import Camera, CameraSpec
 from .contacts import ContactEvent, ContactMonitor
-from .faults import SLIP_CLEAR, CameraDrop, FaultConfig, GraspSlip, TagJitter, odom_scales, rng_for, \
+from .faults import SLIP_CLEAR, SLIP_SEPARATION, CameraDrop, FaultConfig, GraspSlip, TagJitter, odom_scales, rng_for, \
     spurious_obstacles
 from .laser import Laser, LaserSpec
 from .odometry import DriftingOdometry
@@ -235,7 +235,9 @@ class Simulation:
         return True, f"detached {model_2}"
 
     def _apply_slips(self) -> None:
-        """Release the attachments whose slip time has come; the gripper lets go of them for SLIP_CLEAR s."""
+        """Release the attachments whose slip time has come; the gripper lets go of them for SLIP_CLEAR s at least,
+        and until they are SLIP_SEPARATION clear of it (the fingers close through an object that is still between
+        them, as a slipping object slides out of a real hand)."""
         body = self.robot.body
         for name, t in list(self._slips.items()):
             if self.time >= t:
@@ -249,10 +251,17 @@ class Simulation:
                 self._clearing[name] = self.time + SLIP_CLEAR
                 self._fault_events.append(f"grasp slip fault: {name} released from the gripper at t={self.time:.2f} s")
         for name, t in list(self._clearing.items()):
-            if self.time >= t:
+            if self.time >= t and not self._near_grasp_links(self.bodies.ids[name]):
                 del self._clearing[name]
                 for link in self._grasp_links:
                     pb.setCollisionFilterPair(body, self.bodies.ids[name], link, -1, 1, physicsClientId=self.cid)
+
+    def _near_grasp_links(self, obj: int) -> bool:
+        """Whether the gripper's links are within SLIP_SEPARATION of ``obj``. A released object that is still
+        between (or inside) the closed fingers when its collisions come back is pushed out of the penetration at
+        once: it was thrown, or wedged between fingers and table so hard that the arm stalled (node_c_slip.test)."""
+        return any(pb.getClosestPoints(self.robot.body, obj, SLIP_SEPARATION, linkIndexA=link,
+                                       physicsClientId=self.cid) for link in self._grasp_links)
 
     def pop_fault_events(self) -> list:
         """Descriptions (str) of the injected fault events since the last call, for the log only."""

@@ -212,6 +212,31 @@ def test_grasp_slip_probability_and_delays():
     assert F.GraspSlip(0.0, 9).release_delay() is None
 
 
+def test_a_slip_in_a_still_hand_leaves_the_object_where_it_is():
+    """The fingers close through the released cube still between them; its collisions with the gripper come back
+    only once it is clear, so it is neither thrown nor wedged (it stays on the table where it was)."""
+    q, cost = top_grasp_ik(UrdfKinematics(), CUBE_GRASP_TARGET, CUBE_GRASP_TORSO)
+    assert cost < 1e-8
+    with Simulation(faults=FaultConfig(grasp_slip_prob=1.0)) as sim:
+        sim.run(1.0)
+        x, y, yaw = CUBE_GRASP_BASE
+        teleport(sim, x, y, yaw)
+        sim.robot.reset_joints(dict(q, torso_lift_joint=CUBE_GRASP_TORSO))
+        sim.run(0.5)
+        sim.set_joint_targets({"gripper_left_finger_joint": 0.0, "gripper_right_finger_joint": 0.0})
+        sim.run(1.0)
+        before = next(m for m in sim.model_states() if m.name == "cube").position
+        ok, why = sim.attach("tiago", "arm_7_link", "cube", "cube_link")
+        assert ok, why
+        sim.run(F.SLIP_DELAY[1] + 2.0)                                   # released, the hand still around it
+        assert sim.attachments.attached() == set()
+        assert sim.robot.joint_positions()["gripper_left_finger_joint"] < 0.005   # closed through it
+        sim.set_joint_targets({"torso_lift_joint": 0.35})                # the hand leaves it
+        sim.run(3.0)
+        after = next(m for m in sim.model_states() if m.name == "cube").position
+        assert np.allclose(after, before, atol=0.005), (before, after)
+
+
 def test_grasp_slip_drops_the_lifted_cube_once():
     q, cost = top_grasp_ik(UrdfKinematics(), CUBE_GRASP_TARGET, CUBE_GRASP_TORSO)
     assert cost < 1e-8

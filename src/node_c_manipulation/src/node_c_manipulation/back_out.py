@@ -10,7 +10,9 @@ from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
 
 import rospy
 
-REJOIN_SPEED = 0.2      # rad/s (m/s for the torso) for the first leg, from the stopped state to the path
+REJOIN_SPEED = 0.2      # rad/s: the first leg's peak joint speed, from the stopped state to the path, at most ...
+REJOIN_FRACTION = 0.5   # ... and at most this fraction of each joint's velocity limit (the torso's is 0.07 m/s)
+PEAK = 1.5              # a cubic leg from rest to rest peaks at 1.5 times its mean speed
 
 
 def nearest_index(points, current):
@@ -19,20 +21,28 @@ def nearest_index(points, current):
     return int(np.argmin([np.max(np.abs(np.asarray(p.positions) - q)) for p in points]))
 
 
-def reversed_prefix(traj, current, rejoin_speed=REJOIN_SPEED):
+def rejoin_duration(start, end, max_velocities):
+    """Seconds for the rest-to-rest leg from ``start`` to ``end`` within REJOIN_SPEED and REJOIN_FRACTION of each
+    joint's limit in ``max_velocities`` (the controllers reject a trajectory above a limit), 0.1 s at least."""
+    speeds = np.minimum(REJOIN_SPEED, REJOIN_FRACTION * np.asarray(max_velocities, dtype=float))
+    move = np.abs(np.asarray(end, dtype=float) - np.asarray(start, dtype=float))
+    return max(float(np.max(PEAK * move / speeds)), 0.1)
+
+
+def reversed_prefix(traj, current, max_velocities):
     """A JointTrajectory from ``current`` back to ``traj``'s first point along the points already passed.
 
     The first point is ``current`` (so the controllers' start check passes), then the nearest point of ``traj``
-    after ``rejoin_speed`` allows the largest joint's move, then the earlier points in reverse with their original
-    spacing in time (the timing was within the joints' limits forwards, so it is backwards) and negated velocities.
-    Returns None when the arm has not left the first point.
+    after :func:`rejoin_duration`, then the earlier points in reverse with their original spacing in time (the
+    timing was within the joints' limits forwards, so it is backwards) and negated velocities. ``max_velocities``:
+    the joints' velocity limits, in the trajectory's order. Returns None when the arm has not left the first point.
     """
     points = traj.points
     k = nearest_index(points, current)
     if k == 0:
         return None
     q = np.asarray(current, dtype=float)
-    rejoin = max(float(np.max(np.abs(np.asarray(points[k].positions) - q))) / rejoin_speed, 0.1)
+    rejoin = rejoin_duration(q, points[k].positions, max_velocities)
     out = JointTrajectory(joint_names=list(traj.joint_names))
     out.points.append(JointTrajectoryPoint(positions=list(q), velocities=[0.0] * len(q),
                                            time_from_start=rospy.Duration(0.0)))

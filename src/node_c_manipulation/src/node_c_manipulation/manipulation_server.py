@@ -27,6 +27,7 @@ import tf2_ros
 from actionlib_msgs.msg import GoalStatus
 from control_msgs.msg import FollowJointTrajectoryAction, FollowJointTrajectoryGoal
 from gazebo_ros_link_attacher.srv import Attach, AttachRequest
+from moveit_lite.commander import load_model
 from moveit_lite.errors import ErrorCode
 from moveit_lite.msg import ExecuteTrajectoryAction, ExecuteTrajectoryGoal
 from pick_place_msgs.msg import ManipulationAction, ManipulationFeedback, ManipulationGoal, ManipulationResult
@@ -209,7 +210,7 @@ class ManipulationServer:
         end = points[-1].positions
         names = traj.joint_trajectory.joint_names
         current = self._current(names)
-        errors = [abs(c - v) for c, v in zip(current, end)]
+        errors = [abs(c - v) for c, v in zip(current, end)] if current else []
         tolerance = float(self.cfg["planning"]["execution_tolerance"])
         if errors and max(errors) <= tolerance:
             rospy.logwarn("node_c: %s: controller reported '%s' but the arm is %.4f rad from the end: accepted",
@@ -220,8 +221,9 @@ class ManipulationServer:
         raise StageError(stage, why + self._back_out(stage, traj, current))
 
     def _current(self, names):
+        """The arm's joint values in the order of ``names``; None when the arm does not report one of them."""
         current = dict(zip(self.arm.get_active_joints(), self.arm.get_current_joint_values()))
-        return [current[n] for n in names if n in current]
+        return [current[n] for n in names] if all(n in current for n in names) else None
 
     def _run_trajectory(self, stage, traj, what):
         """Execute ``traj`` to its end; None when it succeeded, else the controller's reason."""
@@ -245,9 +247,11 @@ class ManipulationServer:
         """Take the arm back along the part of ``traj`` it followed, to the trajectory's start; returns the text
         the stage's error gets appended."""
         names = traj.joint_trajectory.joint_names
-        if len(current) != len(names):
+        if current is None:
             return ""
-        way_back = back_out.reversed_prefix(traj.joint_trajectory, current)
+        model, _ = load_model()
+        way_back = back_out.reversed_prefix(traj.joint_trajectory, current,
+                                            [model.joints[n].max_velocity for n in names])
         if way_back is None:
             return "; the arm had not left its start"
         rospy.logwarn("node_c: %s: the arm stopped part-way: going back along the %d points it followed", stage,
@@ -419,16 +423,32 @@ class ManipulationServer:
         return estimates
 
     # -- grasp verification and recovery ----------------------------------------------------------------------
-    def _verify_held(self, when):
-        """Raise StageError('verify_grasp') when the held object has slipped out (finger gap, /joint_states)."""
-        self._feedback("verify_grasp")
+    def _slip(self, when):
+        """Why the held object has slipped out (finger gap, /joint_states), or None while it is held."""
         gap = self._gap("verify_grasp")
         g = self.cfg["grasp_check"]
-        reason = grasp_check.while_held(gap, self.held["gap"], g["min_gap"], g["max_closing"])
         rospy.loginfo("node_c: verify_grasp %s: finger gap %.1f mm (%.1f mm at the grasp)", when, gap * 1e3,
                       self.held["gap"] * 1e3)
+        return grasp_check.while_held(gap, self.held["gap"], g["min_gap"], g["max_closing"])
+
+    def _verify_held(self, when):
+        """Raise StageError('verify_grasp') when the held object has slipped out."""
+        self._feedback("verify_grasp")
+        reason = self._slip(when)
         if reason:
             raise StageError("verify_grasp", "%s: %s" % (when, reason))
+
+    def _slip_behind(self, err):
+        """``err`` (a held-object motion that failed) as a ``verify_grasp`` error when the fingers show the object
+        slipped out: an object slipping from a side grasp tilts between the fingers and the table and stops the arm
+        (node_c_slip.test), and the slip, not the stopped motion, is what the caller must recover from."""
+        if err.stage == "verify_grasp" or self.held is None:
+            return err
+        try:
+            reason = self._slip("after the failed " + err.stage)
+        except StageError:
+            return err
+        return StageError("verify_grasp", "during the %s: %s (%s)" % (err.stage, reason, err)) if reason else err
 
     def _forget_if_slipped(self):
         """A pick sent while an object is held: when the fingers show it is gone (it slipped after the pick ended,
@@ -568,7 +588,7 @@ class ManipulationServer:
             self._go_named("tuck", "home")
             self._verify_held("at the end of the pick")
         except StageError as err:
-            raise self._abandon_pick(err, tag_id, True)
+            raise self._abandon_pick(self._slip_behind(err), tag_id, True)
         return "picked ID %d (finger gap %.1f mm)" % (tag_id, gap * 1e3)
 
     def _place(self, goal, place_pose, cylinders):
