@@ -15,7 +15,7 @@
   <arg name="camera_drop_rate" default="0.0"/>   <!-- 0..1: probability a due camera frame is not published -->
   <arg name="tag_jitter" default="0.0"/>         <!-- m / rad σ of the tag quads' pose error per frame -->
   <arg name="laser_spurious" default="0"/>       <!-- 0..2 extra r 0.05 m obstacles between the cylinders -->
-  <arg name="grasp_slip_prob" default="0.0"/>    <!-- 0..1: an attachment releases once 0.5-3 s after attach -->
+  <arg name="grasp_slip_prob" default="0.0"/>    <!-- 0..1: an attachment releases 0.5-3 s after attach; each object slips once at most -->
   <arg name="odom_drift" default="0.0"/>         <!-- odometry scale error, fraction of distance and angle -->
 
   <param name="/use_sim_time" value="true"/>

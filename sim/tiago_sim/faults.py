@@ -132,18 +132,25 @@ class TagJitter:
 
 
 class GraspSlip:
-    """Decides at each attach whether, and when, that attachment releases once."""
+    """Decides at each attach whether, and when, that attachment releases. Each object slips at most once per run
+    (the issue's "releases once"): the fault tests that a slip is noticed and the object re-grasped, and with
+    independent draws per attach no number of re-grasps would make the mission certain."""
 
     def __init__(self, prob: float, seed: int):
         self.prob = prob
         self.rng = rng_for(seed, "grasp_slip")
+        self.slipped: set = set()
 
-    def release_delay(self) -> float | None:
-        """Sim seconds after the attach at which it releases, or None (it holds). Two draws per attach."""
+    def release_delay(self, name: str) -> float | None:
+        """Sim seconds after the attach of object ``name`` at which it releases, or None (it holds). Two draws per
+        attach, whether or not the object has slipped before, so a seed's sequence does not depend on it."""
         if self.prob <= 0.0:
             return None
         slips, delay = self.rng.random() < self.prob, self.rng.uniform(*SLIP_DELAY)
-        return float(delay) if slips else None
+        if not slips or name in self.slipped:
+            return None
+        self.slipped.add(name)
+        return float(delay)
 
 
 def odom_scales(drift: float, seed: int) -> tuple[float, float]:

@@ -211,7 +211,7 @@ class Simulation:
         self.attachments.attach(self.robot.body, self.robot.link_index[self.robot.body_link_of[link_1]], model_2,
                                 self.bodies.ids[model_2])
         reason = f"attached {model_2}/{link_2} to {model_1}/{link_1}"
-        delay = self.grasp_slip.release_delay()
+        delay = self.grasp_slip.release_delay(model_2)
         if delay is not None:
             self._slips[model_2] = self.time + delay
             reason += f" (grasp slip fault: it will release at t={self.time + delay:.2f} s)"
@@ -430,6 +430,7 @@ class Simulation:
         self._slips.clear()
         self._clearing.clear()
         self._slipped.clear()
+        self.grasp_slip.slipped.clear()      # a reset starts a new run: every object may slip once again
         if self.drifting_odom is not None:
             self.drifting_odom.reset()
         for o in self.world.objects:

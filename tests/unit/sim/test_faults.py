@@ -203,13 +203,20 @@ def test_spurious_obstacle_makes_a_fourth_cluster_only_for_the_laser():
 # ------------------------------------------------------------------ grasp slip
 def test_grasp_slip_probability_and_delays():
     g = F.GraspSlip(0.3, seed=9)
-    delays = [g.release_delay() for _ in range(3000)]
+    delays = [g.release_delay("object%d" % i) for i in range(3000)]
     slipped = [x for x in delays if x is not None]
     assert abs(len(slipped) / 3000 - 0.3) < 4 * math.sqrt(0.3 * 0.7 / 3000)
     assert min(slipped) >= F.SLIP_DELAY[0] and max(slipped) <= F.SLIP_DELAY[1]
     again = F.GraspSlip(0.3, 9)
-    assert [again.release_delay() for _ in range(50)] == delays[:50]
-    assert F.GraspSlip(0.0, 9).release_delay() is None
+    assert [again.release_delay("object%d" % i) for i in range(50)] == delays[:50]
+    assert F.GraspSlip(0.0, 9).release_delay("cube") is None
+
+
+def test_an_object_slips_once_per_run():
+    g = F.GraspSlip(1.0, seed=9)
+    assert g.release_delay("cube") is not None
+    assert [g.release_delay("cube") for _ in range(5)] == [None] * 5      # its re-grasps hold
+    assert g.release_delay("Hexagon") is not None                           # another object still slips
 
 
 def test_a_slip_in_a_still_hand_leaves_the_object_where_it_is():
