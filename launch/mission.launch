@@ -19,6 +19,8 @@
   <arg name="grasp_slip_prob" default="0.0"/>
   <arg name="odom_drift" default="0.0"/>
   <arg name="world_file" default=""/>
+  <!-- laser localisation on the map (amcl's stand-in, move_base_lite/localizer): corrects odometry drift -->
+  <arg name="localization" default="true"/>
 
   <include file="$(dirname)/sim.launch">
     <arg name="gui" value="$(arg gui)"/>
@@ -30,6 +32,7 @@
     <arg name="laser_spurious" value="$(arg laser_spurious)"/>
     <arg name="grasp_slip_prob" value="$(arg grasp_slip_prob)"/>
     <arg name="odom_drift" value="$(arg odom_drift)"/>
+    <arg name="localization" value="$(arg localization)"/>
     <arg name="world_file" value="$(arg world_file)"/>
   </include>
   <include file="$(dirname)/move_group.launch"/>

@@ -17,6 +17,9 @@
   <arg name="laser_spurious" default="0"/>       <!-- 0..2 extra r 0.05 m obstacles between the cylinders -->
   <arg name="grasp_slip_prob" default="0.0"/>    <!-- 0..1: an attachment releases 0.5-3 s after attach; each object slips once at most -->
   <arg name="odom_drift" default="0.0"/>         <!-- odometry scale error, fraction of distance and angle -->
+  <!-- laser localisation (move_base_lite/localizer, amcl's stand-in) owns map -> odom; false: sim_node publishes
+       it as the identity, i.e. the robot trusts its odometry -->
+  <arg name="localization" default="false"/>
 
   <param name="/use_sim_time" value="true"/>
   <param name="robot_description" textfile="$(dirname)/../sim/tiago_sim/data/tiago.urdf"/>
@@ -33,6 +36,10 @@
     <param name="laser_spurious" value="$(arg laser_spurious)"/>
     <param name="grasp_slip_prob" value="$(arg grasp_slip_prob)"/>
     <param name="odom_drift" value="$(arg odom_drift)"/>
+    <param name="publish_map_odom" value="$(eval not arg('localization'))"/>
+  </node>
+  <node if="$(arg localization)" name="localizer" pkg="move_base_lite" type="localizer" output="screen">
+    <rosparam command="load" file="$(find move_base_lite)/config/localizer.yaml"/>
   </node>
   <node name="robot_state_publisher" pkg="robot_state_publisher" type="robot_state_publisher">
     <param name="publish_frequency" value="60.0"/>

@@ -85,7 +85,8 @@ class SimNode:
     faults (default: none; ``laser_noise`` is a shorthand used when ``faults`` is None)."""
 
     def __init__(self, rtf: float = 0.0, gui: bool = False, seed: int = 0, laser_noise: float = 0.0,
-                 camera_rate: float = 6.0, world_file: str | None = None, faults: FaultConfig | None = None):
+                 camera_rate: float = 6.0, world_file: str | None = None, faults: FaultConfig | None = None,
+                 publish_map_odom: bool = True):
         if rtf < 0 or camera_rate <= 0:
             raise ValueError(f"rtf must be >= 0 and camera_rate > 0 (got {rtf}, {camera_rate})")
         self.rtf = rtf
@@ -133,7 +134,8 @@ class SimNode:
         rospy.Service("/sim/set_model_state", SetModelState, self._on_set_model_state)
         rospy.Service("/sim/reset", Reset, self._on_reset)
         self._pub_map.publish(messages.occupancy_grid(0.0, build_grid(self.sim.world)))
-        self._tf_static.sendTransform(messages.transform(0.0, "map", "odom"))
+        if publish_map_odom:        # else the localiser (amcl's stand-in) publishes it
+            self._tf_static.sendTransform(messages.transform(0.0, "map", "odom"))
         self.frames_rendered = 0
         self.profile = LoopProfile(PROFILE_PERIOD)
         self._counted = (0, 0, 0, 0, 0)  # laser casts / reuses, camera renders / reuses, cmd_vel waits so far
