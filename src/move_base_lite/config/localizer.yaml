@@ -11,6 +11,9 @@ match:
   inlier_distance: 0.05      # m: one map cell
   loss_scale: 0.03           # m: end points on things the map lacks (the robot's own arm, a dropped object) weigh little
   field_cap: 0.5             # m
+  prior_weight: 5.0          # the odometry prior counts as 5 well-fitting end points: it holds the pose where the
+                             # scan does not fix it (along the corridor, 13 cm of slide without it: measured)
+  prior_lever: 1.0           # m: a yaw change weighs as the move of a point 1 m from the laser
   min_inliers: 0.5           # the laser sees walls, the table's column, cylinders and cones: most beams hit the map
   max_correction: 0.5        # m from odometry in one match, at most ...
   max_rotation: 0.3          # rad: ... (a jump larger than drift could make between two matches is a mismatch)

@@ -14,15 +14,12 @@ from tiago_sim.simulation import Simulation
 # Map poses (x, y, yaw deg) the mission stands at: S0 (corridor end), T0, S1 turned east, T2, T1.
 POSES = [(6.75, 0.00, -90), (8.10, -2.01, -90), (8.95, -1.85, 0), (7.77, -3.98, 90), (8.92, -2.98, 180)]
 TOLERANCE = 0.03   # m: the 5 cm cells' bias (scan_matcher's docstring)
-# map -> odom errors the matcher starts from: the 2 % odom_drift fault adds < 1 cm and 0.1 deg between two matches
-# at 2 Hz, so these (5-7 cm, 1-3 deg: many refused matches' worth) are beyond what the mission meets. From 10-15 cm
-# off, at T1 (facing the table: only its column fixes x) the fit finds a wrong minimum (measured).
-ERRORS = [(0.05, -0.04, 0.05), (-0.06, 0.03, -0.04), (0.03, 0.05, 0.03), (0.0, -0.06, -0.02), (0.05, 0.05, 0.0)]
-
-
-def inverse(p):
-    c, s = math.cos(p[2]), math.sin(p[2])
-    return -c * p[0] - s * p[1], s * p[0] - c * p[1], -p[2]
+# Errors of the laser's map pose the matcher starts from (dx, dy m, dyaw rad; what a map -> odom off by a few
+# mrad makes at metres from the odom origin). The 2 % odom_drift fault adds < 1 cm and 0.2 deg between two matches
+# at 2 Hz (0.25 m/s, 0.6 rad/s), so these are several refused matches' worth. From 20 cm (T2) the fit can settle
+# in a wrong minimum 15 cm off (measured).
+MATCHES = 5        # 2.5 s at the node's 2 Hz, standing still: the prior lets each match move part of the way
+ERRORS = [(0.05, -0.04, 0.02), (-0.06, 0.03, -0.015), (0.03, 0.05, 0.01), (0.0, -0.06, -0.02), (0.05, 0.05, 0.0)]
 
 
 @pytest.fixture(scope="module")
@@ -46,41 +43,50 @@ def world_scans():
 def test_a_drifted_pose_is_corrected_to_within_the_maps_resolution(world_scans, where):
     field, scans, spec = world_scans
     laser_map, ranges = scans[where]
-    truth = ERRORS[where]
-    laser_odom = compose(inverse(truth), np.array([laser_map[:2]]))[0].tolist() + [laser_map[2] - truth[2]]
+    dx, dy, dyaw = ERRORS[where]
+    laser_odom = (laser_map[0] + dx, laser_map[1] + dy, laser_map[2] + dyaw)    # odom = map, the laser believed off
     points = compose(laser_odom, end_points(ranges, spec.angle_min, spec.angle_increment, spec.range_min,
                                             MatchParams()))
-    result = match(field, points, (0.0, 0.0, 0.0))
-    assert result.accepted, result.reason
+    pose = (0.0, 0.0, 0.0)
+    for _ in range(MATCHES):              # the robot standing still while the node matches at 2 Hz
+        result = match(field, points, laser_odom[:2], pose)
+        assert result.accepted, result.reason
+        pose = result.pose
     # the laser's map pose the result implies, against the truth
     (x, y), = compose(result.pose, np.array([laser_odom[:2]]))
     assert math.hypot(x - laser_map[0], y - laser_map[1]) < TOLERANCE, (result, laser_map)
-    assert abs(result.pose[2] - truth[2]) < math.radians(0.5)
+    assert abs(result.pose[2] + laser_odom[2] - laser_map[2]) < math.radians(0.5)
     assert result.inliers > 0.8
 
 
-def test_the_right_pose_stays_put(world_scans):
+@pytest.mark.parametrize("where", range(len(POSES)))
+def test_the_right_pose_stays_put(world_scans, where):
     field, scans, spec = world_scans
-    laser_map, ranges = scans[0]
+    laser_map, ranges = scans[where]
     points = compose(laser_map, end_points(ranges, spec.angle_min, spec.angle_increment, spec.range_min,
                                            MatchParams()))
-    result = match(field, points, (0.0, 0.0, 0.0))
-    assert result.accepted, result.reason
-    assert math.hypot(*result.pose[:2]) < TOLERANCE and abs(result.pose[2]) < math.radians(0.5), result
+    pose = (0.0, 0.0, 0.0)
+    for _ in range(MATCHES):
+        result = match(field, points, laser_map[:2], pose)
+        assert result.accepted, result.reason
+        pose = result.pose
+    (x, y), = compose(result.pose, np.array([laser_map[:2]]))
+    assert math.hypot(x - laser_map[0], y - laser_map[1]) < TOLERANCE, result
+    assert abs(result.pose[2]) < math.radians(0.5), result
 
 
 def test_a_scan_that_is_not_of_this_map_is_refused(world_scans):
     field, scans, spec = world_scans
     rng = np.random.default_rng(1)
     points = rng.uniform([-3.0, -8.0], [3.0, -6.0], size=(300, 2))      # outside the room
-    result = match(field, points, (0.0, 0.0, 0.0))
+    result = match(field, points, (0.0, -7.0), (0.0, 0.0, 0.0))
     assert not result.accepted and result.pose == (0.0, 0.0, 0.0)
     assert "beams match the map" in result.reason
 
 
 def test_too_few_beams_are_refused():
     field = LikelihoodField(np.eye(10, dtype=bool), 0.05, 0.0, 0.0)
-    result = match(field, np.zeros((5, 2)), (0.1, 0.0, 0.0))
+    result = match(field, np.zeros((5, 2)), (0.0, 0.0), (0.1, 0.0, 0.0))
     assert not result.accepted and result.pose == (0.1, 0.0, 0.0) and "5 usable beams" in result.reason
 
 

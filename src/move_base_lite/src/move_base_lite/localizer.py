@@ -89,7 +89,7 @@ class Localizer:
                                            self.params))
         with self.lock:
             prior = self.pose
-        result = match(self.field, points, prior, self.params)
+        result = match(self.field, points, laser[:2], prior, self.params)
         if not result.accepted:
             self.refusals += 1
             rospy.logwarn_throttle(10.0, "localizer: scan match refused (%s): keeping map -> odom; %d of %d refused",

@@ -14,6 +14,7 @@ by 0.6-1.1 cells at the median over a scan (measured at six mission poses), whic
 the 5 cm cells leave is a bias of up to 3 cm that depends on what the laser sees from where (measured: the unit
 test), which is what amcl on the same map would have too.
 """
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -28,9 +29,11 @@ class MatchParams:
     beam_step: int = 2              # every beam_step-th beam is used (666 beams: 333)
     inlier_distance: float = 0.05   # an end point this close to the map's surface counts as matching it
     loss_scale: float = 0.03        # soft-L1 scale: end points on things the map lacks weigh little
+    prior_weight: float = 5.0      # the prior on the laser's pose counts as this many well-fitting end points
+    prior_lever: float = 1.0        # m: a yaw change counts as the move of a point this far from the laser
     field_cap: float = 0.5          # field values are clipped here (nothing pulls from farther)
     min_inliers: float = 0.5        # fraction of used beams that must match for the result to be accepted
-    max_correction: float = 0.5     # m: a result moving the pose farther than this from the prior is refused ...
+    max_correction: float = 0.5     # m: a result moving the laser farther than this from the prior is refused ...
     max_rotation: float = 0.3       # rad: ... or turning it more
 
 
@@ -84,31 +87,44 @@ def compose(pose, points):
                             pose[1] + s * points[:, 0] + c * points[:, 1]))
 
 
-def match(field, points_odom, prior, params=MatchParams()):
+def match(field, points_odom, sensor_odom, prior, params=MatchParams()):
     """The map -> odom pose that lays ``points_odom`` (scan end points in odom, N x 2) onto ``field``'s map.
 
-    ``prior`` is the current map -> odom pose (x, y, yaw). The result is refused (``accepted`` False, ``pose`` the
-    prior) when too few points match or it would move the pose implausibly far.
+    ``sensor_odom`` is the laser's (x, y) in odom, ``prior`` the current map -> odom pose (x, y, yaw). Besides the
+    end points' (robust, soft-L1) distances to the map, the fit keeps the laser's map pose near where the prior puts
+    it, weighted as ``prior_weight`` end points: amcl's motion model in one term. Along a corridor the end points
+    do not fix the position (measured: the match slid 13 cm along the corridor with exact odometry); there the
+    prior holds it, elsewhere the end points outweigh it. The result is refused (``accepted`` False, ``pose`` the
+    prior) when too few points match or it would move the laser implausibly far.
     """
     prior = np.asarray(prior, dtype=float)
     if len(points_odom) < 20:
         return MatchResult(tuple(prior), 0.0, len(points_odom), False, "only %d usable beams" % len(points_odom))
     offset = SURFACE_OFFSET * field.resolution
+    # Solved for the correction q = (dx, dy, dyaw) of the prior, turning about the laser: in map -> odom's own
+    # parameters a yaw change swings the points about the odom origin metres away, and the fit is ill-conditioned.
+    anchor = compose(prior, np.asarray(sensor_odom, dtype=float).reshape(1, 2))[0]
+    around = compose(prior, points_odom) - anchor
+    c, w = params.loss_scale, math.sqrt(params.prior_weight)
 
-    def residuals(p):
-        return field(compose(p, points_odom), params.field_cap) + offset
+    def distances(q):
+        return field(compose((anchor[0] + q[0], anchor[1] + q[1], q[2]), around), params.field_cap) + offset
 
-    fit = optimize.least_squares(residuals, prior, loss="soft_l1", f_scale=params.loss_scale,
-                                 diff_step=[1e-3, 1e-3, 1e-3], x_scale=[0.1, 0.1, 0.1], max_nfev=60)
-    pose = fit.x
-    pose[2] = float(np.arctan2(np.sin(pose[2]), np.cos(pose[2])))
-    inliers = float(np.mean(np.abs(residuals(pose)) < params.inlier_distance))
-    moved = float(np.hypot(*(pose[:2] - prior[:2])))
-    turned = abs(float(np.arctan2(np.sin(pose[2] - prior[2]), np.cos(pose[2] - prior[2]))))
+    def residuals(q):
+        r = distances(q)
+        robust = np.sign(r) * c * np.sqrt(2.0 * (np.sqrt(1.0 + (r / c) ** 2) - 1.0))   # squared: soft-L1 cost
+        return np.concatenate((robust, w * np.array([q[0], q[1], params.prior_lever * q[2]])))
+
+    q = optimize.least_squares(residuals, np.zeros(3), diff_step=[1e-3, 1e-3, 1e-3], x_scale=[0.01, 0.01, 0.01],
+                               max_nfev=60).x
+    (x, y), = compose((anchor[0] + q[0], anchor[1] + q[1], q[2]), prior[:2].reshape(1, 2) - anchor)
+    yaw = float(np.arctan2(np.sin(prior[2] + q[2]), np.cos(prior[2] + q[2])))
+    inliers = float(np.mean(np.abs(distances(q)) < params.inlier_distance))
+    moved, turned = float(np.hypot(q[0], q[1])), abs(float(q[2]))
     if inliers < params.min_inliers:
         reason = "%.0f %% of the beams match the map (need %.0f %%)" % (100 * inliers, 100 * params.min_inliers)
     elif moved > params.max_correction or turned > params.max_rotation:
-        reason = "the match moves the pose %.2f m / %.2f rad from odometry" % (moved, turned)
+        reason = "the match moves the laser %.2f m / %.2f rad from odometry" % (moved, turned)
     else:
-        return MatchResult(tuple(float(v) for v in pose), inliers, len(points_odom), True, "")
+        return MatchResult((float(x), float(y), yaw), inliers, len(points_odom), True, "")
     return MatchResult(tuple(prior), inliers, len(points_odom), False, reason)
