@@ -1,6 +1,7 @@
 """Fault injection (issue 7) in tiago_sim and sim_node's parameter validation, without ROS: each fault off
 leaves the simulation as it was, each fault on has its measurable effect with the expected statistics, and
 a seed reproduces it."""
+import contextlib
 import math
 import pathlib
 import sys
@@ -219,9 +220,9 @@ def test_an_object_slips_once_per_run():
     assert g.release_delay("Hexagon") is not None                           # another object still slips
 
 
-def test_a_slip_in_a_still_hand_leaves_the_object_where_it_is():
-    """The fingers close through the released cube still between them; its collisions with the gripper come back
-    only once it is clear, so it is neither thrown nor wedged (it stays on the table where it was)."""
+@contextlib.contextmanager
+def cube_in_closed_fingers():
+    """A simulation in which every grasp slips, the gripper closed on the cube (top grasp from beside the table)."""
     q, cost = top_grasp_ik(UrdfKinematics(), CUBE_GRASP_TARGET, CUBE_GRASP_TORSO)
     assert cost < 1e-8
     with Simulation(faults=FaultConfig(grasp_slip_prob=1.0)) as sim:
@@ -232,6 +233,13 @@ def test_a_slip_in_a_still_hand_leaves_the_object_where_it_is():
         sim.run(0.5)
         sim.set_joint_targets({"gripper_left_finger_joint": 0.0, "gripper_right_finger_joint": 0.0})
         sim.run(1.0)
+        yield sim
+
+
+def test_a_slip_in_a_still_hand_leaves_the_object_where_it_is():
+    """The fingers close through the released cube still between them; its collisions with the gripper come back
+    only once it is clear, so it is neither thrown nor wedged (it stays on the table where it was)."""
+    with cube_in_closed_fingers() as sim:
         before = next(m for m in sim.model_states() if m.name == "cube").position
         ok, why = sim.attach("tiago", "arm_7_link", "cube", "cube_link")
         assert ok, why
@@ -245,16 +253,7 @@ def test_a_slip_in_a_still_hand_leaves_the_object_where_it_is():
 
 
 def test_grasp_slip_drops_the_lifted_cube_once():
-    q, cost = top_grasp_ik(UrdfKinematics(), CUBE_GRASP_TARGET, CUBE_GRASP_TORSO)
-    assert cost < 1e-8
-    with Simulation(faults=FaultConfig(grasp_slip_prob=1.0)) as sim:
-        sim.run(1.0)
-        x, y, yaw = CUBE_GRASP_BASE
-        teleport(sim, x, y, yaw)
-        sim.robot.reset_joints(dict(q, torso_lift_joint=CUBE_GRASP_TORSO))
-        sim.run(0.5)
-        sim.set_joint_targets({"gripper_left_finger_joint": 0.0, "gripper_right_finger_joint": 0.0})
-        sim.run(1.0)
+    with cube_in_closed_fingers() as sim:
         z0 = next(m for m in sim.model_states() if m.name == "cube").position[2]
         ok, why = sim.attach("tiago", "arm_7_link", "cube", "cube_link")
         assert ok and "grasp slip fault" in why                      # the reason goes to sim_node's log only
