@@ -9,10 +9,10 @@ scans), as it is here.
 
 The field is the signed distance to the occupied cells' boundary (positive outside, negative inside; bilinear
 between cell centres), so an end point on an obstacle's surface scores about zero from either side. The map marks
-a cell occupied when a shape, grown by half a cell, covers its centre: surfaces lie inside the occupied boundary,
-by 0.6-1.1 cells at the median over a scan (measured at six mission poses), which ``SURFACE_OFFSET`` removes. What
-the 5 cm cells leave is a bias of up to 3 cm that depends on what the laser sees from where (measured: the unit
-test), which is what amcl on the same map would have too.
+a cell occupied when a shape, grown by half a cell, covers its centre: surfaces lie about half a cell inside the
+occupied boundary (0.3-0.6 cells at the median over a scan, measured at six mission poses), which
+``SURFACE_OFFSET`` removes. What the 5 cm cells leave is a bias of 1-3 cm that depends on what the laser sees from
+where (measured: the unit test), as amcl on the same map would have too.
 """
 import math
 from dataclasses import dataclass
@@ -59,7 +59,7 @@ class LikelihoodField:
         return np.clip(values, -cap, cap)
 
 
-SURFACE_OFFSET = 0.5   # cells: the occupied boundary lies about this far outside the surfaces of the map's shapes
+SURFACE_OFFSET = 0.5   # cells: the occupied boundary lies about this far outside the surfaces (the grow rule)
 
 
 @dataclass(frozen=True)
