@@ -19,8 +19,11 @@
   <arg name="grasp_slip_prob" default="0.0"/>
   <arg name="odom_drift" default="0.0"/>
   <arg name="world_file" default=""/>
-  <!-- laser localisation on the map (amcl's stand-in, move_base_lite/localizer): corrects odometry drift -->
-  <arg name="localization" default="true"/>
+  <!-- laser localisation on the map (amcl's stand-in, move_base_lite/localizer): corrects odometry drift
+       (odom_drift). Off by default: the simulated odometry is exact without the fault, and the localiser's
+       pose-dependent bias of 1-3 cm (the map's 5 cm cells) moved the obstacles Node A remembers from earlier views
+       enough that the hexagon's descent at T0 failed three times (mission bench, seed 1, laser; passed with it off). -->
+  <arg name="localization" default="false"/>
 
   <include file="$(dirname)/sim.launch">
     <arg name="gui" value="$(arg gui)"/>

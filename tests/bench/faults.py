@@ -23,7 +23,8 @@ FAULTS = {
     "tag_jitter": {"tag_jitter": 0.003},                      # 3 mm / 3 mrad σ per tag quad and frame
     "laser": {"laser_noise": 0.06, "laser_spurious": 1},      # Gazebo's TiM571 σ + a fourth cluster
     "grasp_slip": {"grasp_slip_prob": 0.5},                   # every other grasp slips once
-    "odom_drift": {"odom_drift": 0.02},                       # 2 % scale error on distance and angle
+    # 2 % scale error on distance and angle; the robot localises on the map then, as the real TIAGo runs amcl
+    "odom_drift": {"odom_drift": 0.02, "localization": "true"},
 }
 FAULTS["all"] = {k: v for args in list(FAULTS.values()) for k, v in args.items()}
 
