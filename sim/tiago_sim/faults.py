@@ -152,6 +152,10 @@ class GraspSlip:
         self.slipped.add(name)
         return float(delay)
 
+    def reset(self) -> None:
+        """A new run: every object may slip once again."""
+        self.slipped.clear()
+
 
 def odom_scales(drift: float, seed: int) -> tuple[float, float]:
     """(linear, angular) odometry scale factors 1 ± drift, with signs drawn from the seed."""

@@ -430,7 +430,7 @@ class Simulation:
         self._slips.clear()
         self._clearing.clear()
         self._slipped.clear()
-        self.grasp_slip.slipped.clear()      # a reset starts a new run: every object may slip once again
+        self.grasp_slip.reset()
         if self.drifting_odom is not None:
             self.drifting_odom.reset()
         for o in self.world.objects:

@@ -440,8 +440,9 @@ class ManipulationServer:
 
     def _slip_behind(self, err):
         """``err`` (a held-object motion that failed) as a ``verify_grasp`` error when the fingers show the object
-        slipped out: an object slipping from a side grasp tilts between the fingers and the table and stops the arm
-        (node_c_slip.test), and the slip, not the stopped motion, is what the caller must recover from."""
+        slipped out: a slipping object can catch between the fingers and the table and stop the arm (it did in
+        node_c_slip.test, through the sim's slip model, since fixed), and the slip, not the stopped motion, is what
+        the caller must recover from."""
         if err.stage == "verify_grasp" or self.held is None:
             return err
         try:
