@@ -39,6 +39,9 @@ GRASP_LINKS = ("gripper_link", "gripper_left_finger_link", "gripper_right_finger
 # :meth:`Simulation.render_camera`): a change below it is not a change. 1e-6 rad is 1/2000 of a camera pixel
 # (1/522 rad) and 1e-6 m a thousandth of the smallest laser noise used; resting bodies move far less.
 SCENE_RESOLUTION = 1e-6
+# m: an object whose bounding box starts higher than this above the laser cannot be hit by its rays (they are level
+# to within the base's sway: 0.1 m is a 0.6 deg tilt at 10 m), so moving it does not make the laser cast again.
+LASER_SLAB = 0.1
 # Names reported in model states (the course world's models), in this order.
 MODEL_STATE_NAMES = ("tiago", "pick_table", "Hexagon", "Triangle", "cube", "Obstacle0", "Obstacle1", "Obstacle2",
                      "Obstacle3", "place_table_r", "place_table_g", "place_table_b", "construction_cone_1",
@@ -281,14 +284,20 @@ class Simulation:
         return ""
 
     # ------------------------------------------------------------------ sensors
-    def scene_key(self, joints: bool) -> tuple:
+    def scene_key(self, joints: bool, below: float | None = None) -> tuple:
         """The state of everything a sensor sees that can move, in units of :data:`SCENE_RESOLUTION`: the base pose,
         every object's pose and, with ``joints`` (the camera: it rides on the head and sees the arm), the robot's
-        joint positions. Walls, tables, cylinders, cones and the spurious laser obstacles never move."""
+        joint positions. Walls, tables, cylinders, cones and the spurious laser obstacles never move.
+
+        :param below: world z (m): only the objects whose bounding box reaches below it count (the laser: its rays
+            are horizontal, so an object wholly above them, on the table or in the hand, cannot be hit wherever it
+            moves; one that falls to the floor enters the key and the rays are cast again)."""
         parts = [self.base_pose]
         for body in self._object_order:
+            if below is not None and pb.getAABB(body, physicsClientId=self.cid)[0][2] > below:
+                continue
             p, q = pb.getBasePositionAndOrientation(body, physicsClientId=self.cid)
-            parts += [p, q]
+            parts += [(body,), p, q]
         if joints:
             parts.append(self.robot.joint_state()[1])
         return tuple(np.rint(np.concatenate(parts) / SCENE_RESOLUTION).astype(np.int64).tolist())
@@ -337,9 +346,11 @@ class Simulation:
     def scan(self) -> np.ndarray:
         """Laser ranges (m, +inf = no return) from base_laser_link, angles ``self.laser.spec.angles()``.
 
-        The rays are cast again only when the base or an object moved since the last scan (:meth:`scene_key`;
-        the robot's own links are invisible to the laser); the noise is drawn for every scan."""
-        return self.laser.scan(*self.robot.link_pose("base_laser_link"), self.scene_key(joints=False))
+        The rays are cast again only when the base or an object the rays can reach (its bounding box within
+        :data:`LASER_SLAB` above the laser) moved since the last scan (:meth:`scene_key`; the robot's own links are
+        invisible to the laser); the noise is drawn for every scan."""
+        position, quaternion = self.robot.link_pose("base_laser_link")
+        return self.laser.scan(position, quaternion, self.scene_key(joints=False, below=position[2] + LASER_SLAB))
 
     def finger_contacts(self) -> set:
         """Names of the objects touched by both gripper fingers (what a closing gripper holds)."""

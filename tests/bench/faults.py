@@ -4,7 +4,7 @@
 For each fault alone (sim/README.md "Fault injection"; the values below), all of them together, and none, runs
 the mission headless for seeds 0..N-1 (one place mode, default laser) and prints the success rate (report AND
 ground truth, as tests/bench/mission.py), the retries Node A's report counts per object ("retries":
-detection / pick / server_resend / slip_recovered, summed over the objects; "-" when the report has none), and
+the keys of node_a_mission.recovery.Retries, summed over the objects; "-" when the report has none), and
 the median mission wall time against the fault-free median. Each run is bounded by ``--timeout`` wall seconds
 and counts as a failure when it hits it.
 

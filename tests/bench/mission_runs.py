@@ -15,13 +15,15 @@ import subprocess
 import sys
 import threading
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, fields
+
+from node_a_mission.recovery import Retries
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 LAUNCH = ROOT / "launch" / "mission.launch"
 WATCHER = pathlib.Path(__file__).resolve().parent / "ground_truth.py"
 PHASES = ("navigation", "detection", "perception", "planning", "execution")
-RETRY_KEYS = ("detection", "pick", "server_resend", "slip_recovered")
+RETRY_KEYS = tuple(f.name for f in fields(Retries))   # the report's keys, in Node A's order
 STOP_GRACE = 20.0       # wall s for roslaunch to end after SIGINT before SIGKILL
 
 

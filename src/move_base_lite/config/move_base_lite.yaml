@@ -30,3 +30,9 @@ controller:
   rotate_threshold: 0.9
   xy_goal_tolerance: 0.05      # m
   yaw_goal_tolerance: 0.05     # rad
+  # The final approach: v <= 2 x the distance to the goal (1/s), which ends a 3 m leg 0.85 s sooner than 1 x with the
+  # same 4 cm arrival (the base's lag of 0.05-0.15 s simulated; the braking before it is the 0.5 x acc_lim_x profile).
+  # The in-place turns keep their gains: braking them harder (0.8 x acc_lim_theta, 3 x the error) passed the yaw
+  # tolerance still turning at 0.9 rad/s and stopped 0.19 rad past it, and the landmark's scans averaged over the
+  # overshoot found one cylinder of three (mission run, /scan recorded).
+  approach_gain: 2.0

@@ -40,6 +40,10 @@ straight_legs:
 # seen in one look of three, but the hexagon's grasp from that view held it through a grasp-slip release:
 # node_c_slip.test failed twice.)
 head_table: [0.0, -0.55]
+# On the first visit of each table side the head first glances this far right of the table view (rad; the camera's
+# half field is 0.55 rad) and Node A remembers the obstacles it sees there, so the arm's plans avoid them from the
+# first pick on; the obstacle 0.39 m right of the hexagon at T0 is then 0.04 rad from the image centre.
+glance_pan: -0.5
 # Head at the cylinder landmark: the three cylinders (tops 0.69 m high, 1.95 m away) fill the frame's width.
 head_cylinders: [0.0, -0.35]
 
@@ -61,6 +65,9 @@ fixed_cylinders:
 # place_mode laser: the report's window (+-36.67 deg, a third of the scan) and outlier filter (x <= 2 m).
 laser_half_window_deg: 36.67
 laser_x_max: 2.0
+# When fewer than three circles fit the cylinders (one mission run in ~20 found only two, from a standing robot), the
+# landmark's /move_detect goal is sent again (the robot is there: 20 fresh scans, ~2 s), at most this many times.
+cylinder_rescans: 2
 
 # Object colours (RGB 0..255) compared with the sectors' mean colours: blue hexagon, green triangle, red cube.
 object_colours: {1: [0, 0, 255], 2: [0, 255, 0], 3: [255, 0, 0]}
@@ -79,10 +86,10 @@ docking_yaw: -90
 place_clearance: 0.015
 object_half_heights: {1: 0.053, 2: 0.025, 3: 0.025}
 
-# Time limits (s, sim time unless said): navigation legs, detection, each manipulation goal; *_wall in wall s:
+# Time limits (s, sim time unless said): navigation legs, detection, a glance, each manipulation goal; *_wall in wall s:
 # how long to wait for an action server (at start and after it died, before resending), for /human_objects_srv,
 # and for mission_report_truth to add the final positions to the report.
-timeouts: {move_detect: 180.0, detection: 10.0, manipulation: 400.0, server_wait_wall: 120.0, head: 20.0,
+timeouts: {move_detect: 180.0, detection: 10.0, glance: 3.0, manipulation: 400.0, server_wait_wall: 120.0, head: 20.0,
            human_wait_wall: 120.0, report_truth_wall: 10.0}
 
 # Recovery (issue 7). An action server that dies mid-goal (Node B/C are respawned by mission.launch) is waited for

@@ -86,14 +86,15 @@ cylinder: {radius: 0.21, height: 0.69, margin: 0.02}
 # A plan whose execution fails counts as a failed attempt; the next plans from where the arm stopped.
 # (PRM is not among the fallbacks: a moveit_lite PRM request with 10 s allowed did not return within 200 s.)
 # swing_velocity_scaling: whole-arm moves to a configuration (extended, tucked), which sweep the arm past the table,
-# the walls and the cylinders; velocity_scaling: every other arm motion. Both 0.5. The fingers' touches of the table
-# at T3 and of the cylinders in tucks, which first brought them down from 1.0, were not speed but moveit_lite
-# ignoring the fingers against bodies created after a detach (fixed: collision.py); at 1.0 the bench's 12 goals
-# touched nothing (tests/bench/manipulation.py --rounds 2, /sim/contacts). They stay at 0.5 because at 1.0 the
-# hexagon's pick can end before a grasp slip's release (0.5-3 s after the attach), and node_c_slip.test, which
-# needs the slip inside the pick, failed once.
-planning: {times: [5.0, 10.0], fallback_planners: [BKPIECE1, RRT], attempts: 3, velocity_scaling: 0.5,
-           swing_velocity_scaling: 0.5, acceleration_scaling: 1.0, eef_step: 0.01, min_cartesian_fraction: 0.95,
+# the walls and the cylinders; velocity_scaling: every other arm motion. Both 1.0 (the joints' own limits). The
+# fingers' touches of the table at T3 and of the cylinders in tucks, which first brought them down from 1.0, were not
+# speed but moveit_lite ignoring the fingers against bodies created after a detach (fixed: collision.py); at 1.0 the
+# bench's 12 goals touched nothing (tests/bench/manipulation.py --rounds 2, /sim/contacts). They were 0.5 while the
+# sim's grasp-slip model could wedge a released object (node_c_slip.test failed once at 1.0); since its fix the
+# release (0.5-3 s after the attach) still comes within the pick at 1.0 (lift + tuck take ~9 s), and the mission's
+# manipulation time fell from 260 to 190-200 s of sim time.
+planning: {times: [5.0, 10.0], fallback_planners: [BKPIECE1, RRT], attempts: 3, velocity_scaling: 1.0,
+           swing_velocity_scaling: 1.0, acceleration_scaling: 1.0, eef_step: 0.01, min_cartesian_fraction: 0.95,
            execution_tolerance: 0.02}
 # execution_tolerance (rad): a trajectory the controller calls failed is still accepted when every joint ended within
 # this of its end point (the wrist, 3 N m, holding an object ends a few mrad off: measured 3.4 mrad).

@@ -42,3 +42,15 @@ def test_script_refuses_bad_argument_with_one_line():
     res = subprocess.run([sys.executable, script, "place_mode:=foo"], capture_output=True, text=True, timeout=60)
     assert res.returncode == EXIT_USAGE
     assert res.stderr.strip().count("\n") == 0 and "place_mode must be one of" in res.stderr
+
+
+@pytest.mark.parametrize("arg", ["run", "run.json"])
+def test_the_launcher_reads_the_report_where_node_a_writes_it(tmp_path, arg):
+    """report:=/tmp/run and report:=/tmp/run.json (the README's example) name the same files for both sides."""
+    from node_a_mission.report import MissionReport
+    from node_a_mission.report_paths import report_paths
+    report = MissionReport([1], "fixed", seed=0)
+    report.success = True
+    written, _, _ = report.write(str(tmp_path / arg))
+    assert written == report_paths(str(tmp_path / arg))[0] == str(tmp_path / "run.json")
+    assert outcome(written, 0)[0] == EXIT_OK

@@ -167,3 +167,41 @@ def test_obstacle_ahead_zone_scales_with_speed():
     side = pts + [0.0, 0.4]                      # beside the path: no stop
     assert not obstacle_ahead(side, 0.5)
     assert not obstacle_ahead(pts[:2], 0.5)      # two beams are not enough (noise)
+
+
+def configured_controller():
+    """ControllerParams as move_base_lite runs them (config/move_base_lite.yaml)."""
+    import os
+    import yaml
+    path = os.path.join(os.path.dirname(__file__), "..", "..", "..", "src", "move_base_lite", "config",
+                        "move_base_lite.yaml")
+    with open(path) as f:
+        return ControllerParams(**yaml.safe_load(f)["controller"])
+
+
+@pytest.mark.parametrize("turn", [np.pi / 2, np.pi])
+@pytest.mark.parametrize("lag", [0.05, 0.15])
+def test_an_in_place_turn_on_the_simulated_base_ends_stopped_within_the_tolerance(turn, lag):
+    """The configured gains against tiago_sim's base (acceleration limits, commands arriving ``lag`` s late, 20 Hz):
+    once the follower says done and the base is told to stop, the heading stays within the yaw tolerance. Harder
+    braking passed the tolerance at 0.9 rad/s and ended 0.19 rad past it (the landmark's scans were smeared)."""
+    from tiago_sim.base_drive import BaseDrive
+    params = configured_controller()
+    follower = PathFollower(np.zeros((2, 2)), turn, params)
+    base, step, yaw, t, pending = BaseDrive(), 1.0 / 240.0, 0.0, 0.0, []
+    for k in range(240 * 20):
+        if k % 12 == 0:                                # 20 Hz controller
+            if follower.done(0.0, 0.0, yaw):
+                break
+            pending.append((t + lag, follower.command(0.0, 0.0, yaw, 0.05)))
+        while pending and pending[0][0] <= t:
+            base.command(*pending.pop(0)[1], t)
+        yaw = wrap_angle(yaw + base.update(t, step)[1] * step)
+        t += step
+    else:
+        raise AssertionError("turn not done in 20 s")
+    base.command(0.0, 0.0, t)
+    for _ in range(240):
+        yaw = wrap_angle(yaw + base.update(t, step)[1] * step)
+        t += step
+    assert abs(wrap_angle(turn - yaw)) <= params.yaw_goal_tolerance

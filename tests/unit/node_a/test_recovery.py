@@ -39,7 +39,7 @@ def test_report_records_retries_per_object_with_the_benchmark_keys():
     r.outcomes[3].retries["pick"] += 2
     objects = {o["object_id"]: o for o in r.to_dict()["objects"]}
     assert objects[3]["retries"] == {"detection": 0, "pick": 2, "server_resend": 0, "slip_recovered": 0,
-                                     "navigation": 0}
+                                     "navigation": 0, "cylinder_scan": 0}
     assert objects[1]["retries"] == Retries().as_dict()
 
 
@@ -61,3 +61,11 @@ def test_report_truth_annotates_the_json_and_redraws(tmp_path):
     annotate(jp, {"Hexagon": [12.58, -0.35]}, None)
     assert json.load(open(jp))["final_positions_map"] == {"Hexagon": [12.58, -0.35]}
     assert (tmp_path / "rep.png").stat().st_size > 1000
+
+
+@pytest.mark.parametrize("expected,last,want", [(False, False, None), (True, False, "seen before within reach"),
+                                                (False, True, "last table side")])
+def test_an_empty_view_where_only_picked_objects_were_seen_is_no_reason_to_sweep(expected, last, want):
+    from node_a_mission.recovery import sweep_reason
+    got = sweep_reason(False, expected, last, emptied=True)
+    assert got == want if want is None else want in got

@@ -60,6 +60,28 @@ def test_moving_the_base_or_an_object_casts_again(sim):
     sim.run(5.0)
 
 
+def test_an_object_moving_above_the_laser_plane_reuses_the_scan(sim):
+    """An object carried or pushed on the table is out of the rays' reach: the scan is reused, and still equals a
+    fresh cast; the same object dropped to the floor is cast again."""
+    sim.scan()
+    casts = sim.laser.casts
+    p, q = pb.getBasePositionAndOrientation(sim.bodies.ids["cube"], physicsClientId=sim.cid)
+    sim.set_model_state("cube", (p[0] + 0.05, p[1], p[2]), q)
+    sim.run(0.5)
+    carried = sim.scan()
+    assert sim.laser.casts == casts
+    assert np.array_equal(carried, fresh_scan(sim))
+    casts = sim.laser.casts
+    lp, _ = sim.robot.link_pose("base_laser_link")
+    sim.set_model_state("cube", (lp[0] + 1.0, lp[1] + 2.0, 0.03), (0, 0, 0, 1))
+    sim.run(0.5)
+    dropped = sim.scan()
+    assert sim.laser.casts == casts + 1
+    assert np.array_equal(dropped, fresh_scan(sim))
+    sim.reset()
+    sim.run(5.0)
+
+
 def test_noise_is_drawn_for_every_scan_even_when_reused():
     with Simulation(faults=FaultConfig(laser_noise=0.05)) as s:
         s.run(5.0)

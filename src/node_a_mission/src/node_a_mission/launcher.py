@@ -18,6 +18,8 @@ import sys
 import threading
 import time
 
+from node_a_mission.report_paths import report_paths
+
 LAUNCH_ARGS = {"gui": "bool", "rviz": "bool", "seed": "int", "place_mode": ("fixed", "laser"), "rtf": "float",
                "record": "bool", "report": "path", "world_file": "path", "localization": "bool",
                # fault injection (sim/README.md), validated again by sim_node
@@ -126,7 +128,7 @@ def run(argv=None):
         print("run_mission: %s" % err, file=sys.stderr)
         return EXIT_USAGE
     args.setdefault("report", os.path.abspath("mission_report"))
-    report_json = args["report"] + ".json"
+    report_json = report_paths(args["report"])[0]
     if os.path.exists(report_json):
         os.remove(report_json)
     port = opts.port or free_port()

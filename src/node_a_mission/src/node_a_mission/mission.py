@@ -100,6 +100,8 @@ class Mission:
         self._side = None          # table side index the robot stands at, None elsewhere
         self._seen_map = {}        # object ID -> (x, y) map where its tag was last seen
         self._obstacles_map = {}   # obstacle tag ID -> (PoseStamped in map, tag size) where it was last seen
+        self._glanced = set()      # table sides where the head has glanced at the arm's side of the table
+        self._side_tags = {}       # table side -> tag IDs its table view has shown (first look of each visit)
         # the report's final positions come from mission_report_truth (see _ask_for_final_positions)
         self._truth_pub = rospy.Publisher(WRITTEN, String, queue_size=1, latch=True)
         self._truth_done = threading.Event()
@@ -322,17 +324,20 @@ class Mission:
         rospy.loginfo("node_a: [ID %d] still held %s (fingers at %.1f mm)", object_id, where, opening * 1000)
 
     # -- the mission ---------------------------------------------------------------------------------------------
+    def _detection(self, object_id, timeout):
+        """One Detection goal for ``object_id`` that Node B ends after ``timeout`` s: (succeeded, result, text)."""
+        goal = DetectionGoal(target_id=object_id, timeout=float(timeout))
+        try:
+            # Node B ends the goal itself after its timeout; this longer bound only catches a server that hangs
+            return self._call(self.detection, goal, "detection", 3.0 * float(timeout) + 10.0)
+        except GoalTimeout as err:
+            return False, None, str(err)
+
     def _detect_once(self, object_id, where, label):
         """One Detection goal: (result or None, reachable)."""
         reach = self.cfg["reach"]
         with self.phase(object_id, label, "detection") as ph:
-            goal = DetectionGoal(target_id=object_id, timeout=float(self.timeouts["detection"]))
-            try:
-                # Node B ends the goal itself after its timeout; this longer bound only catches a server that hangs
-                ok, det, text = self._call(self.detection, goal, "detection",
-                                           3.0 * float(self.timeouts["detection"]) + 10.0)
-            except GoalTimeout as err:
-                ok, det, text = False, None, str(err)
+            ok, det, text = self._detection(object_id, self.timeouts["detection"])
             if not ok:
                 ph.ok = False
                 ph.detail = "nothing seen (%s)" % text
@@ -353,12 +358,22 @@ class Mission:
         :returns: (detection result to use or None, target within reach).
         """
         pan0, tilt0 = self.cfg["head_table"]
+        if where not in self._glanced:
+            self._glanced.add(where)
+            self._glance(object_id, where)
         with self.phase(object_id, "look at table %s" % where, "perception"):
             self._head(pan0, tilt0)
         first, reachable = self._detect_once(object_id, where, "detect at %s" % where)
-        if first is not None and first.found:
-            return first, reachable
-        why = recovery.sweep_reason(first is not None, self._expected_here(object_id), last_side)
+        picked = {i for i, o in self.report.outcomes.items() if o.picked_at}
+        emptied = where in self._side_tags and self._side_tags[where] <= picked
+        if first is not None:
+            self._side_tags.setdefault(where, set()).update(int(i) for i in first.ids)
+            if first.found:
+                return first, reachable
+        elif emptied:
+            rospy.loginfo("node_a: [ID %d] no tag in view at %s, as expected: it showed before only %s, picked since",
+                          object_id, where, sorted(self._side_tags[where]) or "none")
+        why = recovery.sweep_reason(first is not None, self._expected_here(object_id), last_side, emptied)
         if why is None:
             return first, False
         sweep = self.cfg.get("detection_sweep", [])
@@ -372,6 +387,22 @@ class Mission:
                 return det, reachable
             first = first or det
         return first, False
+
+    def _glance(self, object_id, where):
+        """On the first visit of a table side, look at the arm's side of the table (``glance_pan`` from the table
+        view) and remember the obstacles seen there: the table view misses obstacles at its right edge that the arm
+        sweeps past, and Node C avoids only what it is told of (the tuck at T0 hit one 0.39 m right of the hexagon).
+        Nothing seen is not a failure: the table view follows."""
+        pan0, tilt0 = self.cfg["head_table"]
+        with self.phase(object_id, "glance at table %s" % where, "perception"):
+            self._head(pan0 + float(self.cfg["glance_pan"]), tilt0)
+        with self.phase(object_id, "detect obstacles at %s" % where, "detection") as ph:
+            ok, det, text = self._detection(object_id, self.timeouts["glance"])
+            if ok:
+                self._remember_obstacles(det)
+                if det.found:
+                    self._remember(object_id, det)
+            ph.detail = "tags %s" % list(det.ids) if ok else "no tag (%s)" % text
 
     def _remember(self, object_id, det):
         """Keep where the target was last seen (map x, y), to know at which side it should be seen again."""
@@ -490,9 +521,9 @@ class Mission:
 
     def _place(self, object_id):
         cfg = self.cfg
+        landmark = cfg["cylinder_landmark"][:2] + [math.radians(cfg["cylinder_landmark"][2])]
         with self.phase(object_id, "navigate cylinder landmark", "navigation"):
-            res = self._nav(cfg["cylinder_landmark"][:2] + [math.radians(cfg["cylinder_landmark"][2])],
-                            "cylinder landmark", detect=self.place_mode == "laser")
+            res = self._nav(landmark, "cylinder landmark", detect=self.place_mode == "laser")
         with self.phase(object_id, "look at cylinders", "perception") as ph:
             self._head(*cfg["head_cylinders"])
             index, dist = sectors.closest_sector(self._frame(), cfg["object_colours"][object_id])
@@ -500,6 +531,13 @@ class Mission:
                 ordered = cylinders.fixed_order(cfg["fixed_cylinders"])
             else:
                 ordered = self._laser_cylinders(res)
+                rescans = int(cfg["cylinder_rescans"])
+                for i in range(1, rescans + 1):
+                    if len(ordered) == 3:
+                        break
+                    self._retry("cylinder_scan", "%d round obstacles fit the cylinders at the landmark, expected 3: "
+                                "scanning again (%d/%d)", len(ordered), i, rescans)
+                    ordered = self._laser_cylinders(self._nav(landmark, "cylinder landmark", detect=True))
             try:
                 chosen = cylinders.pick_cylinder(ordered, index)
             except ValueError as err:

@@ -17,6 +17,7 @@ class Retries:
     slip_recovered: int = 0   # slips (Node C's verify_grasp failing, or Node A's finger check after the pick, at
     #                           S0 or before placing), each followed by a re-detect and re-pick
     navigation: int = 0       # /move_detect goals sent again after they failed (e.g. move_base "no progress")
+    cylinder_scan: int = 0    # laser scans taken again at the landmark when fewer than three cylinders showed
 
     def as_dict(self):
         return asdict(self)
@@ -53,15 +54,16 @@ def pick_retry_allowed(stage, attempt, max_attempts, retry_stages):
     return attempt < max_attempts and base_stage(stage) in set(retry_stages)
 
 
-def sweep_reason(detection_ok, expected_here, last_side):
+def sweep_reason(detection_ok, expected_here, last_side, emptied=False):
     """Why the head should sweep for a target the first look at a table side did not see, or None (move on).
 
     Not seeing a target at a side is normal (it may be hidden from there, or out of the frame while within reach of
     another side), so the sweep is kept for the cases where it was expected: the detection saw no tag at all (a
-    table view always shows some: a dropped or failed frame), the target was seen before at a place within reach
-    from here, or this is the last side (the last chance to find it).
+    table view shows some: a dropped or failed frame) unless ``emptied`` (this side's view showed before only
+    objects that have been picked since: from T0 the hexagon's is the only tag in the frame), the target was seen
+    before at a place within reach from here, or this is the last side (the last chance to find it).
     """
-    if not detection_ok:
+    if not detection_ok and not emptied:
         return "no tag seen at all"
     if expected_here:
         return "seen before within reach of this side"

@@ -14,6 +14,7 @@ from typing import Dict, List, Optional
 
 from node_a_mission import report_plots
 from node_a_mission.recovery import Retries
+from node_a_mission.report_paths import report_paths
 
 PHASE_KINDS = ("navigation", "detection", "manipulation", "perception", "other")
 # The hand-over to mission_report_truth (package mission_report): Node A publishes the written JSON's path on
@@ -52,7 +53,7 @@ class ObjectOutcome:
     cylinder_index: int = -1
     cylinder_map: Optional[List[float]] = None
     reason: str = ""
-    # recovery actions used (recovery.Retries keys: detection, pick, server_resend, slip_recovered)
+    # recovery actions used (the keys of recovery.Retries)
     retries: Dict[str, int] = field(default_factory=lambda: Retries().as_dict())
 
 
@@ -121,9 +122,8 @@ class MissionReport:
         :param world: the world description dict (tiago_sim world.yaml) for the picture, or None.
         :param final_positions: {model name: [x, y]} in map, or None.
         """
-        base = path[:-5] if path.endswith(".json") else path
-        os.makedirs(os.path.dirname(os.path.abspath(base)), exist_ok=True)
-        json_path, png_path, timeline_path = base + ".json", base + ".png", base + "_timeline.png"
+        json_path, png_path, timeline_path = report_paths(path)
+        os.makedirs(os.path.dirname(os.path.abspath(json_path)), exist_ok=True)
         data = self.to_dict(final_positions)
         with open(json_path, "w") as f:
             json.dump(data, f, indent=2)
