@@ -25,6 +25,11 @@ table_waypoints:
 # others continue forward (the report's rule with four sides: first two / last two).
 reverse_sides: 2
 
+# An object already seen (from the views of an earlier object) within reach of a later table side is fetched along the
+# safe waypoints straight to that side; the sides before it are passed without the drive to their table waypoint and
+# the look (~15 s of sim time each). false = the report's rule: look at every side in turn.
+skip_known_sides: true
+
 # The report's cmd_vel manoeuvres at the last table side: the lane between W7 and the table top (0.96 m wide) is
 # where a laser-only planner would cut under the invisible table top, so these legs are driven straight by cmd_vel
 # (rotate, drive, rotate) through the via points; a leg ends with /move_detect when its target is not the last via.
@@ -44,6 +49,8 @@ head_table: [0.0, -0.55]
 # half field is 0.55 rad) and Node A remembers the obstacles it sees there, so the arm's plans avoid them from the
 # first pick on; the obstacle 0.39 m right of the hexagon at T0 is then 0.04 rad from the image centre.
 glance_pan: -0.5
+# Duration of every head move (s, sim): the largest, 0.75 rad, stays at ~1.1 rad/s peak against the joints' 3 rad/s.
+head_move_time: 1.0
 # Head at the cylinder landmark: the three cylinders (tops 0.69 m high, 1.95 m away) fill the frame's width.
 head_cylinders: [0.0, -0.35]
 

@@ -25,3 +25,19 @@ def test_place_point_is_above_the_top():
                                    ((0.2, 0.0), False), ((0.8, 0.2), True)])
 def test_reach_box(xy, ok):
     assert in_reach(xy[0], xy[1], 0.30, 0.80, 0.20) is ok
+
+
+@pytest.mark.parametrize("name,xy,side", [("hexagon", (8.098, -2.653), 0), ("triangle", (7.766, -3.338), 2),
+                                          ("cube", (7.519, -2.655), 3), ("table centre", (7.825, -2.983), None)])
+def test_the_side_that_reaches_each_course_object(name, xy, side):
+    """With the mission's table waypoints and reach box, the course objects (map, facts/world.md) are each picked
+    from the side the config's comments name; a point no side reaches gives None."""
+    import os
+    import yaml
+    from node_a_mission.reach import reaching_side
+    with open(os.path.join(os.path.dirname(__file__), "..", "..", "..", "src", "node_a_mission", "config",
+                           "mission.yaml")) as f:
+        cfg = yaml.safe_load(f)
+    poses = [(x, y, math.radians(yaw)) for x, y, yaw in cfg["table_waypoints"]]
+    r = cfg["reach"]
+    assert reaching_side(xy, poses, r["min_x"], r["max_x"], r["max_abs_y"]) == side, name

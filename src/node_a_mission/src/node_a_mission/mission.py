@@ -31,7 +31,7 @@ from visualization_msgs.msg import MarkerArray
 
 from node_a_mission import cylinder_fit, cylinders, markers, place, recovery, sectors, waypoints
 from node_a_mission.base_motion import BaseMotion, MotionError
-from node_a_mission.reach import in_reach
+from node_a_mission.reach import in_reach, reaching_side
 from node_a_mission.report import ANNOTATED, WRITTEN, MissionReport, Phase
 from node_a_mission.report_summary import summary_table
 from node_a_mission.servers import STATE_NAMES, GoalTimeout, ResilientClient, ServerLost
@@ -249,8 +249,8 @@ class Mission:
     def _head(self, pan, tilt):
         goal = FollowJointTrajectoryGoal()
         goal.trajectory.joint_names = ["head_1_joint", "head_2_joint"]
-        goal.trajectory.points = [JointTrajectoryPoint(positions=[float(pan), float(tilt)],
-                                                       time_from_start=rospy.Duration(1.5))]
+        move_time = rospy.Duration(float(self.cfg["head_move_time"]))
+        goal.trajectory.points = [JointTrajectoryPoint(positions=[float(pan), float(tilt)], time_from_start=move_time)]
         self.head.send_goal(goal)
         self._wait(self.head, "head to (%.2f, %.2f)" % (pan, tilt), self.timeouts["head"])
 
@@ -343,9 +343,8 @@ class Mission:
                 ph.detail = "nothing seen (%s)" % text
                 return None, False
             reachable = False
-            self._remember_obstacles(det)
+            self._remember_tags(det)
             if det.found:
-                self._remember(object_id, det)
                 p = det.poses[det.target_index].pose.position
                 reachable = in_reach(p.x, p.y, reach["min_x"], reach["max_x"], reach["max_abs_y"])
             ph.detail = "tags %s; target %s" % (list(det.ids), "in reach" if reachable else (
@@ -399,18 +398,8 @@ class Mission:
         with self.phase(object_id, "detect obstacles at %s" % where, "detection") as ph:
             ok, det, text = self._detection(object_id, self.timeouts["glance"])
             if ok:
-                self._remember_obstacles(det)
-                if det.found:
-                    self._remember(object_id, det)
+                self._remember_tags(det)
             ph.detail = "tags %s" % list(det.ids) if ok else "no tag (%s)" % text
-
-    def _remember(self, object_id, det):
-        """Keep where the target was last seen (map x, y), to know at which side it should be seen again."""
-        try:
-            p = self.tf_buffer.transform(det.poses[det.target_index], "map", rospy.Duration(1.0)).pose.position
-            self._seen_map[object_id] = (p.x, p.y)
-        except tf2_ros.TransformException as err:
-            rospy.logwarn("node_a: cannot keep where ID %d was seen (%s)", object_id, err)
 
     def _expected_here(self, object_id):
         """Was the target seen before at a place within reach (plus a margin) of where the robot is now?"""
@@ -420,16 +409,21 @@ class Mission:
         r, m = self.cfg["reach"], 0.1
         return in_reach(p.x, p.y, r["min_x"] - m, r["max_x"] + m, r["max_abs_y"] + m)
 
-    def _remember_obstacles(self, det):
-        """Keep where each obstacle tag (not a mission object) was last seen, in map."""
+    def _remember_tags(self, det):
+        """Keep where each tag of a view was last seen, in map: a mission object's (x, y), to know at which side it
+        should be seen again and which sides its fetch may pass, whether or not it was this view's target; an
+        obstacle's pose and size, for Node C's later plans."""
         objects = set(int(i) for i in self.cfg["object_colours"])
         for tag_id, size, pose in zip(det.ids, det.sizes, det.poses):
-            if int(tag_id) in objects:
-                continue
             try:
-                self._obstacles_map[int(tag_id)] = (self.tf_buffer.transform(pose, "map", rospy.Duration(1.0)), size)
+                in_map = self.tf_buffer.transform(pose, "map", rospy.Duration(1.0))
             except tf2_ros.TransformException as err:
-                rospy.logwarn("node_a: cannot keep where obstacle %d was seen (%s)", tag_id, err)
+                rospy.logwarn("node_a: cannot keep where tag %d was seen (%s)", tag_id, err)
+                continue
+            if int(tag_id) in objects:
+                self._seen_map[int(tag_id)] = (in_map.pose.position.x, in_map.pose.position.y)
+            else:
+                self._obstacles_map[int(tag_id)] = (in_map, size)
 
     def _with_remembered_obstacles(self, det):
         """(ids, sizes, poses) of this view plus the obstacles seen from earlier views but not in this one, in
@@ -502,12 +496,28 @@ class Mission:
         raise ObjectFailed("pick of ID %d at %s: %d attempts used" % (object_id, where, max_attempts))
 
     def _fetch(self, object_id):
-        """Go around the table until the object is picked; return the table side index."""
-        previous = None
+        """Go around the table until the object is picked; return the table side index.
+
+        With ``skip_known_sides``, an object seen before (from an earlier object's views) within reach of a later
+        side is fetched along the safe waypoints to that side: the table sides before it are passed without a
+        look, as nothing there is to be picked. The sides after it are visited as usual when it is not found."""
+        at, r = "S0", self.cfg["reach"]
+        first = None
+        if self.cfg["skip_known_sides"] and object_id in self._seen_map:
+            first = reaching_side(self._seen_map[object_id], [self.wp.pose(waypoints.table_name(i))
+                                                              for i in range(self.wp.n_sides)],
+                                  r["min_x"], r["max_x"], r["max_abs_y"])
+            if first:
+                rospy.loginfo("node_a: [ID %d] seen before within reach of %s: passing %s without a look", object_id,
+                              waypoints.table_name(first), ", ".join(waypoints.table_name(i) for i in range(first)))
         for side in range(self.wp.n_sides):
-            names = ["S0", "T0"] if side == 0 else [previous, waypoints.safe_name(side), waypoints.table_name(side)]
-            self._moves(object_id, names)
-            previous = waypoints.table_name(side)
+            names = [at] if side == 0 else [at, waypoints.safe_name(side)]
+            if first and side < first:
+                self._moves(object_id, names)
+                at = names[-1]
+                continue
+            self._moves(object_id, names + [waypoints.table_name(side)])
+            previous = at = waypoints.table_name(side)
             self._side = side
             det, reachable = self._look(object_id, previous, last_side=side == self.wp.n_sides - 1)
             if reachable and self._pick_here(object_id, previous, det):

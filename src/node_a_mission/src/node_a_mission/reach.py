@@ -4,8 +4,22 @@ At every table waypoint the camera sees most of the table, including objects on 
 reach from there. The report picks an object at the first side where it is seen; we read "seen" as "seen within
 reach", so the robot goes on to the side facing the object. The box is in base_footprint (m).
 """
+import math
 
 
 def in_reach(x, y, min_x, max_x, max_abs_y):
     """True when base_footprint point (x, y) is inside the reach box min_x <= x <= max_x, |y| <= max_abs_y."""
     return min_x <= x <= max_x and abs(y) <= max_abs_y
+
+
+def reaching_side(point, table_poses, min_x, max_x, max_abs_y, margin=0.1):
+    """Index of the first table waypoint (x, y, yaw in map) from which map point ``point`` lies in the reach box
+    grown by ``margin`` (m), or None: where an object seen earlier can be picked, so the sides before it are not
+    worth a look."""
+    px, py = point
+    for i, (x, y, yaw) in enumerate(table_poses):
+        c, s = math.cos(yaw), math.sin(yaw)
+        dx, dy = px - x, py - y
+        if in_reach(c * dx + s * dy, -s * dx + c * dy, min_x - margin, max_x + margin, max_abs_y + margin):
+            return i
+    return None
