@@ -31,7 +31,7 @@ from visualization_msgs.msg import MarkerArray
 
 from node_a_mission import cylinder_fit, cylinders, markers, place, recovery, sectors, waypoints
 from node_a_mission.base_motion import BaseMotion, MotionError
-from node_a_mission.reach import in_reach, reaching_side
+from node_a_mission.reach import SEEN_MARGIN, in_reach, reaching_side
 from node_a_mission.report import ANNOTATED, WRITTEN, MissionReport, Phase
 from node_a_mission.report_summary import summary_table
 from node_a_mission.servers import STATE_NAMES, GoalTimeout, ResilientClient, ServerLost
@@ -406,8 +406,8 @@ class Mission:
         if object_id not in self._seen_map:
             return False
         p = self._to_base(*self._seen_map[object_id]).pose.position
-        r, m = self.cfg["reach"], 0.1
-        return in_reach(p.x, p.y, r["min_x"] - m, r["max_x"] + m, r["max_abs_y"] + m)
+        r = self.cfg["reach"]
+        return in_reach(p.x, p.y, r["min_x"], r["max_x"], r["max_abs_y"], SEEN_MARGIN)
 
     def _remember_tags(self, det):
         """Keep where each tag of a view was last seen, in map: a mission object's (x, y), to know at which side it

@@ -7,12 +7,18 @@ reach", so the robot goes on to the side facing the object. The box is in base_f
 import math
 
 
-def in_reach(x, y, min_x, max_x, max_abs_y):
-    """True when base_footprint point (x, y) is inside the reach box min_x <= x <= max_x, |y| <= max_abs_y."""
-    return min_x <= x <= max_x and abs(y) <= max_abs_y
+# m: the reach box grown by this for an object seen from an earlier view (where it should be seen again, which side
+# will pick it): a pose seen from afar is a few cm off.
+SEEN_MARGIN = 0.1
 
 
-def reaching_side(point, table_poses, min_x, max_x, max_abs_y, margin=0.1):
+def in_reach(x, y, min_x, max_x, max_abs_y, margin=0.0):
+    """True when base_footprint point (x, y) is inside the reach box min_x <= x <= max_x, |y| <= max_abs_y, grown by
+    ``margin`` (m) on every side."""
+    return min_x - margin <= x <= max_x + margin and abs(y) <= max_abs_y + margin
+
+
+def reaching_side(point, table_poses, min_x, max_x, max_abs_y, margin=SEEN_MARGIN):
     """Index of the first table waypoint (x, y, yaw in map) from which map point ``point`` lies in the reach box
     grown by ``margin`` (m), or None: where an object seen earlier can be picked, so the sides before it are not
     worth a look."""
@@ -20,6 +26,6 @@ def reaching_side(point, table_poses, min_x, max_x, max_abs_y, margin=0.1):
     for i, (x, y, yaw) in enumerate(table_poses):
         c, s = math.cos(yaw), math.sin(yaw)
         dx, dy = px - x, py - y
-        if in_reach(c * dx + s * dy, -s * dx + c * dy, min_x - margin, max_x + margin, max_abs_y + margin):
+        if in_reach(c * dx + s * dy, -s * dx + c * dy, min_x, max_x, max_abs_y, margin):
             return i
     return None
