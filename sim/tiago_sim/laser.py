@@ -5,7 +5,7 @@ another collision group), so the base's hull never shadows the scan. A beam with
 ``spurious``: centres (x, y, world) of round obstacles that only the laser sees (the laser_spurious fault),
 merged into the ranges before the noise is added.
 
-A scan costs ~3-4 ms of CPU (the batch ray cast), the sim loop's main sensor cost also while the base stands still
+A scan costs ~4 ms of CPU (the batch ray cast, see :data:`NEAR_RANGE`), the sim loop's main sensor cost also while the base stands still
 (manipulation, detection). A caller that passes a ``scene_key`` (the state of what the rays can hit that may move
 and of what poses the laser, see :meth:`tiago_sim.simulation.Simulation.scan`) gets the previous noise-free ranges
 again while the key is unchanged, which is what a fresh cast returns; the noise is drawn anew for every scan.
@@ -18,7 +18,12 @@ import numpy as np
 import pybullet as pb
 
 from .faults import SPURIOUS_RADIUS, ray_circle_ranges
-from .world_builder import WORLD_GROUP
+from .world_builder import LASER_MASK
+
+# m: the first pass of a cast (see Laser._cast). The course building's rooms are a few metres across: from the
+# mission's waypoints a median 77 % of the rays hit within 4 m, and a cast costs ~30 % less than one 25 m pass
+# (measured at 8 poses: 3.9 against 5.4 ms; 3-5 m are alike, 6.5 m and more no better than one pass).
+NEAR_RANGE = 4.0
 
 
 @dataclass(frozen=True)
@@ -73,16 +78,19 @@ class Laser:
         return ranges
 
     def _cast(self, position, quaternion) -> np.ndarray:
-        """Noise-free ranges (m, +inf = no return), spurious obstacles merged."""
+        """Noise-free ranges (m, +inf = no return), spurious obstacles merged.
+
+        Cast in two passes, to :data:`NEAR_RANGE` and then on to ``range_max`` for the rays that hit nothing: the
+        same first hits, but most rays indoors stop within the first pass, and a ray costs with its length.
+        """
         rot = np.array(pb.getMatrixFromQuaternion(quaternion)).reshape(3, 3)
         dirs = self._dirs @ rot.T
         origin = np.asarray(position)
-        starts = origin + dirs * self.spec.range_min
-        ends = origin + dirs * self.spec.range_max
-        hits = pb.rayTestBatch(starts.tolist(), ends.tolist(), numThreads=1, collisionFilterMask=WORLD_GROUP,
-                               physicsClientId=self.cid)
-        frac = np.array([h[2] if h[0] >= 0 else np.inf for h in hits])
-        ranges = self.spec.range_min + frac * (self.spec.range_max - self.spec.range_min)
+        near = min(NEAR_RANGE, self.spec.range_max)
+        ranges = self._ranges(origin, dirs, self.spec.range_min, near)
+        missed = np.isinf(ranges)
+        if near < self.spec.range_max and missed.any():
+            ranges[missed] = self._ranges(origin, dirs[missed], near, self.spec.range_max)
         if self.spurious:
             world_angles = np.arctan2(dirs[:, 1], dirs[:, 0])
             for centre in self.spurious:
@@ -90,3 +98,10 @@ class Laser:
                 t[(t < self.spec.range_min) | (t > self.spec.range_max)] = np.inf
                 ranges = np.minimum(ranges, t)
         return ranges
+
+    def _ranges(self, origin, dirs, start: float, end: float) -> np.ndarray:
+        """Ranges (m from ``origin``, +inf = no hit) of the rays along ``dirs`` between ``start`` and ``end`` m."""
+        hits = pb.rayTestBatch((origin + dirs * start).tolist(), (origin + dirs * end).tolist(), numThreads=1,
+                               collisionFilterMask=LASER_MASK, physicsClientId=self.cid)
+        frac = np.array([h[2] if h[0] >= 0 else np.inf for h in hits])
+        return start + frac * (end - start)

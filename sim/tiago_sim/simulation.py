@@ -42,6 +42,10 @@ SCENE_RESOLUTION = 1e-6
 # m: an object whose bounding box starts higher than this above the laser cannot be hit by its rays (they are level
 # to within the base's sway: 0.1 m is a 0.6 deg tilt at 10 m), so moving it does not make the laser cast again.
 LASER_SLAB = 0.1
+# m: how far the base's collision check measures the clearance from static obstacles. While the base has moved less
+# than the clearance found (bounded by |v| + |w| x the rigid links' reach per step), no step can touch one, and the
+# check (a third of a driving step's cost) is skipped: in the open, one check in ~30 steps at full speed.
+CLEARANCE_RANGE = 0.1
 # Names reported in model states (the course world's models), in this order.
 MODEL_STATE_NAMES = ("tiago", "pick_table", "Hexagon", "Triangle", "cube", "Obstacle0", "Obstacle1", "Obstacle2",
                      "Obstacle3", "place_table_r", "place_table_g", "place_table_b", "construction_cone_1",
@@ -111,6 +115,8 @@ class Simulation:
         self._object_ids = {self.bodies.ids[n] for n in self.bodies.objects}
         self._object_order = sorted(self._object_ids)
         self._rigid_links = [self.robot.link_index[n] for n in BASE_RIGID_LINKS]
+        self._clearance = 0.0        # m the base may still move before its next collision check (see CLEARANCE_RANGE)
+        self._reach = 1.0            # m from the base's origin to the farthest point of its rigid links (measured)
         self._grasp_links = {self.robot.link_index[self.robot.body_link_of[n]] for n in GRASP_LINKS}
         self._events: list = []
         self.time = 0.0
@@ -140,7 +146,9 @@ class Simulation:
         old = self.base_pose
         new = integrate(*old, v, w, TIMESTEP)
         self.robot.set_base_pose(*new)
-        hit = self._base_collision()
+        # no point of the rigid links moved farther than this step's bound: within the clearance, nothing to check
+        self._clearance -= (abs(v) + abs(w) * self._reach) * TIMESTEP
+        hit = self._base_collision(*new[:2]) if self._clearance <= 0.0 else None
         if hit is None:
             self.base_pose = new
             self._carry_attached(old, new)
@@ -172,20 +180,35 @@ class Simulation:
             p, q = pb.getBasePositionAndOrientation(body, physicsClientId=self.cid)
             pb.resetBasePositionAndOrientation(body, *pb.multiplyTransforms(*step, p, q), physicsClientId=self.cid)
 
-    def _base_collision(self):
-        """First (body, robot link, other link, position) where a base-rigid link penetrates a static obstacle."""
+    def _base_collision(self, x: float, y: float):
+        """First (body, robot link, other link, position) where a base-rigid link penetrates a static obstacle, the
+        base being at world (``x``, ``y``).
+
+        Also measures the clearance from the static obstacles (up to :data:`CLEARANCE_RANGE`) and the reach of the
+        base-rigid links from the base's origin, which let :meth:`_drive_base` skip the checks of the steps that
+        cannot reach an obstacle.
+        """
         lo, hi = pb.getAABB(self.robot.body, -1, physicsClientId=self.cid)
         lo, hi = np.array(lo), np.array(hi)
         for link in self._rigid_links[1:]:
             a, b = pb.getAABB(self.robot.body, link, physicsClientId=self.cid)
             lo, hi = np.minimum(lo, a), np.maximum(hi, b)
-        near = {b for b, _ in (pb.getOverlappingObjects(lo.tolist(), hi.tolist(), physicsClientId=self.cid) or [])}
+        corners = np.array([[cx, cy] for cx in (lo[0], hi[0]) for cy in (lo[1], hi[1])])
+        self._reach = float(np.max(np.linalg.norm(corners - np.array([x, y]), axis=1)))
+        grow = np.array([CLEARANCE_RANGE, CLEARANCE_RANGE, 0.0])
+        near = {b for b, _ in (pb.getOverlappingObjects((lo - grow).tolist(), (hi + grow).tolist(),
+                                                        physicsClientId=self.cid) or [])}
+        clearance = CLEARANCE_RANGE
         for body in near & self._static_ids:
             for link in self._rigid_links:
-                pts = pb.getClosestPoints(self.robot.body, body, 0.0, linkIndexA=link, physicsClientId=self.cid)
+                pts = pb.getClosestPoints(self.robot.body, body, CLEARANCE_RANGE, linkIndexA=link,
+                                          physicsClientId=self.cid)
                 for p in pts:
                     if p[8] < 0.0:
+                        self._clearance = 0.0
                         return body, link, p[4], p[5]
+                    clearance = min(clearance, p[8])
+        self._clearance = clearance
         return None
 
     # ------------------------------------------------------------------ commands
@@ -412,7 +435,7 @@ class Simulation:
             yaw = pb.getEulerFromQuaternion(orientation)[2]
             old = self.base_pose
             self.robot.set_base_pose(position[0], position[1], yaw)
-            if self._base_collision() is not None:
+            if self._base_collision(position[0], position[1]) is not None:
                 self.robot.set_base_pose(*old)
                 raise ValueError(f"robot pose ({position[0]:.3f}, {position[1]:.3f}) is in collision")
             self.base_pose = (position[0], position[1], yaw)
@@ -449,6 +472,7 @@ class Simulation:
         sx, sy, syaw = self.world.robot_spawn
         self.robot.set_base_pose(sx, sy, syaw)
         self.base_pose = (sx, sy, syaw)
+        self._clearance = 0.0
         self.drive.stop()
         self.robot.reset_joints(HOME)
         self.contacts.clear()

@@ -15,8 +15,14 @@ from .world_model import World, WorldObject
 
 OBJECT_FRICTION = 0.9          # rubber-like grip for the objects (floor/table keep PyBullet's 0.5)
 TAG_STANDOFF = 0.0005          # m: the tag quad floats this far off the face to avoid z-fighting
-WORLD_GROUP = 1                # collision filter group of world bodies (the laser's rays hit only this group)
-FLOOR_GROUP = 8                # the floor: collides with everything, but the horizontal laser rays skip it
+WORLD_GROUP = 1                # collision filter group of the dynamic world bodies (the tagged objects)
+FLOOR_GROUP = 8                # the floor: collides with everything that moves; the horizontal laser rays skip it
+STATIC_GROUP = 16              # walls and static models: collide with what moves, not with each other or the floor
+LASER_MASK = WORLD_GROUP | STATIC_GROUP   # what the laser's rays hit
+# Static bodies never move, so their contacts with each other and with the floor (the walls touch at their corners
+# and stand on it: ~90 contact points each step) are work for nothing: 15 % of a physics step, measured.
+_ALL = 0xFFFF
+_MASKS = {WORLD_GROUP: _ALL, FLOOR_GROUP: _ALL & ~STATIC_GROUP, STATIC_GROUP: _ALL & ~(STATIC_GROUP | FLOOR_GROUP)}
 
 
 @dataclass
@@ -47,7 +53,7 @@ class BodyRegistry:
 
 def _world_filter(body: int, cid: int, group: int = WORLD_GROUP) -> None:
     for link in range(-1, pb.getNumJoints(body, physicsClientId=cid)):
-        pb.setCollisionFilterGroupMask(body, link, group, 0xFFFF, physicsClientId=cid)
+        pb.setCollisionFilterGroupMask(body, link, group, _MASKS[group], physicsClientId=cid)
 
 
 def build_floor(reg: BodyRegistry, cid: int) -> None:
@@ -67,7 +73,7 @@ def build_walls(world: World, reg: BodyRegistry, cid: int) -> None:
                                    physicsClientId=cid)
         body = pb.createMultiBody(0, col, vis, [w.x, w.y, w.height / 2],
                                   pb.getQuaternionFromEuler([0, 0, w.yaw]), physicsClientId=cid)
-        _world_filter(body, cid)
+        _world_filter(body, cid, STATIC_GROUP)
         reg.add(w.name, body, {-1: "link"})
         reg.static.add(w.name)
 
@@ -90,7 +96,7 @@ def build_static_models(world: World, reg: BodyRegistry, cid: int) -> None:
             linkInertialFramePositions=[[0, 0, 0]] * n, linkInertialFrameOrientations=[[0, 0, 0, 1]] * n,
             linkParentIndices=[0] * n, linkJointTypes=[pb.JOINT_FIXED] * n, linkJointAxis=[[0, 0, 1]] * n,
             physicsClientId=cid)
-        _world_filter(body, cid)
+        _world_filter(body, cid, STATIC_GROUP)
         reg.add(m.name, body, {i - 1: p.name for i, p in enumerate(m.parts)})
         reg.static.add(m.name)
 

@@ -79,6 +79,31 @@ def test_base_cannot_drive_through_a_wall_and_reports_it(sim):
     assert sim.drive.v == 0.0
 
 
+def test_static_bodies_make_no_contacts_with_each_other_or_the_floor(sim):
+    sim.run(0.5)
+    static = {sim.bodies.ids[n] for n in sim.bodies.static} | {sim.bodies.ids["ground_plane"]}
+    pairs = {(p[1], p[2]) for p in pb.getContactPoints(physicsClientId=sim.cid)}
+    assert pairs and not [pair for pair in pairs if set(pair) <= static]
+    resting = {b for pair in pairs for b in pair} - static            # the objects still rest on the table
+    assert resting == {sim.bodies.ids[n] for n in sim.bodies.objects}
+
+
+def test_base_checks_skipped_within_the_clearance_stop_where_checking_every_step_does(sim, monkeypatch):
+    """Driving and turning along W3 into it: the clearance-based skip ends at the very pose of a check per step."""
+    def drive(s):
+        s.set_model_state("tiago", (-6.7, 1.0, 0), yaw_q(2.4))
+        s.pop_contacts()
+        for k in range(40):
+            s.command_base(0.8, 0.9 * math.sin(k / 5.0))
+            s.run(0.05)
+        return s.base_pose, [(e.model_b, round(e.time, 6)) for e in s.pop_contacts()]
+    skipped = drive(sim)
+    monkeypatch.setattr("tiago_sim.simulation.CLEARANCE_RANGE", 0.0)   # no clearance: a check every step
+    with Simulation() as every:
+        assert drive(every) == skipped
+    assert skipped[1] and skipped[1][0][0] == "W3"
+
+
 def test_robot_pose_in_collision_is_refused(sim):
     with pytest.raises(ValueError, match="in collision"):
         sim.set_model_state("tiago", (4.007396, 1.015966 - 0.3, 0), yaw_q(0))
@@ -116,6 +141,22 @@ def test_laser_matches_analytic_wall_distances(sim):
         expected = ray_to_walls(load_world(), lp[:2], a)
         if expected < 25:
             assert ranges[k] == pytest.approx(expected, abs=0.01), k
+
+
+def test_two_pass_laser_cast_finds_the_hits_of_one_full_length_pass(sim, monkeypatch):
+    """From the corridor's end (rays beyond the first pass along it) and the pick table's side."""
+    casts = []
+    for near in (None, sim.laser.spec.range_max):       # the two-pass cast, then a single 25 m pass
+        if near is not None:
+            monkeypatch.setattr("tiago_sim.laser.NEAR_RANGE", near)
+        for x, y, yaw in ((0.17, 1.37, 0.0), (2.37, -0.65, math.pi)):
+            sim.set_model_state("tiago", (x, y, 0), yaw_q(yaw))
+            casts.append(sim.laser._cast(*sim.robot.link_pose("base_laser_link")))
+    for two_pass, one_pass in zip(casts[:2], casts[2:]):
+        assert (two_pass > 4.0).sum() > 20                  # the second pass had rays to find
+        np.testing.assert_array_equal(np.isinf(two_pass), np.isinf(one_pass))
+        hit = np.isfinite(one_pass)
+        np.testing.assert_allclose(two_pass[hit], one_pass[hit], atol=0.005)   # convex ray tests: ~mm apart
 
 
 def test_laser_noise_is_gaussian():
