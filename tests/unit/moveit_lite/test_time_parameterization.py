@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from moveit_lite.time_parameterization import parameterize
+from moveit_lite.time_parameterization import CORNER_TIME, parameterize, parameterize_along
 
 VMAX = np.array([0.07, 2.7, 1.76])
 AMAX = np.array([0.2, 3.0, 3.0])
@@ -37,3 +37,53 @@ def test_straight_segments():
 def test_bad_scaling_is_refused():
     with pytest.raises(ValueError):
         parameterize(np.zeros((2, 3)), VMAX, AMAX, 1.5, 1.0)
+
+
+def dense_arc(n=25):
+    """A Cartesian-like path: n small steps bending gently (torso, arm_1, arm_6)."""
+    s = np.linspace(0.0, 1.0, n)
+    return np.stack([0.2 + 0.05 * s, 0.3 * np.sin(s), -0.4 * s + 0.1 * s ** 2], axis=1)
+
+
+@pytest.mark.parametrize("vs,acs", [(1.0, 1.0), (0.5, 0.25)])
+def test_along_a_dense_path_limits_and_waypoints(vs, acs):
+    path = dense_arc()
+    t, p, v, a = parameterize_along(path, VMAX, AMAX, vs, acs, 0.02)
+    assert np.all(np.diff(t) > 0)
+    for w in path:                                           # every waypoint is on the trajectory
+        assert np.min(np.linalg.norm(p - w, axis=1)) < 1e-12
+    assert np.allclose(v[0], 0) and np.allclose(v[-1], 0)
+    assert np.all(np.abs(v) <= VMAX * vs + 1e-9) and np.all(np.abs(a) <= AMAX * acs + 1e-9)
+    dt = np.diff(t)[:, None]
+    assert np.all(np.abs(np.diff(p, axis=0)) / dt <= VMAX * vs + 1e-9)
+    # one speed along the path: the limiting joint comes near its limit where its share of the motion is largest
+    assert np.max(np.abs(v) / (VMAX * vs)) > 0.75
+    # between waypoints the samples stay on their segment
+    for k in range(len(t)):
+        i = np.argmin(np.linalg.norm(path[:-1] - p[k], axis=1) + np.linalg.norm(path[1:] - p[k], axis=1))
+        seg = path[i + 1] - path[i]
+        off = p[k] - path[i]
+        assert np.linalg.norm(off - (off @ seg) / (seg @ seg) * seg) < 1e-9
+
+
+def test_along_does_not_stop_at_the_waypoints_and_is_faster():
+    path = dense_arc()
+    t_along, _, v_along, _ = parameterize_along(path, VMAX, AMAX)
+    t_stops, _, _, _ = parameterize(path, VMAX, AMAX)
+    inner = v_along[1:-1]
+    assert np.all(np.linalg.norm(inner, axis=1) > 0)         # moving at every interior sample
+    assert t_along[-1] < 0.5 * t_stops[-1]
+
+
+def test_along_a_sharp_corner_slows_to_the_corner_limit():
+    """At a right-angle turn the velocity step of each joint stays within its acceleration x CORNER_TIME."""
+    path = np.array([[0.1, 0.0, 0.0], [0.1, 0.5, 0.0], [0.1, 0.5, 0.5]])
+    t, p, v, _ = parameterize_along(path, VMAX, AMAX)
+    k = int(np.argmin(np.linalg.norm(p - path[1], axis=1)))
+    assert np.all(np.abs(v[k + 1] - v[k - 1]) <= AMAX * CORNER_TIME + 1e-9)
+    assert np.all(np.abs(v[k + 1] - v[k - 1])[1:] > 0.9 * AMAX[1:] * CORNER_TIME)   # and no slower than that
+
+
+def test_along_a_still_path_is_one_point():
+    t, p, v, a = parameterize_along(np.zeros((3, 3)), VMAX, AMAX)
+    assert list(t) == [0.0] and p.shape == (1, 3) and not v.any()

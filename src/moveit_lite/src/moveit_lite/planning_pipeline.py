@@ -15,7 +15,7 @@ from moveit_lite.errors import ErrorCode
 from moveit_lite.kinematics import GroupKinematics
 from moveit_lite.planner import JointSpacePlanner, PlannerSettings
 from moveit_lite.planning_scene import PlanningScene
-from moveit_lite.time_parameterization import parameterize
+from moveit_lite.time_parameterization import parameterize, parameterize_along
 
 
 @dataclass
@@ -155,12 +155,15 @@ class PlanningPipeline:
         lo, hi, _, _ = self.model.limits(joints)
         return np.clip(q, lo, hi), None
 
-    def time_path(self, group, path, req):
+    def time_path(self, group, path, req, along=False):
+        """The timed trajectory of a joint-space path: stopping at each waypoint (a sampled plan's few corners),
+        or with ``along`` through them (a Cartesian path's dense steps, see time_parameterization)."""
         joints = self.model.group(group).joints
         _, _, vmax, amax = self.model.limits(joints)
         vs = req.velocity_scaling or self.velocity_scaling
         accs = req.acceleration_scaling or self.acceleration_scaling
-        t, p, v, a = parameterize(path, vmax, amax, vs, accs, self.sample_time)
+        timing = parameterize_along if along else parameterize
+        t, p, v, a = timing(path, vmax, amax, vs, accs, self.sample_time)
         return Trajectory(list(joints), t, p, v, a)
 
     # ---- requests
@@ -282,6 +285,6 @@ class PlanningPipeline:
         fn = self.collision_fn(group, full) if avoid_collisions else None
         path, fraction, reason = cartesian_path(kin, q0, [base_inv @ w for w in waypoints], eef_step, jump_threshold,
                                                 fn, self.defaults.check_resolution)
-        traj = self.time_path(group, path, req) if len(path) > 1 else None
+        traj = self.time_path(group, path, req, along=True) if len(path) > 1 else None
         msg = "fraction %.3f" % fraction + (" (stopped: %s)" % reason if reason else "")
         return Outcome(ErrorCode.SUCCESS, msg, traj, time.perf_counter() - t0, path, fraction)

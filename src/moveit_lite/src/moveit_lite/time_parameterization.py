@@ -1,12 +1,21 @@
 """Time parameterisation of a joint-space path: per-joint velocity and acceleration limits x scaling factors.
 
-Each straight segment of the path gets a synchronised trapezoidal (or triangular) velocity profile that
-starts and ends at rest, limited by the joint that needs longest. The timed trajectory therefore follows
-exactly the segments the planner checked for collision (no blending can cut a corner), every joint stays
-within ``max_velocity * velocity_scaling`` and ``max_acceleration * acceleration_scaling``, and the path stops
-briefly at interior waypoints (after shortcutting there are only a few). Units: s, rad (m), rad/s, rad/s^2.
+:func:`parameterize` (sampled plans): each straight segment of the path gets a synchronised trapezoidal (or
+triangular) velocity profile that starts and ends at rest, limited by the joint that needs longest. The timed
+trajectory therefore follows exactly the segments the planner checked for collision (no blending can cut a
+corner), every joint stays within ``max_velocity * velocity_scaling`` and ``max_acceleration *
+acceleration_scaling``, and the path stops briefly at interior waypoints (after shortcutting there are only a few).
+
+:func:`parameterize_along` (Cartesian paths): one trapezoid along the whole path, through its waypoints without
+stopping. A Cartesian path has a waypoint every ``eef_step`` (1 cm): stopping at each one made a 20 cm descent take
+~3 s instead of ~0.6 s. Units: s, rad (m), rad/s, rad/s^2.
 """
 import numpy as np
+
+# s: at an interior waypoint of parameterize_along the joints' velocities change direction at once; the change of
+# each joint is kept within what its acceleration limit gives in this time (PyBullet's position controllers, and a
+# real arm's, follow such a step). Cartesian paths bend little from one 1 cm step to the next: rarely binding.
+CORNER_TIME = 0.05
 
 
 def _segment_profile(distance, vmax, amax):
@@ -40,10 +49,7 @@ def parameterize(path, max_velocity, max_acceleration, velocity_scaling=1.0, acc
     Samples every ``sample_time`` s inside each segment plus each waypoint; times start at 0.
     """
     path = np.asarray(path, dtype=float)
-    if not (0 < velocity_scaling <= 1 and 0 < acceleration_scaling <= 1):
-        raise ValueError("scaling factors must be in (0, 1], got %s / %s" % (velocity_scaling, acceleration_scaling))
-    vlim = np.asarray(max_velocity, dtype=float) * velocity_scaling
-    alim = np.asarray(max_acceleration, dtype=float) * acceleration_scaling
+    vlim, alim = _scaled_limits(max_velocity, max_acceleration, velocity_scaling, acceleration_scaling)
     times, pos, vel, acc = [0.0], [path[0]], [np.zeros(path.shape[1])], [np.zeros(path.shape[1])]
     t0 = 0.0
     for a, b in zip(path[:-1], path[1:]):
@@ -67,4 +73,74 @@ def parameterize(path, max_velocity, max_acceleration, velocity_scaling=1.0, acc
             vel.append(d * sd)
             acc.append(d * sdd)
         t0 += duration
+    return np.array(times), np.array(pos), np.array(vel), np.array(acc)
+
+
+def _scaled_limits(max_velocity, max_acceleration, velocity_scaling, acceleration_scaling):
+    if not (0 < velocity_scaling <= 1 and 0 < acceleration_scaling <= 1):
+        raise ValueError("scaling factors must be in (0, 1], got %s / %s" % (velocity_scaling, acceleration_scaling))
+    return (np.asarray(max_velocity, dtype=float) * velocity_scaling,
+            np.asarray(max_acceleration, dtype=float) * acceleration_scaling)
+
+
+def _time_at(s, s_total, t_acc, t_cruise, v_peak):
+    """Inverse of :func:`_sample`: the time at which the profile reaches path parameter ``s``."""
+    a = v_peak / t_acc
+    d_acc = 0.5 * a * t_acc ** 2
+    if s <= d_acc:
+        return float(np.sqrt(2.0 * s / a))
+    if s <= d_acc + v_peak * t_cruise:
+        return t_acc + (s - d_acc) / v_peak
+    return 2 * t_acc + t_cruise - float(np.sqrt(max(0.0, 2.0 * (s_total - s) / a)))
+
+
+def parameterize_along(path, max_velocity, max_acceleration, velocity_scaling=1.0, acceleration_scaling=1.0,
+                       sample_time=0.05, corner_time=CORNER_TIME):
+    """Time a dense path (N, D waypoints) with one trapezoid along its length, at rest only at both ends.
+
+    The path parameter is the joint-space length; its speed and acceleration are limited so that every joint stays
+    within its limits on every segment, and its speed also so that at each interior waypoint no joint's velocity
+    changes by more than its acceleration limit x ``corner_time``. Samples: every waypoint (velocity there: the mean
+    of the two segments' directions) and every ``sample_time`` s inside a longer segment, so the trajectory lies on
+    the checked segments. Returns (times, positions, velocities, accelerations) as :func:`parameterize`.
+    """
+    path = np.asarray(path, dtype=float)
+    vlim, alim = _scaled_limits(max_velocity, max_acceleration, velocity_scaling, acceleration_scaling)
+    steps = np.diff(path, axis=0)
+    lengths = np.linalg.norm(steps, axis=1)
+    moving = lengths > 1e-12
+    path = np.vstack([path[:1], path[1:][moving]])
+    steps, lengths = steps[moving], lengths[moving]
+    zero = np.zeros(path.shape[1])
+    if len(lengths) == 0:
+        return np.array([0.0]), path[:1].copy(), zero[None], zero[None]
+    u = steps / lengths[:, None]                            # unit direction of each segment
+    with np.errstate(divide="ignore"):
+        sd_max = float(np.min(vlim / np.abs(u)))
+        sdd_max = float(np.min(alim / np.abs(u)))
+        turns = np.abs(np.diff(u, axis=0))
+        if len(turns):
+            sd_max = min(sd_max, float(np.min(alim * corner_time / turns)))
+    knots = np.concatenate([[0.0], np.cumsum(lengths)])
+    s_total = float(knots[-1])
+    t_acc, t_cruise, v_peak = _segment_profile(s_total, sd_max, sdd_max)
+    profile = (s_total, t_acc, t_cruise, v_peak)
+    t_knots = [_time_at(s, *profile) for s in knots[:-1]] + [2 * t_acc + t_cruise]
+    times, pos, vel, acc = [0.0], [path[0]], [zero], [zero]
+    for i in range(len(lengths)):
+        n = max(1, int(np.ceil((t_knots[i + 1] - t_knots[i]) / sample_time)))
+        for k in range(1, n + 1):
+            t = t_knots[i] + (t_knots[i + 1] - t_knots[i]) * k / n
+            s, sd, sdd = _sample(*profile, t)
+            if k == n:                                      # at the waypoint itself
+                direction = u[i] if i + 1 == len(lengths) else 0.5 * (u[i] + u[i + 1])
+                p = path[i + 1]
+            else:
+                direction = u[i]
+                p = path[i] + u[i] * float(np.clip(s - knots[i], 0.0, lengths[i]))
+            times.append(t)
+            pos.append(p)
+            vel.append(direction * sd)
+            acc.append(direction * sdd)
+    vel[-1], acc[-1] = zero, zero
     return np.array(times), np.array(pos), np.array(vel), np.array(acc)
