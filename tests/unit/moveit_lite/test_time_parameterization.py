@@ -75,13 +75,23 @@ def test_along_does_not_stop_at_the_waypoints_and_is_faster():
     assert t_along[-1] < 0.5 * t_stops[-1]
 
 
-def test_along_a_sharp_corner_slows_to_the_corner_limit():
-    """At a right-angle turn the velocity step of each joint stays within its acceleration x CORNER_TIME."""
+def test_along_a_gentle_corner_keeps_moving_within_the_corner_limit():
+    """A 0.1 rad bend: passed without stopping, each joint's velocity step within its acceleration x CORNER_TIME."""
+    path = np.array([[0.1, 0.0, 0.0], [0.1, 0.5, 0.0], [0.1, 0.5 + 0.5 * np.cos(0.1), 0.5 * np.sin(0.1)]])
+    t, p, v, _ = parameterize_along(path, VMAX, AMAX)
+    k = int(np.argmin(np.linalg.norm(p - path[1], axis=1)))
+    assert np.linalg.norm(v[k]) > 0.5
+    assert np.all(np.abs(v[k + 1] - v[k - 1]) <= AMAX * CORNER_TIME + 1e-9)
+
+
+def test_along_a_sharp_corner_is_a_stop_and_does_not_slow_the_rest():
+    """A right angle (a lift's back-then-up): at rest at the corner, each leg as fast as alone."""
     path = np.array([[0.1, 0.0, 0.0], [0.1, 0.5, 0.0], [0.1, 0.5, 0.5]])
     t, p, v, _ = parameterize_along(path, VMAX, AMAX)
     k = int(np.argmin(np.linalg.norm(p - path[1], axis=1)))
-    assert np.all(np.abs(v[k + 1] - v[k - 1]) <= AMAX * CORNER_TIME + 1e-9)
-    assert np.all(np.abs(v[k + 1] - v[k - 1])[1:] > 0.9 * AMAX[1:] * CORNER_TIME)   # and no slower than that
+    assert np.allclose(v[k], 0.0)
+    legs = [parameterize_along(path[i:i + 2], VMAX, AMAX)[0][-1] for i in (0, 1)]
+    assert t[-1] == pytest.approx(sum(legs))
 
 
 def test_along_a_still_path_is_one_point():

@@ -15,12 +15,20 @@ def test_profile_reports_each_window_per_sim_second():
     assert prof.report(0.0) is None              # starts the window
     time.sleep(0.02)
     prof.lap("physics")
+    busy = time.thread_time() + 0.02
+    while time.thread_time() < busy:
+        pass
+    prof.lap("laser")
     prof.count("scans cast", 3)
     assert prof.report(5.0) is None              # half a window
     line = prof.report(10.0)
     assert line.startswith("loop profile: 10 sim s in ")
-    ms = float(line.split("physics ")[1].split(";")[0].split(",")[0])
-    assert 1.5 <= ms <= 10.0                     # >= 20 ms of wall over 10 sim s
+    def section(name):                           # "physics 2 (0)": wall and CPU ms per sim s
+        wall, cpu = line.split(name + " ")[1].split(",")[0].split(";")[0].split(" ")
+        return float(wall), float(cpu.strip("()"))
+    assert 1.5 <= section("physics")[0] <= 10.0  # >= 20 ms of wall over 10 sim s, asleep: no CPU
+    assert section("physics")[1] <= 0.5
+    assert 1.5 <= section("laser")[1] <= section("laser")[0] <= 10.0   # busy: CPU as much as wall
     assert "counts: scans cast 3" in line
     assert prof.report(15.0) is None             # a new window began at 10 s
     with pytest.raises(ValueError):

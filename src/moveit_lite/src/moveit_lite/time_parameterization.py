@@ -96,13 +96,17 @@ def _time_at(s, s_total, t_acc, t_cruise, v_peak):
 
 def parameterize_along(path, max_velocity, max_acceleration, velocity_scaling=1.0, acceleration_scaling=1.0,
                        sample_time=0.05, corner_time=CORNER_TIME):
-    """Time a dense path (N, D waypoints) with one trapezoid along its length, at rest only at both ends.
+    """Time a dense path (N, D waypoints) with one trapezoid along each of its smooth runs, at rest only at both ends
+    and at its sharp corners.
 
     The path parameter is the joint-space length; its speed and acceleration are limited so that every joint stays
     within its limits on every segment, and its speed also so that at each interior waypoint no joint's velocity
-    changes by more than its acceleration limit x ``corner_time``. Samples: every waypoint (velocity there: the mean
-    of the two segments' directions) and every ``sample_time`` s inside a longer segment, so the trajectory lies on
-    the checked segments. Returns (times, positions, velocities, accelerations) as :func:`parameterize`.
+    changes by more than its acceleration limit x ``corner_time``. A waypoint where that would take the speed below
+    half of what the segments on either side allow (a corner of the end effector's path, or the torso, with its
+    0.2 m/s^2, reversing) is instead a stop, as in :func:`parameterize`: one slow corner does not slow the whole path.
+    Samples: every waypoint (velocity there: the mean of the two segments' directions) and every ``sample_time`` s
+    inside a longer segment, so the trajectory lies on the checked segments. Returns (times, positions, velocities,
+    accelerations) as :func:`parameterize`.
     """
     path = np.asarray(path, dtype=float)
     vlim, alim = _scaled_limits(max_velocity, max_acceleration, velocity_scaling, acceleration_scaling)
@@ -116,17 +120,28 @@ def parameterize_along(path, max_velocity, max_acceleration, velocity_scaling=1.
         return np.array([0.0]), path[:1].copy(), zero[None], zero[None]
     u = steps / lengths[:, None]                            # unit direction of each segment
     with np.errstate(divide="ignore"):
-        sd_max = float(np.min(vlim / np.abs(u)))
-        sdd_max = float(np.min(alim / np.abs(u)))
-        turns = np.abs(np.diff(u, axis=0))
-        if len(turns):
-            sd_max = min(sd_max, float(np.min(alim * corner_time / turns)))
+        seg_speed = np.min(vlim / np.abs(u), axis=1)        # path speed each segment allows
+        seg_accel = np.min(alim / np.abs(u), axis=1)
+        corner_speed = np.min(alim * corner_time / np.abs(np.diff(u, axis=0)), axis=1)   # at waypoints 1..N-2
+    stops = [k + 1 for k, c in enumerate(corner_speed) if c < 0.5 * min(seg_speed[k], seg_speed[k + 1])]
+    bounds = [0] + stops + [len(lengths)]
+    times, pos, vel, acc = [0.0], [path[0]], [zero], [zero]
+    for a, b in zip(bounds[:-1], bounds[1:]):               # segments a..b-1 form one run
+        speed = min(float(np.min(seg_speed[a:b])), float(np.min(corner_speed[a:b - 1], initial=np.inf)))
+        _time_run(path[a:b + 1], u[a:b], lengths[a:b], speed, float(np.min(seg_accel[a:b])), sample_time,
+                  times, pos, vel, acc)
+    return np.array(times), np.array(pos), np.array(vel), np.array(acc)
+
+
+def _time_run(path, u, lengths, speed, accel, sample_time, times, pos, vel, acc):
+    """Append the samples (after the first waypoint) of one run from rest to rest to the four lists."""
+    zero = np.zeros(path.shape[1])
+    t0 = times[-1]
     knots = np.concatenate([[0.0], np.cumsum(lengths)])
     s_total = float(knots[-1])
-    t_acc, t_cruise, v_peak = _segment_profile(s_total, sd_max, sdd_max)
+    t_acc, t_cruise, v_peak = _segment_profile(s_total, speed, accel)
     profile = (s_total, t_acc, t_cruise, v_peak)
     t_knots = [_time_at(s, *profile) for s in knots[:-1]] + [2 * t_acc + t_cruise]
-    times, pos, vel, acc = [0.0], [path[0]], [zero], [zero]
     for i in range(len(lengths)):
         n = max(1, int(np.ceil((t_knots[i + 1] - t_knots[i]) / sample_time)))
         for k in range(1, n + 1):
@@ -138,9 +153,8 @@ def parameterize_along(path, max_velocity, max_acceleration, velocity_scaling=1.
             else:
                 direction = u[i]
                 p = path[i] + u[i] * float(np.clip(s - knots[i], 0.0, lengths[i]))
-            times.append(t)
+            times.append(t0 + t)
             pos.append(p)
             vel.append(direction * sd)
             acc.append(direction * sdd)
     vel[-1], acc[-1] = zero, zero
-    return np.array(times), np.array(pos), np.array(vel), np.array(acc)
