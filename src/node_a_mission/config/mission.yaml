@@ -123,7 +123,8 @@ max_slip_recoveries: 2
 max_navigation_attempts: 2
 
 # cmd_vel manoeuvres (closed loop on /mobile_base_controller/odom): speeds well inside TIAGo's limits (1 m/s,
-# 2.09 rad/s); the loop slows to ~1.2 x the distance left near the goal, and sim_node waits for a late command
-# (its CMD_LAG) so sim time running faster than wall time does not let one run on.
-base_motion: {linear_speed: 0.25, angular_speed: 0.6, position_tolerance: 0.02, yaw_tolerance: 0.02,
+# 2.09 rad/s; 0.4 m/s along the 0.96 m lane by W7); the loop slows to 2 x the distance left near the goal
+# (base_motion.APPROACH_GAIN), and sim_node waits for a late command (its CMD_LAG) so sim time running faster than
+# wall time does not let one run on.
+base_motion: {linear_speed: 0.4, angular_speed: 1.0, position_tolerance: 0.02, yaw_tolerance: 0.02,
               timeout: 60.0}

@@ -13,6 +13,13 @@ from geometry_msgs.msg import Twist
 from tf.transformations import euler_from_quaternion
 
 RATE_HZ = 25.0   # sim time; ten commands per cmd_vel timeout
+# 1/s: near the goal the speed is this x the distance (or angle) left. 2 brakes a 0.4 m/s drive at 0.8 m/s^2 and a
+# 1 rad/s turn at 2 rad/s^2, within TIAGo's 1.0 m/s^2 and 2.09 rad/s^2, so the base follows the command down to
+# the goal (test_base_motion: its lag of 0.05-0.15 s simulated).
+APPROACH_GAIN = 2.0
+MIN_SPEED = 0.03        # m/s: the floor of a straight drive's approach
+MIN_TURN_RATE = 0.1     # rad/s: the floor of a turn's
+MAX_STEER = 0.8         # rad/s: the heading correction of a straight drive
 
 
 def wrap(angle):
@@ -74,11 +81,7 @@ class BaseMotion:
         wmax, tol = float(self.p["angular_speed"]), float(self.p["yaw_tolerance"])
 
         def step(x, y, th):
-            err = wrap(yaw - th)
-            if abs(err) <= tol:
-                return None
-            w = max(min(2.0 * err, wmax), -wmax)
-            return 0.0, math.copysign(max(abs(w), 0.1), w)
+            return turn_command(wrap(yaw - th), wmax, tol)
         self._loop(step, "turn to %.1f deg" % math.degrees(yaw))
 
     def straight_to(self, gx, gy):
@@ -93,10 +96,24 @@ class BaseMotion:
 
         def step(x, y, th):
             along = (gx - x) * ux + (gy - y) * uy            # remaining distance along the line (m)
-            if along <= tol:
-                return None
             cross = -(gx - x) * uy + (gy - y) * ux           # lateral offset of the goal from the robot's line
-            v = min(vmax, 1.2 * along + 0.03)
-            w = 2.0 * wrap(heading - th) + 1.5 * cross
-            return v, max(min(w, 0.8), -0.8)
+            return straight_command(along, cross, wrap(heading - th), vmax, tol)
         self._loop(step, "straight to (%.2f, %.2f)" % (gx, gy))
+
+
+def turn_command(error, wmax, tolerance):
+    """(v, w) of an in-place turn with ``error`` rad left, or None when within ``tolerance``."""
+    if abs(error) <= tolerance:
+        return None
+    w = max(min(APPROACH_GAIN * error, wmax), -wmax)
+    return 0.0, math.copysign(max(abs(w), MIN_TURN_RATE), w)
+
+
+def straight_command(along, cross, heading_error, vmax, tolerance):
+    """(v, w) of a straight drive with ``along`` m left on the line, the goal ``cross`` m to its side and the heading
+    ``heading_error`` rad off the line's; None when ``along`` is within ``tolerance``."""
+    if along <= tolerance:
+        return None
+    v = min(vmax, APPROACH_GAIN * along + MIN_SPEED)
+    w = 2.0 * heading_error + 1.5 * cross
+    return v, max(min(w, MAX_STEER), -MAX_STEER)
