@@ -1,4 +1,4 @@
-"""sim_node's speed helpers without a master: the loop profile's report line and publishing without the yield
+"""sim_node's speed helpers without a master: the loop profile's report line, its own clock and publishing without the yield
 (rospy's queued connection still delivers every message in order, dropping the oldest when its queue is full)."""
 import threading
 import time
@@ -7,18 +7,20 @@ import pytest
 import rospy.impl.tcpros_pubsub as tcpros_pubsub
 
 from tiago_pybullet import publish_yield
-from tiago_pybullet.loop_profile import LoopProfile
+from tiago_pybullet.loop_profile import CPU_SAMPLE, LoopProfile
 
 
 def test_profile_reports_each_window_per_sim_second():
     prof = LoopProfile(period=10.0)
     assert prof.report(0.0) is None              # starts the window
-    time.sleep(0.02)
-    prof.lap("physics")
-    busy = time.thread_time() + 0.02
-    while time.thread_time() < busy:
-        pass
-    prof.lap("laser")
+    for _ in range(CPU_SAMPLE):                  # one sampled iteration among them
+        prof.iteration()
+        time.sleep(0.02 / CPU_SAMPLE)
+        prof.lap("physics")
+        busy = time.thread_time() + 0.02 / CPU_SAMPLE
+        while time.thread_time() < busy:
+            pass
+        prof.lap("laser")
     prof.count("scans cast", 3)
     assert prof.report(5.0) is None              # half a window
     line = prof.report(10.0)
@@ -28,7 +30,8 @@ def test_profile_reports_each_window_per_sim_second():
         return float(wall), float(cpu.strip("()"))
     assert 1.5 <= section("physics")[0] <= 10.0  # >= 20 ms of wall over 10 sim s, asleep: no CPU
     assert section("physics")[1] <= 0.5
-    assert 1.5 <= section("laser")[1] <= section("laser")[0] <= 10.0   # busy: CPU as much as wall
+    laser_wall, laser_cpu = section("laser")     # busy: CPU about as much as wall (estimated from one iteration)
+    assert 1.5 <= laser_wall <= 10.0 and 1.5 <= laser_cpu <= 1.3 * laser_wall   # >= its 20 ms of CPU
     assert "counts: scans cast 3" in line
     assert prof.report(15.0) is None             # a new window began at 10 s
     with pytest.raises(ValueError):
@@ -73,3 +76,24 @@ def test_publishing_without_the_yield_delivers_in_order_and_drops_the_oldest():
     finally:
         transport.done = True
         conn._closed_connection_callback(transport)
+
+
+def test_own_clock_drops_the_clock_subscription_and_sets_the_time(monkeypatch):
+    import rospy
+    import rospy.impl.simtime as simtime
+    import rospy.rostime as rostime
+    from tiago_pybullet import own_clock
+
+    class Subscription:
+        unregistered = False
+
+        def unregister(self):
+            self.unregistered = True
+    sub = Subscription()
+    monkeypatch.setattr(simtime, "_clock_sub", sub, raising=False)   # set by init_node on sim time
+    monkeypatch.setattr(rostime, "_rostime_current", None)
+    monkeypatch.setattr(rostime, "_rostime_initialized", True)
+    assert own_clock.take_over() and sub.unregistered and simtime._clock_sub is None
+    own_clock.set_time(12.25)
+    assert rospy.get_rostime() == rospy.Time.from_sec(12.25)
+    assert not own_clock.take_over()             # wall time (or already taken over): nothing to do

@@ -3,12 +3,17 @@
 The loop calls :meth:`LoopProfile.lap` after each section (the time since the previous lap is that section's);
 every ``period`` s of sim time :meth:`LoopProfile.report` gives one line for the log (sim_node logs it at INFO),
 e.g. ``... 6.1x real time; wall (CPU) ms per sim s: physics 38 (30), laser 12 (11), ...``, so a mission log says what
-bounded its real-time factor. The CPU is the loop thread's own: a section whose wall time is well above it waited
-(for the GIL, another thread, the scheduler or a sleep). Costs ~2 µs per lap.
+bounded its real-time factor. The CPU is the loop thread's own, read in one loop iteration of :data:`CPU_SAMPLE`
+(a thread CPU clock read costs ~3 µs here, ten times a wall clock read) and scaled up: a section whose wall time is
+well above it waited (for the GIL, another thread, the scheduler or a sleep). Costs ~0.5 µs per lap.
 """
 from __future__ import annotations
 
 import time
+
+# loop iterations per iteration whose sections' thread CPU is read: prime to the loop's periods (4, 12, 24, 40 and
+# 240 steps), so the sampled iterations fall evenly on the steps that publish, scan or render
+CPU_SAMPLE = 7
 
 
 class LoopProfile:
@@ -24,16 +29,25 @@ class LoopProfile:
         self._sections: dict = {}            # section -> [wall s, CPU s of the calling thread]
         self._counts: dict = {}
         self._t = time.perf_counter()
-        self._cpu = time.thread_time()
+        self._cpu = None                     # thread CPU at the last lap of a sampled iteration, else None
+        self._iterations = 0
         self._window = None                  # (sim s, wall s, process CPU s) at the window's start
 
+    def iteration(self) -> None:
+        """Called at the top of each loop iteration: every CPU_SAMPLE-th one has its sections' CPU read."""
+        self._iterations += 1
+        self._cpu = time.thread_time() if self._iterations % CPU_SAMPLE == 0 else None
+
     def lap(self, section: str) -> None:
-        """Charge the wall and thread CPU time since the previous lap to ``section``."""
-        now, cpu = time.perf_counter(), time.thread_time()
+        """Charge the wall time since the previous lap to ``section`` (and, in a sampled iteration, its CPU time)."""
+        now = time.perf_counter()
         acc = self._sections.setdefault(section, [0.0, 0.0])
         acc[0] += now - self._t
-        acc[1] += cpu - self._cpu
-        self._t, self._cpu = now, cpu
+        self._t = now
+        if self._cpu is not None:
+            cpu = time.thread_time()
+            acc[1] += (cpu - self._cpu) * CPU_SAMPLE
+            self._cpu = cpu
 
     def count(self, name: str, n: int = 1) -> None:
         self._counts[name] = self._counts.get(name, 0) + n

@@ -15,6 +15,7 @@ Faults (issue 7, :mod:`tiago_sim.faults`) are applied by the simulation; a dropp
 rendered nor published, and fault events (grasp slips) go to this node's log only.
 
 Speed (rtf 0): the loop publishes without rospy's per-message GIL yield (:mod:`~tiago_pybullet.publish_yield`),
+sets rospy's time in this process itself instead of receiving its own /clock (:mod:`~tiago_pybullet.own_clock`),
 the simulation re-casts the laser and re-renders the camera only when something they see moved, the loop waits
 for a base controller that is late (:data:`CMD_LAG`) and paces idle phases at :data:`IDLE_RTF`, and every
 :data:`PROFILE_PERIOD` s of sim time the node logs where the loop's wall time went
@@ -45,7 +46,7 @@ from tiago_sim.world_model import load_world
 from tiago_pybullet.msg import Contact, ModelStates
 from tiago_pybullet.srv import Reset, ResetResponse, SetModelState, SetModelStateResponse
 
-from . import messages, preview, publish_yield
+from . import messages, own_clock, preview, publish_yield
 from .controllers import JointGroupController
 from .loop_profile import LoopProfile
 from .requests import RequestQueue, RequestTimeout
@@ -55,6 +56,7 @@ STEPS_PER_STATE = 4          # 240 / 4 = 60 Hz: /clock, /joint_states, odometry,
 STEPS_PER_SCAN = 24          # 10 Hz
 STEPS_PER_MODEL_STATES = 12  # 20 Hz
 STEPS_PER_FRAME_COUNT = 240  # 1 Hz
+STEPS_PER_OWN_TIME = int(round(1.0 / (own_clock.RATE * TIMESTEP)))   # rospy's time in this process (own_clock)
 PROFILE_PERIOD = 100.0       # s of sim time between two loop profile lines in the log (a mission: ~6)
 # The base's closed loops run in other processes (move_base_lite at 20 Hz, Node A's manoeuvres at 25 Hz, sim time).
 # While a non-zero command is in force and none came for CMD_LAG s of sim time, the loop waits up to CMD_WAIT s of
@@ -137,6 +139,7 @@ class SimNode:
         if publish_map_odom:        # else the localiser (amcl's stand-in) publishes it
             self._tf_static.sendTransform(messages.transform(0.0, "map", "odom"))
         self.frames_rendered = 0
+        self._own_time = False                    # spin() takes rospy's time over from /clock (own_clock)
         self.profile = LoopProfile(PROFILE_PERIOD)
         self._counted = (0, 0, 0, 0, 0)  # laser casts / reuses, camera renders / reuses, cmd_vel waits so far
         for c in self.controllers:
@@ -230,8 +233,13 @@ class SimNode:
         nothing moves."""
         sim, prof = self.sim, self.profile
         rospy.loginfo("sim_node: %s", publish_yield.install())
+        self._own_time = own_clock.take_over()
+        if self._own_time:
+            rospy.loginfo("sim_node: rospy's time in this process set by the loop at %.0f Hz, not from /clock",
+                          own_clock.RATE)
         wall0, sim0, pace = time.monotonic(), sim.time, self.rtf
         while not rospy.is_shutdown():
+            prof.iteration()
             self.requests.run_pending()
             prof.lap("requests")
             self._await_base_command()
@@ -308,6 +316,8 @@ class SimNode:
 
     def _publish(self, step: int) -> None:
         sim, now = self.sim, self.sim.time
+        if self._own_time and step % STEPS_PER_OWN_TIME == 0:
+            own_clock.set_time(now)
         if step % STEPS_PER_STATE == 0:
             self._pub_clock.publish(Clock(clock=rospy.Time.from_sec(now)))
             names, q, qd, eff = sim.robot.joint_state()
