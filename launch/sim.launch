@@ -41,8 +41,13 @@
   <node if="$(arg localization)" name="localizer" pkg="move_base_lite" type="localizer" output="screen">
     <rosparam command="load" file="$(find move_base_lite)/config/localizer.yaml"/>
   </node>
+  <!-- publish_frequency (Hz of sim time) of the arm's, head's and torso's TF: Debian's robot_state_publisher asks
+       the master for tf_prefix (two XML-RPC calls, each a new connection) with every TF message it publishes, and six
+       nodes parse each message. At 60 (it managed ~37 from /joint_states' 60) that was ~300 calls a wall second at
+       the mission's speed, and the master's CPU rivalled move_base's. The TF users (Node B's camera -> base at an
+       image's stamp, with the head still) interpolate between messages; base -> odom comes from sim_node at 60 Hz. -->
   <node name="robot_state_publisher" pkg="robot_state_publisher" type="robot_state_publisher">
-    <param name="publish_frequency" value="60.0"/>
+    <param name="publish_frequency" value="20.0"/>
   </node>
   <node name="human_node" pkg="tiago_iaslab_simulation" type="human_node" output="screen">
     <param name="seed" value="$(arg seed)"/>

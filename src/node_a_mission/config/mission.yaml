@@ -95,8 +95,10 @@ object_half_heights: {1: 0.053, 2: 0.025, 3: 0.025}
 
 # Time limits (s, sim time unless said): navigation legs, detection, a glance, each manipulation goal; *_wall in wall s:
 # how long to wait for an action server (at start and after it died, before resending), for /human_objects_srv,
-# and for mission_report_truth to add the final positions to the report.
-timeouts: {move_detect: 180.0, detection: 10.0, glance: 3.0, manipulation: 400.0, server_wait_wall: 120.0, head: 20.0,
+# and for mission_report_truth to add the final positions to the report. A detection ends at its first frame with a
+# tag; one that sees none waits the whole timeout: 3 s is 18 frames (12 with a third dropped), and a still scene
+# gives the same frame again (10 s waited 60 identical frames at T1 from a pose where no tag was whole in view).
+timeouts: {move_detect: 180.0, detection: 3.0, glance: 3.0, manipulation: 400.0, server_wait_wall: 120.0, head: 20.0,
            human_wait_wall: 120.0, report_truth_wall: 10.0}
 
 # Recovery (issue 7). An action server that dies mid-goal (Node B/C are respawned by mission.launch) is waited for
