@@ -30,6 +30,7 @@ from gazebo_ros_link_attacher.srv import Attach, AttachRequest
 from moveit_lite.commander import load_model
 from moveit_lite.errors import ErrorCode
 from moveit_lite.msg import ExecuteTrajectoryAction, ExecuteTrajectoryGoal
+from sensor_msgs.msg import JointState
 from pick_place_msgs.msg import ManipulationAction, ManipulationFeedback, ManipulationGoal, ManipulationResult
 from tf.transformations import quaternion_from_euler
 from trajectory_msgs.msg import JointTrajectoryPoint
@@ -45,6 +46,9 @@ from node_c_manipulation.scene import Scene, pose_stamped
 EEF = "arm_tool_link"
 GRIPPER_TIME = 1.2        # s: 0.044 m at the fingers' 0.05 m/s
 FRAME = "base_footprint"
+# Named configurations whose IK seeds give the approach postures tried (besides the current state's): the extended
+# arm the top grasps start from, and the arm raised in front that side grasps reach from.
+APPROACH_SEEDS = ("unfold_arm", "prepare_grasp")
 TF_TIMEOUT = 2.0          # s (sim) to wait for a transform of a goal's pose
 
 
@@ -228,6 +232,8 @@ class ManipulationServer:
     def _run_trajectory(self, stage, traj, what):
         """Execute ``traj`` to its end; None when it succeeded, else the controller's reason."""
         points = traj.joint_trajectory.points
+        rospy.loginfo("node_c: %s: executing %s, %.2f s (sim) through %d points", stage, what,
+                      points[-1].time_from_start.to_sec(), len(points))
         self.exec_client.send_goal(ExecuteTrajectoryGoal(trajectory=traj))
         deadline = rospy.Time.now() + points[-1].time_from_start + rospy.Duration(30.0)
         while not self.exec_client.wait_for_result(rospy.Duration(0.05)):
@@ -528,6 +534,51 @@ class ManipulationServer:
                 out.append(("approach +%.0f cm%s" % (dz * 100, ", fingers turned" if flip else ""), poses))
         return out
 
+    def _descent_ready(self, alternatives):
+        """[(index into ``alternatives``, approach joint values)] whose straight descent to the grasp is feasible.
+
+        IK of each approach pose, seeded from the current state and from APPROACH_SEEDS (the named configurations the
+        pick passes), lands in one of the arm's postures; from some of them the descent meets a joint limit part-way
+        (the hexagon's side grasp: 20-40 %, measured), which used to cost a re-approach and a planned descent. As
+        MoveIt's pick checks approach and grasp together, the postures from which the Cartesian descent reaches
+        min_cartesian_fraction are kept, per alternative the one the joints reach soonest from the current state
+        (the slowest joint's move at its speed limit: the torso's 0.07 m/s weighs); an empty list leaves the pose
+        targets to the planner."""
+        plan = self.cfg["planning"]
+        joints = self.arm.get_active_joints()
+        seeds = [None] + [self.arm.get_named_target_values(name) for name in APPROACH_SEEDS]
+        model, _ = load_model()
+        speeds = [model.joints[n].max_velocity for n in joints]
+        now = self.arm.get_current_joint_values()
+
+        def travel(q):
+            return max(abs(a - b) / v for a, b, v in zip(q, now, speeds))
+        ready = []
+        try:
+            for k, (_, poses) in enumerate(alternatives):
+                feasible = []
+                approach = pose_stamped(FRAME, poses["approach"].position, poses["approach"].orientation)
+                grasp_pose = pose_stamped(FRAME, poses["grasp"].position, poses["grasp"].orientation).pose
+                for seed in seeds:
+                    if seed is None:
+                        self.arm.set_start_state_to_current_state()
+                    else:
+                        self.arm.set_start_state(JointState(name=list(seed), position=list(seed.values())))
+                    try:
+                        self.arm.set_joint_value_target(approach, EEF)
+                    except moveit_commander.MoveItCommanderException:
+                        continue
+                    q = self.arm.get_joint_value_target()
+                    self.arm.set_start_state(JointState(name=list(joints), position=list(q)))
+                    _, fraction = self.arm.compute_cartesian_path([grasp_pose], float(plan["eef_step"]), 0.0)
+                    if fraction >= float(plan["min_cartesian_fraction"]):
+                        feasible.append(q)
+                if feasible:
+                    ready.append((k, min(feasible, key=travel)))
+        finally:
+            self.arm.set_start_state_to_current_state()
+        return ready
+
     def _pick(self, goal, estimates):
         tag_id = int(goal.target_id)
         centre, height, yaw, obj = estimates[tag_id]
@@ -545,8 +596,15 @@ class ManipulationServer:
         alternatives = self._pick_alternatives(tag_id, centre, height, yaw, axis, symmetric)
         poses = None
         try:
+            self._feedback("approach: planning")
+            ready = self._descent_ready(alternatives)
             for tries_left in range(int(self.cfg["descend_reapproaches"]), -1, -1):
-                chosen = self._go_poses("approach", [(label, p["approach"]) for label, p in alternatives])
+                if ready:                   # postures from which the descent is known to be feasible
+                    chosen = ready[self._go_target("approach", [
+                        (alternatives[k][0], lambda arm, q=q: arm.set_joint_value_target(q)) for k, q in ready])][0]
+                    ready = []              # a second round (the descent failed anyway) plans to the poses
+                else:
+                    chosen = self._go_poses("approach", [(label, p["approach"]) for label, p in alternatives])
                 poses = alternatives[chosen][1]
                 if self._linear_if_possible("descend", [poses["grasp"]]):
                     break
