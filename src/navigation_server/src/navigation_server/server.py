@@ -101,7 +101,10 @@ class MoveDetectServer:
         if self.server.is_preempt_requested():
             self.server.set_preempted(result, "preempted while detecting")
             return
-        self._detect(scans, goal, result)
+        try:
+            self._detect(scans, goal, result)
+        except tf2_ros.TransformException as err:
+            return self._abort("cannot place the scan's obstacles in %s: %s" % (self.global_frame, err), result)
         result.success = True
         result.message = "reached the target; %d round obstacles in the scan" % len(result.radii)
         self.server.set_succeeded(result, result.message)
@@ -150,6 +153,23 @@ class MoveDetectServer:
         with lock:
             return list(scans)
 
+    def _laser_to_map(self, scan):
+        """The scan frame -> map transform at the scan's stamp; raises tf2_ros.TransformException.
+
+        base_laser_link reaches the buffer only through /tf_static, latched and published once by
+        robot_state_publisher at start-up: in one mission (faults bench, camera_drop, seed 0) this node's buffer never
+        had it, probably a latched message lost to a connection made as it was published (both at the first sim
+        tick). A frame the buffer does not know at all makes the listener subscribe again, which delivers the latched
+        transforms anew; if that does not help either, the goal is aborted with the reason."""
+        frame, stamp, wait = scan.header.frame_id, scan.header.stamp, rospy.Duration(1.0)
+        try:
+            return self.tf.lookup_transform(self.global_frame, frame, stamp, wait)
+        except tf2_ros.LookupException as err:
+            rospy.logwarn("navigation_server: %s: subscribing to /tf and /tf_static again", err)
+            self._listener.unregister()
+            self._listener = tf2_ros.TransformListener(self.tf)
+            return self.tf.lookup_transform(self.global_frame, frame, stamp, rospy.Duration(3.0))
+
     def _detect(self, scans, goal, result):
         """Fill the result's obstacles (laser frame and map) and radii from the averaged scans."""
         last = scans[-1]
@@ -157,8 +177,7 @@ class MoveDetectServer:
         angles, r = window_points(ranges, last.angle_min, last.angle_increment, last.range_min, last.range_max,
                                   (goal.angle_min, goal.angle_max))
         circles = find_circles(angles, r, self.params)
-        tf_msg = self.tf.lookup_transform(self.global_frame, last.header.frame_id, last.header.stamp,
-                                          rospy.Duration(1.0))
+        tf_msg = self._laser_to_map(last)
         t, q = tf_msg.transform.translation, tf_msg.transform.rotation
         T = quaternion_matrix([q.x, q.y, q.z, q.w])
         T[:3, 3] = (t.x, t.y, t.z)
