@@ -1,5 +1,6 @@
-"""sim_node's speed helpers without a master: the loop profile's report line, its own clock and publishing without the yield
-(rospy's queued connection still delivers every message in order, dropping the oldest when its queue is full)."""
+"""sim_node's speed helpers without a master: the loop profile's report line, its own clock and publishing without
+the yield (rospy's queued connection still delivers every message in order, dropping the oldest when its queue is
+full)."""
 import threading
 import time
 
