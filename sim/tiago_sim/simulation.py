@@ -1,4 +1,4 @@
-"""`Simulation`: the course world with TIAGo in PyBullet, stepped at 240 Hz in sim time.
+"""`Simulation`: the course world with TIAGo in PyBullet, stepped at :data:`PHYSICS_RATE` in sim time.
 
 Owns one PyBullet client and must be used from a single thread. Composes the world builder, the robot,
 the base drive (kinematic, refusing steps into static obstacles), joint set-points, attachments, the camera,
@@ -29,7 +29,12 @@ from .world_builder import build_world
 from .world_model import World, load_world
 
 
-TIMESTEP = 1.0 / 240.0
+# Hz of sim time. PyBullet's default is 240; at 120 a step costs about the same, so a sim second costs half
+# (the arm and torso moving: 55 -> 27 ms of CPU), and the physics was
+# the largest part of the mission's sim loop. Contacts stay resolved (30 solver iterations; the objects rest, the
+# gripper holds and carries them: tests/unit/sim), and every rate below 60 Hz that ROS sees is unchanged.
+PHYSICS_RATE = 120
+TIMESTEP = 1.0 / PHYSICS_RATE
 ROBOT_MODEL = "tiago"
 # Links rigid with the base: the kinematic base drive checks these against static obstacles (the arm and
 # head are dynamic links; their contacts are resolved by the physics and reported by the monitor).

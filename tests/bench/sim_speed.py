@@ -2,7 +2,7 @@
 """Benchmark: real-time factor of tiago_sim headless, idle / driving with the laser / streaming the camera,
 and the cost of one laser scan and one rendered camera frame (median and p95, wall ms).
 
-Part 1 reproduces sim_node's workload without ROS: 240 Hz physics, joint states read every step, the laser
+Part 1 reproduces sim_node's workload without ROS: physics at PHYSICS_RATE, joint states read every step, the laser
 at 10 Hz, the camera at 6 Hz while streaming. Part 2 (``--ros``) runs the real sim_node (rtf 0, with
 robot_state_publisher) on a private master and measures its real-time factor from /clock in the same three
 situations (idle and the still camera are paced at sim_node's IDLE_RTF: nothing moves there).
@@ -20,10 +20,10 @@ import time
 import numpy as np
 import pybullet as pb
 
-from tiago_sim.simulation import TIMESTEP, Simulation
+from tiago_sim.simulation import PHYSICS_RATE, TIMESTEP, Simulation
 
-STEPS_PER_SCAN = 24
-STEPS_PER_FRAME = 40
+STEPS_PER_SCAN = int(round(0.1 / TIMESTEP))       # 10 Hz
+STEPS_PER_FRAME = int(round(1 / (6 * TIMESTEP)))  # 6 Hz
 
 
 def run(sim, seconds, drive=False, camera=False):
@@ -133,7 +133,7 @@ def main():
         sim.set_model_state("tiago", (1.245, -0.70, 0), pb.getQuaternionFromEuler([0, 0, -math.pi / 2]))
         sim.set_joint_targets({"head_2_joint": -0.75})
         rows.append(("camera 6 Hz + laser", *run(sim, args.seconds, camera=True)))
-    print(f"tiago_sim speed, {args.seconds:.0f} s of sim time per scenario (240 Hz physics, laser 10 Hz)")
+    print(f"tiago_sim speed, {args.seconds:.0f} s of sim time per scenario ({PHYSICS_RATE} Hz physics, laser 10 Hz)")
     print("RTF = sim s / wall s; RTF cpu = sim s / CPU s of this process (what it would be on an idle core)")
     print(f"{'scenario':<22}{'RTF':>7}{'RTF cpu':>9}{'scan ms med':>13}{'scan p95':>10}{'frame ms med':>14}"
           f"{'frame p95':>11}  casts/reused scans, renders/reused frames")

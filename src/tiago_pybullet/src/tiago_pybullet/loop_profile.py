@@ -11,8 +11,8 @@ from __future__ import annotations
 
 import time
 
-# loop iterations per iteration whose sections' thread CPU is read: prime to the loop's periods (4, 12, 24, 40 and
-# 240 steps), so the sampled iterations fall evenly on the steps that publish, scan or render
+# loop iterations per iteration whose sections' thread CPU is read: prime to the loop's periods (2, 6, 12, 20 and
+# 120 steps), so the sampled iterations fall evenly on the steps that publish, scan or render
 CPU_SAMPLE = 7
 
 

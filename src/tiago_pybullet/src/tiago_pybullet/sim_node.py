@@ -52,11 +52,18 @@ from .loop_profile import LoopProfile
 from .requests import RequestQueue, RequestTimeout
 from .trajectory import Limit
 
-STEPS_PER_STATE = 4          # 240 / 4 = 60 Hz: /clock, /joint_states, odometry, odom TF
-STEPS_PER_SCAN = 24          # 10 Hz
-STEPS_PER_MODEL_STATES = 12  # 20 Hz
-STEPS_PER_FRAME_COUNT = 240  # 1 Hz
-STEPS_PER_OWN_TIME = int(round(1.0 / (own_clock.RATE * TIMESTEP)))   # rospy's time in this process (own_clock)
+
+def steps_at(rate: float) -> int:
+    """Physics steps between two events at ``rate`` Hz of sim time (at least one)."""
+    return max(1, int(round(1.0 / (rate * TIMESTEP))))
+
+
+STEPS_PER_STATE = steps_at(60.0)         # /clock, /joint_states, odometry, odom TF
+STEPS_PER_SCAN = steps_at(10.0)
+STEPS_PER_MODEL_STATES = steps_at(20.0)
+STEPS_PER_FRAME_COUNT = steps_at(1.0)
+STEPS_PER_OWN_TIME = steps_at(own_clock.RATE)   # rospy's time in this process (own_clock)
+
 PROFILE_PERIOD = 100.0       # s of sim time between two loop profile lines in the log (a mission: ~6)
 # The base's closed loops run in other processes (move_base_lite at 20 Hz, Node A's manoeuvres at 25 Hz, sim time).
 # While a non-zero command is in force and none came for CMD_LAG s of sim time, the loop waits up to CMD_WAIT s of
@@ -92,7 +99,7 @@ class SimNode:
         if rtf < 0 or camera_rate <= 0:
             raise ValueError(f"rtf must be >= 0 and camera_rate > 0 (got {rtf}, {camera_rate})")
         self.rtf = rtf
-        self.steps_per_frame = max(1, int(round(1.0 / (camera_rate * TIMESTEP))))
+        self.steps_per_frame = steps_at(camera_rate)
         faults = faults if faults is not None else FaultConfig(laser_noise=laser_noise)
         world = load_world(world_file, seed) if world_file else None
         self.sim = Simulation(world=world, seed=seed, gui=gui, faults=faults)
