@@ -114,6 +114,12 @@ detection_sweep: [[0.0, 0.0], [0.25, 0.0], [-0.25, 0.0]]
 # collision_objects or goal (bad input) are not retried: they would fail the same way.
 max_pick_attempts: 3
 pick_retry_stages: [extend, open_gripper, approach, descend, grasp, verify_grasp, attach, lift, tuck, planning]
+# A pick that failed at one of these stages (no IK for the approach, a descent out of the arm's workspace) with the
+# target still seen within reach: the base steps, once per side visit, so that the target lies at ``spot``
+# (base_footprint, m: the course objects lie 0.57-0.64 m ahead of their table waypoints, where every pick plans),
+# unless that is under min_shift (move_base_lite's xy tolerance is 0.05 m) or over max_shift away (T0/T2 stand 0.5 m
+# from the table's edge and the base's radius is 0.27 m; T3's lane by W7 leaves 0.21 m each side).
+reposition: {stages: [approach, descend], spot: [0.62, 0.0], min_shift: 0.06, max_shift: 0.2}
 # Is the object still held? Mean finger position from /joint_states (m per finger, 0 closed, 0.044 open): an
 # object holds the fingers >= 0.025 apart (cube 0.05 wide, hexagon 0.052 across flats, triangle 0.05-0.07), empty
 # fingers close to ~0; 0.01 is far from both. Checked after a pick, before driving to the cylinders and before

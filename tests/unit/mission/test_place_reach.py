@@ -4,7 +4,7 @@ import math
 import pytest
 
 from node_a_mission.place import docking_pose, place_point
-from node_a_mission.reach import in_reach
+from node_a_mission.reach import in_reach, reposition_pose
 
 
 def test_docking_faces_the_cylinder_at_the_standoff():
@@ -41,3 +41,22 @@ def test_the_side_that_reaches_each_course_object(name, xy, side):
     poses = [(x, y, math.radians(yaw)) for x, y, yaw in cfg["table_waypoints"]]
     r = cfg["reach"]
     assert reaching_side(xy, poses, r["min_x"], r["max_x"], r["max_abs_y"]) == side, name
+
+
+def test_reposition_puts_the_target_at_the_pick_spot():
+    base = (8.10, -2.01, math.radians(-90))                 # T0, facing south
+    target = (8.04, -2.80)                                   # 0.79 m ahead, 0.06 m to the right (base frame)
+    pose = reposition_pose(base, target, (0.62, 0.0), 0.06, 0.2)
+    assert pose is not None
+    x, y, yaw = pose
+    assert yaw == base[2]
+    c, s = math.cos(yaw), math.sin(yaw)                      # the target seen from the new pose is at the spot
+    dx, dy = target[0] - x, target[1] - y
+    assert (c * dx + s * dy, -s * dx + c * dy) == pytest.approx((0.62, 0.0))
+    assert math.hypot(x - base[0], y - base[1]) == pytest.approx(math.hypot(0.17, 0.06))
+
+
+@pytest.mark.parametrize("target, why", [((8.11, -2.64), "already within the 0.06 m tolerance"),
+                                         ((8.10, -3.00), "0.37 m: too far a step")])
+def test_no_reposition_for_a_small_or_large_step(target, why):
+    assert reposition_pose((8.10, -2.01, math.radians(-90)), target, (0.62, 0.0), 0.06, 0.2) is None, why

@@ -39,7 +39,7 @@ def test_report_records_retries_per_object_with_the_benchmark_keys():
     r.outcomes[3].retries["pick"] += 2
     objects = {o["object_id"]: o for o in r.to_dict()["objects"]}
     assert objects[3]["retries"] == {"detection": 0, "pick": 2, "server_resend": 0, "slip_recovered": 0,
-                                     "navigation": 0, "cylinder_scan": 0}
+                                     "navigation": 0, "cylinder_scan": 0, "reposition": 0}
     assert objects[1]["retries"] == Retries().as_dict()
 
 

@@ -24,14 +24,14 @@ from pick_place_msgs.msg import (DetectionAction, DetectionGoal, ManipulationAct
                                  MoveDetectAction, MoveDetectGoal)
 from sensor_msgs.msg import Image, JointState
 from std_msgs.msg import String
-from tf.transformations import quaternion_from_euler
+from tf.transformations import euler_from_quaternion, quaternion_from_euler
 from tiago_iaslab_simulation.srv import Objs
 from trajectory_msgs.msg import JointTrajectoryPoint
 from visualization_msgs.msg import MarkerArray
 
 from node_a_mission import cylinder_fit, cylinders, markers, place, recovery, sectors, waypoints
 from node_a_mission.base_motion import BaseMotion, MotionError
-from node_a_mission.reach import SEEN_MARGIN, in_reach, reaching_side
+from node_a_mission.reach import SEEN_MARGIN, in_reach, reaching_side, reposition_pose
 from node_a_mission.report import ANNOTATED, WRITTEN, MissionReport, Phase
 from node_a_mission.report_summary import summary_table
 from node_a_mission.servers import STATE_NAMES, GoalTimeout, ResilientClient, ServerLost
@@ -466,10 +466,12 @@ class Mission:
         :raises ObjectFailed: out of attempts, or a failure a retry would not fix.
         """
         max_attempts = int(self.cfg["max_pick_attempts"])
+        repositioned = False
         for attempt in range(1, max_attempts + 1):
             ok, result, text = self._manipulate(object_id, self._pick_goal(object_id, det),
                                                 "pick at %s (attempt %d/%d)" % (where, attempt, max_attempts),
                                                 check=False)
+            stage = ""
             if ok:
                 try:
                     self._check_holding(object_id, "after the pick at %s" % where)
@@ -489,11 +491,50 @@ class Mission:
                             "pick at %s failed at stage %s (%s): re-detecting, attempt %d/%d next",
                             where, stage, text, attempt + 1, max_attempts)
             det, reachable = self._look(object_id, where)
+            if reachable and not repositioned and stage in self.cfg["reposition"]["stages"]:
+                repositioned = self._reposition(object_id, where)
+                if repositioned:
+                    det, reachable = self._look(object_id, where)
             if not reachable:
                 rospy.logwarn("node_a: [ID %d] after the failed pick the target is not within reach at %s: "
                               "going on to the next side", object_id, where)
                 return False
         raise ObjectFailed("pick of ID %d at %s: %d attempts used" % (object_id, where, max_attempts))
+
+    def _reposition(self, object_id, where):
+        """After a pick that failed to plan or reach its grasp (``reposition.stages``), step the base so that the
+        target lies where the arm picks best (:func:`~node_a_mission.reach.reposition_pose`), as a person steps
+        closer. The reach box is only a box: an object that slipped and fell near its far edge can be outside the
+        arm's workspace from the waypoint (faults bench, grasp_slip: NO_IK_SOLUTION for every approach, three picks).
+        Once per side visit; a drive that fails leaves the robot where it stopped, and the pick goes on from there.
+
+        :returns: True when the base was driven to the new pose.
+        """
+        r = self.cfg["reposition"]
+        try:
+            tf = self.tf_buffer.lookup_transform("map", "base_footprint", rospy.Time(0), rospy.Duration(1.0))
+        except tf2_ros.TransformException as err:
+            rospy.logwarn("node_a: [ID %d] no reposition at %s: %s", object_id, where, err)
+            return False
+        t, q = tf.transform.translation, tf.transform.rotation
+        base = (t.x, t.y, euler_from_quaternion([q.x, q.y, q.z, q.w])[2])
+        pose = reposition_pose(base, self._seen_map[object_id], r["spot"], float(r["min_shift"]),
+                               float(r["max_shift"]))
+        if pose is None:
+            rospy.loginfo("node_a: [ID %d] no reposition at %s: the base is within %.2f m of where the target lies "
+                          "at the arm's pick spot, or more than %.2f m away", object_id, where, float(r["min_shift"]),
+                          float(r["max_shift"]))
+            return False
+        self._retry("reposition", "the target at %s lies off the arm's pick spot %s: stepping the base %.2f m to "
+                    "(%.3f, %.3f)", where, list(r["spot"]), math.hypot(pose[0] - base[0], pose[1] - base[1]),
+                    pose[0], pose[1])
+        with self.phase(object_id, "reposition at %s" % where, "navigation") as ph:
+            try:
+                self._nav(pose, "%s (repositioned)" % where)
+            except MissionError as err:
+                ph.ok, ph.detail = False, str(err)
+                return False
+        return True
 
     def _fetch(self, object_id):
         """Go around the table until the object is picked; return the table side index.

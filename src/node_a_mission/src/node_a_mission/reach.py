@@ -1,4 +1,4 @@
-"""Is a detected object within the arm's reach from where the robot stands (pure)?
+"""Is a detected object within the arm's reach from where the robot stands, and where should it stand (pure)?
 
 At every table waypoint the camera sees most of the table, including objects on the far side that the arm cannot
 reach from there. The report picks an object at the first side where it is seen; we read "seen" as "seen within
@@ -29,3 +29,16 @@ def reaching_side(point, table_poses, min_x, max_x, max_abs_y, margin=SEEN_MARGI
         if in_reach(c * dx + s * dy, -s * dx + c * dy, min_x, max_x, max_abs_y, margin):
             return i
     return None
+
+
+def reposition_pose(base, target, spot, min_shift, max_shift):
+    """Where the base should stand (x, y, yaw in map, same yaw) for map point ``target`` to lie at ``spot`` (x, y
+    in base_footprint, where the arm picks best) from base pose ``base`` (x, y, yaw in map), or None when that is
+    less than ``min_shift`` m away (within the navigation's tolerance: no better than here) or more than
+    ``max_shift`` m (a drive that is no longer a step beside the table; another side may face the object)."""
+    x, y, yaw = base
+    c, s = math.cos(yaw), math.sin(yaw)
+    nx, ny = target[0] - (c * spot[0] - s * spot[1]), target[1] - (s * spot[0] + c * spot[1])
+    if not min_shift <= math.hypot(nx - x, ny - y) <= max_shift:
+        return None
+    return nx, ny, yaw

@@ -18,6 +18,7 @@ class Retries:
     #                           S0 or before placing), each followed by a re-detect and re-pick
     navigation: int = 0       # /move_detect goals sent again after they failed (e.g. move_base "no progress")
     cylinder_scan: int = 0    # laser scans taken again at the landmark when fewer than three cylinders showed
+    reposition: int = 0       # base steps beside the table after a pick failed to plan or reach (reach.reposition_pose)
 
     def as_dict(self):
         return asdict(self)
