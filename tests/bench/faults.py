@@ -2,13 +2,14 @@
 """Benchmark: the mission under injected faults, N seeds each, against the fault-free run of the same seeds.
 
 For each fault alone (sim/README.md "Fault injection"; the values below), all of them together, and none, runs
-the mission headless for seeds 0..N-1 (one place mode, default laser) and prints the success rate (report AND
-ground truth, as tests/bench/mission.py), the retries Node A's report counts per object ("retries":
+the mission headless for N seeds (0..N-1 by default; one place mode, default laser) and prints the success rate
+(report AND ground truth, as tests/bench/mission.py), the retries Node A's report counts per object ("retries":
 the keys of node_a_mission.recovery.Retries, summed over the objects; "-" when the report has none), and
 the median mission wall time against the fault-free median. Each run is bounded by ``--timeout`` wall seconds
 and counts as a failure when it hits it.
 
-    python tests/bench/faults.py [--seeds 10] [--faults camera_drop tag_jitter ...] [--mode laser] [--timeout 900]
+    python tests/bench/faults.py [--seeds 10] [--first-seed 0] [--faults camera_drop tag_jitter ...] [--mode laser]
+                                 [--timeout 900]
 """
 import argparse
 import os
@@ -31,23 +32,26 @@ FAULTS["all"] = {k: v for args in list(FAULTS.values()) for k, v in args.items()
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--seeds", type=int, default=10, help="seeds 0..N-1 per scenario (default 10)")
+    parser.add_argument("--seeds", type=int, default=10, help="seeds per scenario (default 10)")
+    parser.add_argument("--first-seed", type=int, default=0,
+                        help="the first seed (default 0): a long bench split in parts runs the rest later")
     parser.add_argument("--faults", nargs="+", default=list(FAULTS), choices=list(FAULTS),
                         help="scenarios besides the fault-free one (default: each alone and all)")
     parser.add_argument("--mode", default="laser", choices=["laser", "fixed"])
     parser.add_argument("--timeout", type=float, default=900.0, help="wall s per run, start-up included (900)")
     parser.add_argument("--out", default="/tmp/faults_bench", help="reports, logs and ground truth per run")
     args = parser.parse_args()
-    if args.seeds < 1 or args.timeout <= 0:
-        parser.error("--seeds must be >= 1 and --timeout > 0")
+    if args.seeds < 1 or args.first_seed < 0 or args.timeout <= 0:
+        parser.error("--seeds must be >= 1, --first-seed >= 0 and --timeout > 0")
+    seeds = range(args.first_seed, args.first_seed + args.seeds)
     os.makedirs(args.out, exist_ok=True)
     scenarios = ["none"] + [f for f in args.faults if f != "none"]
-    print("faults bench: %d seed(s) x %s, place_mode %s, timeout %.0f s per run, load average %.1f"
-          % (args.seeds, ", ".join(scenarios), args.mode, args.timeout, os.getloadavg()[0]), flush=True)
+    print("faults bench: seeds %d..%d x %s, place_mode %s, timeout %.0f s per run, load average %.1f"
+          % (seeds[0], seeds[-1], ", ".join(scenarios), args.mode, args.timeout, os.getloadavg()[0]), flush=True)
     results = {}
     for name in scenarios:
         results[name] = []
-        for seed in range(args.seeds):
+        for seed in seeds:
             run = run_mission(args.mode, seed, args.out, args.timeout, FAULTS.get(name, {}), tag=name)
             results[name].append(run)
             print("%-11s %s" % (name, run_line(run)), flush=True)
