@@ -16,10 +16,16 @@ safe_waypoints:
 # Table waypoints T0..T3 (x, y, yaw): viewpoints facing the table, each with one pickable object straight ahead
 # at ~0.6 m (the arm's comfortable reach), its base centre >= 0.5 m from the table top's edge.
 table_waypoints:
-  - [8.10, -2.01, -90]     # T0 north-east side, facing south: hexagon (ID 1) 0.64 m ahead
+  - [8.10, -1.95, -90]     # T0 north-east side, facing south: hexagon (ID 1) 0.70 m ahead (see below)
   - [8.92, -2.98, 180]     # T1 east side, facing west: nothing pickable for the course layout (a view for collisions)
   - [7.77, -3.98, 90]      # T2 south side, facing north: triangle (ID 2) 0.64 m ahead
   - [6.95, -2.655, 0]      # T3 west side, facing east: cube (ID 3) 0.57 m ahead; the lane by the wall W7
+# T0 stands farther back than the others: the hexagon's side grasp (Node C's side_offsets) descends to it only when
+# its centre is >= 0.65 m ahead (|y| <= 0.08; python tests/bench/descent_grid.py: IK of the approach from Node C's
+# postures, then the Cartesian descent; at 0.62 m it reaches 62-100 % of the way by y and IK's random start, at
+# 0.59 m at most 46 %). At 0.64 m, a stop a few cm short or a slipped hexagon landing nearer failed every descent
+# (faults bench, 4 runs of 10 with grasp_slip or odom_drift). The top grasps (IDs 2, 3) descend anywhere from 0.50
+# to 0.78 m.
 
 # After a pick at the first `reverse_sides` table sides go back along the safe waypoints in reverse; at the
 # others continue forward (the report's rule with four sides: first two / last two).
@@ -116,10 +122,10 @@ max_pick_attempts: 3
 pick_retry_stages: [extend, open_gripper, approach, descend, grasp, verify_grasp, attach, lift, tuck, planning]
 # A pick that failed at one of these stages (no IK for the approach, a descent out of the arm's workspace) with the
 # target still seen within reach: the base steps, once per side visit, so that the target lies at ``spot``
-# (base_footprint, m: the course objects lie 0.57-0.64 m ahead of their table waypoints, where every pick plans),
+# (base_footprint, m: the middle of where every grasp kind descends, see T0 above),
 # unless that is under min_shift (move_base_lite's xy tolerance is 0.05 m) or over max_shift away (T0/T2 stand 0.5 m
 # from the table's edge and the base's radius is 0.27 m; T3's lane by W7 leaves 0.21 m each side).
-reposition: {stages: [approach, descend], spot: [0.62, 0.0], min_shift: 0.06, max_shift: 0.2}
+reposition: {stages: [approach, descend], spot: [0.70, 0.0], min_shift: 0.05, max_shift: 0.2}
 # Is the object still held? Mean finger position from /joint_states (m per finger, 0 closed, 0.044 open): an
 # object holds the fingers >= 0.025 apart (cube 0.05 wide, hexagon 0.052 across flats, triangle 0.05-0.07), empty
 # fingers close to ~0; 0.01 is far from both. Checked after a pick, before driving to the cylinders and before

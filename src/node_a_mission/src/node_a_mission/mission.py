@@ -511,6 +511,8 @@ class Mission:
         :returns: True when the base was driven to the new pose.
         """
         r = self.cfg["reposition"]
+        if object_id not in self._seen_map:      # its map position was not kept (a TF failure, logged)
+            return False
         try:
             tf = self.tf_buffer.lookup_transform("map", "base_footprint", rospy.Time(0), rospy.Duration(1.0))
         except tf2_ros.TransformException as err:
