@@ -7,11 +7,17 @@ image stamp and compares it with the tag pose from the world file and /sim/model
 tag's four corners project inside the image (10 px margin), it faces the camera (cos > 0.45) and is within
 0.9 m: all of those must be detected; no detected ID may be outside the image. test_0 checks that the
 detector reads the camera only while its outputs have a subscriber.
+
+A small tag seen obliquely has two poses that project its corners almost alike (the planar pose ambiguity: IPPE's
+two solutions). For the triangle's 2.6 cm tag on its 45 degree face the second one reprojects the true corners
+within ~0.1 px, below the corners' own noise, so either can win. Where the true corners admit such a mirror pose
+(within AMBIGUITY_PX), the orientation may match the mirror instead of the truth; the position must match always.
 """
 import math
 import time
 import unittest
 
+import cv2
 import numpy as np
 import rosgraph.masterapi
 import rospy
@@ -32,6 +38,23 @@ VIEWS = [(1.25, -0.62, -math.pi / 2, -0.3, -0.8),
          (1.25, -2.62, math.pi / 2, 0.0, -0.85)]
 POSITION_TOL = 0.01   # m
 ANGLE_TOL = 0.1       # rad
+AMBIGUITY_PX = 0.5    # px: a mirror pose reprojecting the true corners this well cannot be told from the truth
+
+
+def mirror_pose(T_tag_cam, size, K):
+    """The other IPPE pose (4x4, camera frame) of a tag at ``T_tag_cam`` when it reprojects the tag's true corners
+    within AMBIGUITY_PX, else None: the pose a detector cannot tell from the true one."""
+    s = size / 2
+    square = np.array([[-s, s, 0.0], [s, s, 0.0], [s, -s, 0.0], [-s, -s, 0.0]])   # IPPE_SQUARE's order
+    cam = (T_tag_cam @ np.c_[square, np.ones(4)].T)[:3]
+    pixels = ((K @ cam)[:2] / cam[2]).T
+    _, rvecs, tvecs, errors = cv2.solvePnPGeneric(square, pixels, K, np.zeros(5), flags=cv2.SOLVEPNP_IPPE_SQUARE)
+    for rvec, tvec, error in zip(rvecs, tvecs, np.ravel(errors)):
+        T = np.eye(4)
+        T[:3, :3], T[:3, 3] = cv2.Rodrigues(rvec)[0], tvec.ravel()
+        if rotation_angle(T[:3, :3], T_tag_cam[:3, :3]) > ANGLE_TOL and error < AMBIGUITY_PX:
+            return T
+    return None
 
 
 class TestDetector(unittest.TestCase):
@@ -55,12 +78,17 @@ class TestDetector(unittest.TestCase):
         self.assertGreaterEqual(len(out), count, "too few /tag_detections after the head settled")
         return out[:count]
 
-    def in_view(self, poses, stamp):
-        """IDs whose tag is fully in the image, facing the camera and within 0.9 m; and IDs in the image at all."""
+    def camera_in_map(self, stamp):
+        """The camera's optical frame in map (4x4) at ``stamp``."""
         tf_msg = self.tf.lookup_transform("map", self.info.header.frame_id, stamp, rospy.Duration(5.0))
         t, q = tf_msg.transform.translation, tf_msg.transform.rotation
         T_cam = quaternion_matrix([q.x, q.y, q.z, q.w])
         T_cam[:3, 3] = (t.x, t.y, t.z)
+        return T_cam
+
+    def in_view(self, poses, stamp):
+        """IDs whose tag is fully in the image, facing the camera and within 0.9 m; and IDs in the image at all."""
+        T_cam = self.camera_in_map(stamp)
         K = np.array(self.info.K).reshape(3, 3)
         full, anywhere = set(), set()
         for tag_id, obj in OBJECT_OF_TAG.items():
@@ -101,6 +129,14 @@ class TestDetector(unittest.TestCase):
                 T_true = tag_truth_map(poses, det.id[0])
                 dp = float(np.linalg.norm(T_est[:3, 3] - T_true[:3, 3]))
                 da = rotation_angle(T_est[:3, :3], T_true[:3, :3])
+                if da >= ANGLE_TOL:    # the mirror of an ambiguous tag pose (see the module docstring)?
+                    T_cam = self.camera_in_map(det.pose.header.stamp)
+                    mirror = mirror_pose(np.linalg.inv(T_cam) @ T_true, OBJECT_OF_TAG[det.id[0]].tag.size,
+                                         np.array(self.info.K).reshape(3, 3))
+                    if mirror is not None:
+                        da = rotation_angle(T_est[:3, :3], (T_cam @ mirror)[:3, :3])
+                        rospy.loginfo("view %s tag %d: the mirror of its ambiguous pose, %.3f rad from it", view,
+                                      det.id[0], da)
                 errors.append((det.id[0], dp, da))
                 self.assertLess(dp, POSITION_TOL, "view %s tag %d: position error %.4f m" % (view, det.id[0], dp))
                 self.assertLess(da, ANGLE_TOL, "view %s tag %d: orientation error %.3f rad" % (view, det.id[0], da))
