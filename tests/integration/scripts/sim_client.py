@@ -47,8 +47,12 @@ class SimClient:
         return rospy.Time.now().to_sec()
 
     def sleep_sim(self, seconds):
+        """Wait ``seconds`` of sim time, and until the joint states received are stamped that late too: /clock and
+        /joint_states come on separate connections, and the latter's receive thread can lag by more than a short
+        sleep on a loaded machine (the last message would then be from before the sleep)."""
         t_end = self.now() + seconds
         wait_for(lambda: self.now() >= t_end, 30.0 + seconds * 5, f"{seconds} s of sim time")
+        wait_for(lambda: self.joints.header.stamp.to_sec() >= t_end, 30.0, f"joint states stamped {t_end:.2f} s")
 
     def q(self):
         js = self.joints
