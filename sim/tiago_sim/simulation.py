@@ -29,12 +29,24 @@ from .world_builder import build_world
 from .world_model import World, load_world
 
 
-# Hz of sim time. PyBullet's default is 240; at 120 a step costs about the same, so a sim second costs half
-# (the arm and torso moving: 55 -> 27 ms of CPU), and the physics was
-# the largest part of the mission's sim loop. Contacts stay resolved (30 solver iterations; the objects rest, the
-# gripper holds and carries them: tests/unit/sim), and every rate below 60 Hz that ROS sees is unchanged.
+# Hz of sim time. PyBullet's default is 240; at 120 a step costs about the same, so a sim second costs half (the
+# arm and torso moving: 55 -> 27 ms of CPU), and the physics was the largest part of the mission's sim loop. Contacts
+# stay resolved (30 solver iterations; the objects rest, the gripper holds and carries them: tests/unit/sim), and
+# every rate ROS sees (60 Hz and below) is unchanged.
 PHYSICS_RATE = 120
 TIMESTEP = 1.0 / PHYSICS_RATE
+
+
+def steps_in(seconds: float) -> int:
+    """Physics steps in ``seconds`` of sim time (rounded)."""
+    return int(round(seconds / TIMESTEP))
+
+
+def steps_at(rate: float) -> int:
+    """Physics steps between two events at ``rate`` Hz of sim time (at least one)."""
+    return max(1, steps_in(1.0 / rate))
+
+
 ROBOT_MODEL = "tiago"
 # Links rigid with the base: the kinematic base drive checks these against static obstacles (the arm and
 # head are dynamic links; their contacts are resolved by the physics and reported by the monitor).
@@ -142,7 +154,7 @@ class Simulation:
 
     def run(self, seconds: float) -> None:
         """Advance the physics by ``seconds`` of sim time."""
-        self.step(int(round(seconds / TIMESTEP)))
+        self.step(steps_in(seconds))
 
     def _drive_base(self) -> None:
         v, w = self.drive.update(self.time, TIMESTEP)

@@ -20,10 +20,10 @@ import time
 import numpy as np
 import pybullet as pb
 
-from tiago_sim.simulation import PHYSICS_RATE, TIMESTEP, Simulation
+from tiago_sim.simulation import PHYSICS_RATE, Simulation, steps_at, steps_in
 
-STEPS_PER_SCAN = int(round(0.1 / TIMESTEP))       # 10 Hz
-STEPS_PER_FRAME = int(round(1 / (6 * TIMESTEP)))  # 6 Hz
+STEPS_PER_SCAN = steps_at(10.0)
+STEPS_PER_FRAME = steps_at(6.0)
 
 
 def run(sim, seconds, drive=False, camera=False):
@@ -31,7 +31,7 @@ def run(sim, seconds, drive=False, camera=False):
     scans and frames go through the simulation's caches, as in sim_node (a still scene reuses them)."""
     scans, frames = [], []
     counts0 = (sim.laser.casts, sim.laser.reused, sim.camera.renders, sim.camera.reused)
-    n = int(round(seconds / TIMESTEP))
+    n = steps_in(seconds)
     c0, t0 = time.process_time(), time.perf_counter()
     for k in range(1, n + 1):
         if drive:   # forward along the corridor, weaving

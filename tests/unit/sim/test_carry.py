@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from tiago_sim.simulation import TIMESTEP, Simulation
+from tiago_sim.simulation import Simulation, steps_at, steps_in
 
 CUBE_WIDTH = 0.05     # m (world.yaml: cube 5 cm)
 
@@ -30,8 +30,8 @@ def test_held_object_stays_between_the_fingers_while_driving(v, w):
 
         assert gap() == pytest.approx(CUBE_WIDTH, abs=0.003)
         start, off0 = s.base_pose, offset()
-        for k in range(int(round(2.0 / TIMESTEP))):          # 2 s, a command at 20 Hz
-            if k % int(round(0.05 / TIMESTEP)) == 0:
+        for k in range(steps_in(2.0)):
+            if k % steps_at(20.0) == 0:
                 s.command_base(v, w)
             s.step()
             assert gap() > CUBE_WIDTH - 0.003, "fingers squeezed to %.4f m at step %d" % (gap(), k)

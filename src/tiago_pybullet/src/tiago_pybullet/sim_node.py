@@ -40,7 +40,7 @@ from sensor_msgs.msg import CameraInfo, CompressedImage, Image, JointState, Lase
 from tiago_sim.kinematics import UrdfKinematics
 from tiago_sim.occupancy import build_grid
 from tiago_sim.faults import SPURIOUS_RADIUS, FaultConfig
-from tiago_sim.simulation import TIMESTEP, Simulation
+from tiago_sim.simulation import TIMESTEP, Simulation, steps_at
 from tiago_sim.world_model import load_world
 
 from tiago_pybullet.msg import Contact, ModelStates
@@ -51,12 +51,6 @@ from .controllers import JointGroupController
 from .loop_profile import LoopProfile
 from .requests import RequestQueue, RequestTimeout
 from .trajectory import Limit
-
-
-def steps_at(rate: float) -> int:
-    """Physics steps between two events at ``rate`` Hz of sim time (at least one)."""
-    return max(1, int(round(1.0 / (rate * TIMESTEP))))
-
 
 STEPS_PER_STATE = steps_at(60.0)         # /clock, /joint_states, odometry, odom TF
 STEPS_PER_SCAN = steps_at(10.0)
