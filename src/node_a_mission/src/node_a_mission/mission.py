@@ -35,9 +35,10 @@ from node_a_mission.reach import SEEN_MARGIN, in_reach, reaching_side, repositio
 from node_a_mission.report import ANNOTATED, WRITTEN, MissionReport, Phase
 from node_a_mission.report_summary import summary_table
 from node_a_mission.servers import STATE_NAMES, GoalTimeout, ResilientClient, ServerLost
+from node_a_mission.table_memory import TableMemory
 
 
-REMEMBERED_RANGE = 1.3   # m from the robot: remembered obstacles farther than this are beyond the arm's sweep
+REMEMBERED_RANGE = 1.3   # m from the robot: remembered tags farther than this are beyond the arm's sweep
 
 
 class MissionError(RuntimeError):
@@ -99,7 +100,7 @@ class Mission:
         self._path_timer = None
         self._side = None          # table side index the robot stands at, None elsewhere
         self._seen_map = {}        # object ID -> (x, y) map where its tag was last seen
-        self._obstacles_map = {}   # obstacle tag ID -> (PoseStamped in map, tag size) where it was last seen
+        self._table_tags = TableMemory()   # every tag's last map pose, for Node C's later plans
         self._glanced = set()      # table sides where the head has glanced at the arm's side of the table
         self._side_tags = {}       # table side -> tag IDs its table view has shown (first look of each visit)
         # the report's final positions come from mission_report_truth (see _ask_for_final_positions)
@@ -411,8 +412,8 @@ class Mission:
 
     def _remember_tags(self, det):
         """Keep where each tag of a view was last seen, in map: a mission object's (x, y), to know at which side it
-        should be seen again and which sides its fetch may pass, whether or not it was this view's target; an
-        obstacle's pose and size, for Node C's later plans."""
+        should be seen again and which sides its fetch may pass, whether or not it was this view's target; every
+        tag's pose and size, for Node C's later plans (``TableMemory``)."""
         objects = set(int(i) for i in self.cfg["object_colours"])
         for tag_id, size, pose in zip(det.ids, det.sizes, det.poses):
             try:
@@ -422,25 +423,20 @@ class Mission:
                 continue
             if int(tag_id) in objects:
                 self._seen_map[int(tag_id)] = (in_map.pose.position.x, in_map.pose.position.y)
-            else:
-                self._obstacles_map[int(tag_id)] = (in_map, size)
+            self._table_tags.remember(tag_id, in_map, size)
 
-    def _with_remembered_obstacles(self, det):
-        """(ids, sizes, poses) of this view plus the obstacles seen from earlier views but not in this one, in
-        base_footprint where they were seen. Node C avoids only what it is told of, and a view misses obstacles at
-        its edge that the arm sweeps past (at T3 the one 0.52 m right of the cube: mission.test, the unfold hit it);
-        an earlier side saw them."""
+    def _with_remembered_tags(self, det):
+        """(ids, sizes, poses) of this view plus the tags seen from earlier views but not in this one (obstacles, and
+        mission objects not picked since), in base_footprint where they were seen: see ``table_memory``."""
         ids, sizes, poses = list(det.ids), list(det.sizes), list(det.poses)
         added = []
-        for tag_id, (pose, size) in sorted(self._obstacles_map.items()):
-            if tag_id in ids:
-                continue
+        for tag_id, pose, size in self._table_tags.not_in(ids):
             ps = PoseStamped(header=pose.header, pose=pose.pose)
             ps.header.stamp = rospy.Time.now()
             try:
                 base = self.tf_buffer.transform(ps, "base_footprint", rospy.Duration(5.0))
             except tf2_ros.TransformException as err:
-                rospy.logwarn("node_a: cannot bring obstacle %d into base_footprint (%s)", tag_id, err)
+                rospy.logwarn("node_a: cannot bring tag %d into base_footprint (%s)", tag_id, err)
                 continue
             if math.hypot(base.pose.position.x, base.pose.position.y) > REMEMBERED_RANGE:
                 continue
@@ -449,12 +445,12 @@ class Mission:
             poses.append(base)
             added.append(tag_id)
         if added:
-            rospy.loginfo("node_a: obstacles %s not in this view, seen from earlier ones, go to Node C too", added)
+            rospy.loginfo("node_a: tags %s not in this view, seen from earlier ones, go to Node C too", added)
         return ids, sizes, poses
 
     def _pick_goal(self, object_id, det):
         goal = ManipulationGoal(mode=ManipulationGoal.PICK, target_id=object_id)
-        goal.ids, goal.sizes, goal.poses = self._with_remembered_obstacles(det)
+        goal.ids, goal.sizes, goal.poses = self._with_remembered_tags(det)
         return goal
 
     def _pick_here(self, object_id, where, det):
@@ -471,6 +467,7 @@ class Mission:
             ok, result, text = self._manipulate(object_id, self._pick_goal(object_id, det),
                                                 "pick at %s (attempt %d/%d)" % (where, attempt, max_attempts),
                                                 check=False)
+            self._table_tags.forget(object_id)   # held, or dropped where a new look will see it
             stage = ""
             if ok:
                 try:

@@ -1,0 +1,29 @@
+"""What Node A remembers of the table between its views: where each tag was last seen, in map.
+
+Node C avoids only the collision objects it is told of, and a table view misses what lies at its edge or beyond it,
+which the arm still sweeps past on its way to a grasp and back: at T3 the unfold hit an obstacle 0.52 m right of the
+cube (mission.test), and in the faults bench (camera_drop, seed 7) the cube's pick at T3 tipped the hexagon over, out
+of that view but seen standing from T0 and T1. So Node C also gets what earlier views saw: an obstacle always
+(nothing moves it), a mission object until Node A picks it (held, placed, or slipped to where no one knows until it
+is seen again).
+"""
+
+
+class TableMemory:
+    """The last map pose and tag size of each tag seen, obstacles and mission objects alike."""
+
+    def __init__(self):
+        self._last = {}   # tag ID -> (PoseStamped in map, tag size)
+
+    def remember(self, tag_id, pose_in_map, size):
+        """A view saw ``tag_id`` at ``pose_in_map``: this replaces what an earlier view saw."""
+        self._last[int(tag_id)] = (pose_in_map, float(size))
+
+    def forget(self, tag_id):
+        """A pick has moved this object: where it was last seen no longer says where it is."""
+        self._last.pop(int(tag_id), None)
+
+    def not_in(self, ids):
+        """[(tag ID, PoseStamped in map, size)] of the remembered tags that are not among ``ids``, by ID."""
+        shown = {int(i) for i in ids}
+        return [(tag_id, pose, size) for tag_id, (pose, size) in sorted(self._last.items()) if tag_id not in shown]

@@ -1,0 +1,42 @@
+"""Node A's memory of the table: what earlier views saw goes to Node C, except objects a pick has moved since."""
+from geometry_msgs.msg import PoseStamped
+
+from node_a_mission.table_memory import TableMemory
+
+
+def seen_at(x, y):
+    ps = PoseStamped()
+    ps.header.frame_id = "map"
+    ps.pose.position.x, ps.pose.position.y = x, y
+    ps.pose.orientation.w = 1.0
+    return ps
+
+
+def xy(entries):
+    return [(tag_id, pose.pose.position.x, pose.pose.position.y, size) for tag_id, pose, size in entries]
+
+
+def test_tags_seen_earlier_but_not_in_this_view_are_returned_obstacles_and_objects_alike():
+    memory = TableMemory()
+    memory.remember(7, seen_at(8.4, -2.6), 0.04)      # an obstacle seen from T0
+    memory.remember(1, seen_at(8.1, -2.65), 0.026)    # the hexagon seen from T0
+    memory.remember(3, seen_at(7.5, -2.65), 0.035)    # the cube, in this view (T3)
+    assert xy(memory.not_in([3, 4])) == [(1, 8.1, -2.65, 0.026), (7, 8.4, -2.6, 0.04)]
+
+
+def test_a_later_view_replaces_an_earlier_one():
+    memory = TableMemory()
+    memory.remember(1, seen_at(8.1, -2.65), 0.026)
+    memory.remember(1, seen_at(8.05, -2.70), 0.026)   # slipped, then seen again
+    assert xy(memory.not_in([])) == [(1, 8.05, -2.70, 0.026)]
+
+
+def test_a_picked_object_is_forgotten_until_it_is_seen_again():
+    memory = TableMemory()
+    memory.remember(1, seen_at(8.1, -2.65), 0.026)
+    memory.remember(7, seen_at(8.4, -2.6), 0.04)
+    memory.forget(1)
+    assert [e[0] for e in memory.not_in([])] == [7]
+    memory.forget(1)                                   # forgetting twice (a second failed attempt) is harmless
+    memory.remember(1, seen_at(8.0, -2.7), 0.026)
+    assert [e[0] for e in memory.not_in([])] == [1, 7]
