@@ -39,7 +39,7 @@ def best_fraction(pipeline, tag_id, centre, height, offsets, raises, postures):
     """The largest descent fraction over the approach raises and the postures IK starts from (0: no approach IK)."""
     best = 0.0
     for dz in raises:
-        poses = grasp.pick_poses(tag_id, centre, height, 0.0, offsets)
+        poses = grasp.pick_poses(grasp.is_top_grasp(tag_id), centre, height, 0.0, offsets)
         a = poses["approach"]
         approach = matrix(grasp.Pose((a.position[0], a.position[1], a.position[2] + dz), a.orientation))
         for start in postures:

@@ -51,3 +51,37 @@ def test_table_and_cylinders_are_overestimated():
 def test_bad_sizes_are_rejected():
     with pytest.raises(ValueError):
         detected_object(1, 0.0, (0, 0, 0), 0.1, 0.0, 2.5, TABLE_Z, 0.01)
+
+
+def test_a_sideways_tag_means_a_lying_object_behind_it():
+    from tf.transformations import quaternion_from_euler
+    from node_c_manipulation.collision_objects import is_lying, lying_estimate, lying_object, tag_normal
+    up = tag_normal((0, 0, 0, 1))
+    assert up == pytest.approx((0, 0, 1)) and not is_lying(up, 0.5)
+    slanted = tag_normal(quaternion_from_euler(0, math.pi / 4, 0))   # the triangle's tag, 45 degrees
+    assert not is_lying(slanted, 0.5)
+    # the hexagon on its side, its top (and tag) facing +y in base_footprint: the tag's z axis is +y
+    q = quaternion_from_euler(-math.pi / 2, 0, 0)
+    n = tag_normal(q)
+    assert n == pytest.approx((0, 1, 0), abs=1e-9) and is_lying(n, 0.5)
+    centre, height, yaw = lying_estimate((0.62, 0.05, 0.794), n, 0.05275, 0.026, TABLE_Z)   # the tag 7 mm low
+    assert centre == pytest.approx((0.62, 0.05 - 0.05275, 0.801))
+    assert height == pytest.approx(0.052) and yaw == pytest.approx(math.pi / 2)
+    box = lying_object(1, 0.026, centre, height, yaw, 0.11, 2.5, TABLE_Z, 0.01)
+    assert box.shape == "box" and box.dims == pytest.approx((0.11, 0.065, 0.042)) and box.yaw == pytest.approx(yaw)
+    assert box.centre[2] - box.dims[2] / 2 == pytest.approx(TABLE_Z + 0.01)
+    assert box.centre[2] + box.dims[2] / 2 == pytest.approx(TABLE_Z + 0.052)
+    with pytest.raises(ValueError):
+        lying_estimate((0.6, 0.0, 0.8), (0.0, 0.0, 1.0), 0.05, 0.026, TABLE_Z)
+
+
+def test_a_lying_prism_is_top_grasped_across_its_axis():
+    from node_c_manipulation.grasp import Offsets, closing_yaw_for, pick_poses
+    from tf.transformations import quaternion_matrix
+    yaw = math.pi / 2                                  # axis along +y
+    poses = pick_poses(True, (0.62, 0.0, 0.801), 0.052, yaw, Offsets(n=0.315, m=0.10), math.pi / 2, False)
+    closing = quaternion_matrix(poses["grasp"].orientation)[:3, 2]
+    assert abs(closing[1]) == pytest.approx(0.0, abs=1e-9)      # the fingers close along x, across the axis
+    assert closing_yaw_for(yaw, math.pi / 2, False) == pytest.approx(0.0)
+    tips = poses["grasp"].position[2] - 0.2506
+    assert TABLE_Z + 0.01 < tips < TABLE_Z + 0.052 - 0.02       # below the middle of its 5.2 cm, above the table

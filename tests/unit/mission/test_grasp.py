@@ -18,7 +18,7 @@ def axes(q):
 
 
 def test_top_grasp_is_above_the_top_and_descends_by_m():
-    poses = pick_poses(3, (0.6, 0.05, 0.80), 0.05, 0.1, TOP)
+    poses = pick_poses(True, (0.6, 0.05, 0.80), 0.05, 0.1, TOP)
     assert poses["approach"].position == pytest.approx((0.6, 0.05, 0.825 + 0.315))
     assert poses["grasp"].position == pytest.approx((0.6, 0.05, 0.825 + 0.215))
     assert [p.position for p in poses["lift"]] == [pytest.approx((0.6, 0.05, 0.825 + 0.315))]
@@ -32,7 +32,7 @@ def test_top_grasp_is_above_the_top_and_descends_by_m():
 
 def test_side_grasp_applies_p_then_p_plus_q_along_the_approach_and_lifts_back():
     centre = (0.64, 0.0, 0.828)
-    poses = pick_poses(1, centre, 0.105, 0.0, SIDE)
+    poses = pick_poses(False, centre, 0.105, 0.0, SIDE)
     assert poses["approach"].position == pytest.approx((0.34, 0.0, 0.938))
     assert poses["grasp"].position == pytest.approx((0.44, 0.0, 0.838))
     lift = [p.position for p in poses["lift"]]
@@ -45,7 +45,7 @@ def test_side_grasp_applies_p_then_p_plus_q_along_the_approach_and_lifts_back():
 
 
 def test_side_grasp_turns_towards_an_off_axis_object():
-    poses = pick_poses(1, (0.6, 0.2, 0.83), 0.105, 0.0, SIDE)
+    poses = pick_poses(False, (0.6, 0.2, 0.83), 0.105, 0.0, SIDE)
     x, _, _ = axes(poses["grasp"].orientation)
     assert math.atan2(x[1], x[0]) == pytest.approx(math.atan2(0.2, 0.6))
     gx, gy, _ = poses["grasp"].position
@@ -73,14 +73,14 @@ def test_yaw_of_a_pitched_tag_is_the_prism_yaw():
 
 
 def test_place_holds_the_object_as_picked():
-    grasp = pick_poses(2, (0.6, 0.0, 0.80), 0.05, 0.0, TOP)["grasp"]
-    place = place_pose(2, (0.65, 0.0, 0.745), 0.05, TOP)
+    grasp = pick_poses(True, (0.6, 0.0, 0.80), 0.05, 0.0, TOP)["grasp"]
+    place = place_pose(True, (0.65, 0.0, 0.745), 0.05, TOP)
     # same tool height above the object's centre at pick and at place
     assert place.position[2] - 0.745 == pytest.approx(grasp.position[2] - 0.80)
-    side = place_pose(1, (0.65, 0.0, 0.773), 0.105, SIDE)
+    side = place_pose(False, (0.65, 0.0, 0.773), 0.105, SIDE)
     assert side.position == pytest.approx((0.45, 0.0, 0.783))
-    assert retreat_pose(1, side, 0.08).position == pytest.approx((0.37, 0.0, 0.783))
-    assert retreat_pose(2, place, 0.08).position[2] == pytest.approx(place.position[2] + 0.08)
+    assert retreat_pose(False, side, 0.08).position == pytest.approx((0.37, 0.0, 0.783))
+    assert retreat_pose(True, place, 0.08).position[2] == pytest.approx(place.position[2] + 0.08)
 
 
 def test_bad_offsets_are_rejected():

@@ -63,3 +63,22 @@ def test_bad_images_are_rejected(bad):
 def test_bad_colour_is_rejected():
     with pytest.raises(ValueError):
         closest_sector(scene((RED, GREEN, BLUE)), (1, 2))
+
+
+def test_margin_is_the_lead_of_the_closest_sector():
+    from node_a_mission.sectors import margin
+    assert margin([229, 199, 240]) == pytest.approx(30)       # the green cylinder in the middle, as the bench saw it
+    assert margin([220, 222, 237]) == pytest.approx(2)        # the frame that chose the wrong cylinder
+    assert margin([5, 5, 9]) == 0
+    with pytest.raises(ValueError):
+        margin([3])
+
+
+def test_sectors_of_cylinders_in_a_rendered_like_frame_stand_out():
+    from node_a_mission.sectors import margin
+    img = np.full((48, 90, 3), 120, np.uint8)                   # grey wall, three cylinders as columns
+    for k, c in enumerate([(20, 40, 220), (20, 180, 40), (200, 30, 30)]):
+        img[20:, k * 30 + 10:k * 30 + 20] = c
+    for k, want in enumerate([(0, 0, 255), (0, 255, 0), (255, 0, 0)]):
+        index, dist = closest_sector(img, want)
+        assert index == k and margin(dist) >= 8

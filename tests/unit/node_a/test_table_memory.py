@@ -40,3 +40,14 @@ def test_a_picked_object_is_forgotten_until_it_is_seen_again():
     memory.forget(1)                                   # forgetting twice (a second failed attempt) is harmless
     memory.remember(1, seen_at(8.0, -2.7), 0.026)
     assert [e[0] for e in memory.not_in([])] == [1, 7]
+
+
+def test_last_says_where_a_tag_was_last_seen_until_it_is_forgotten():
+    memory = TableMemory()
+    assert memory.last(1) is None
+    memory.remember(1, seen_at(8.1, -2.65), 0.026)
+    memory.remember(1, seen_at(8.17, -2.66), 0.026)   # seen again from another side
+    pose, size = memory.last(1)
+    assert (pose.pose.position.x, pose.pose.position.y, size) == (8.17, -2.66, 0.026)
+    memory.forget(1)
+    assert memory.last(1) is None

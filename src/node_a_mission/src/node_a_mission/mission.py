@@ -20,8 +20,8 @@ from actionlib_msgs.msg import GoalStatus
 from control_msgs.msg import FollowJointTrajectoryAction, FollowJointTrajectoryGoal
 from cv_bridge import CvBridge
 from geometry_msgs.msg import PoseStamped
-from pick_place_msgs.msg import (DetectionAction, DetectionGoal, ManipulationAction, ManipulationGoal,
-                                 MoveDetectAction, MoveDetectGoal)
+from pick_place_msgs.msg import (DetectionAction, DetectionGoal, DetectionResult, ManipulationAction,
+                                 ManipulationGoal, MoveDetectAction, MoveDetectGoal)
 from sensor_msgs.msg import Image, JointState
 from std_msgs.msg import String
 from tf.transformations import euler_from_quaternion, quaternion_from_euler
@@ -448,6 +448,30 @@ class Mission:
             rospy.loginfo("node_a: tags %s not in this view, seen from earlier ones, go to Node C too", added)
         return ids, sizes, poses
 
+    def _remembered_in_reach(self, object_id):
+        """Is the target's last remembered tag pose (from any earlier view) within reach of where the robot is?"""
+        last = self._table_tags.last(object_id)
+        if last is None:
+            return False
+        ps = PoseStamped(header=last[0].header, pose=last[0].pose)
+        ps.header.stamp = rospy.Time.now()
+        try:
+            p = self.tf_buffer.transform(ps, "base_footprint", rospy.Duration(5.0)).pose.position
+        except tf2_ros.TransformException as err:
+            rospy.logwarn("node_a: [ID %d] cannot bring its remembered pose into base_footprint (%s)", object_id, err)
+            return False
+        r = self.cfg["reach"]
+        return in_reach(p.x, p.y, r["min_x"], r["max_x"], r["max_abs_y"])
+
+    def _reaching_side_of_memory(self, object_id):
+        """Index of the first table side whose reach box holds the target's last remembered pose, or None."""
+        last = self._table_tags.last(object_id)
+        if last is None:
+            return None
+        r, p = self.cfg["reach"], last[0].pose.position
+        return reaching_side((p.x, p.y), [self.wp.pose(waypoints.table_name(i)) for i in range(self.wp.n_sides)],
+                             r["min_x"], r["max_x"], r["max_abs_y"], margin=0.0)
+
     def _pick_goal(self, object_id, det):
         goal = ManipulationGoal(mode=ManipulationGoal.PICK, target_id=object_id)
         goal.ids, goal.sizes, goal.poses = self._with_remembered_tags(det)
@@ -535,12 +559,17 @@ class Mission:
                 return False
         return True
 
-    def _fetch(self, object_id):
+    def _fetch(self, object_id, from_memory=False):
         """Go around the table until the object is picked; return the table side index.
 
         With ``skip_known_sides``, an object seen before (from an earlier object's views) within reach of a later
         side is fetched along the safe waypoints to that side: the table sides before it are passed without a
-        look, as nothing there is to be picked. The sides after it are visited as usual when it is not found."""
+        look, as nothing there is to be picked. The sides after it are visited as usual when it is not found.
+
+        When no side had it in view within reach but one view saw it (its tag faces away from the side that can
+        reach it: a slipped hexagon lying on its side, seen only from across the table), the robot goes round once
+        more (``from_memory``) and, where the pose it was last seen at is within reach and it is still not in view,
+        picks it at that pose; the fingers say whether it was there."""
         at, r = "S0", self.cfg["reach"]
         first = None
         if self.cfg["skip_known_sides"] and object_id in self._seen_map:
@@ -560,14 +589,25 @@ class Mission:
             previous = at = waypoints.table_name(side)
             self._side = side
             det, reachable = self._look(object_id, previous, last_side=side == self.wp.n_sides - 1)
+            if (from_memory and not reachable and not (det is not None and det.found)
+                    and self._remembered_in_reach(object_id)):
+                self._retry("detection", "ID %d not in view at %s, but an earlier view saw it within reach of here: "
+                            "picking it where that view saw it", object_id, previous)
+                det = det or DetectionResult(found=False, target_index=-1)
+                reachable = True
             if reachable and self._pick_here(object_id, previous, det):
                 return side
             if det is not None:
                 goal = ManipulationGoal(mode=ManipulationGoal.COLLISIONS_ONLY, target_id=object_id)
                 goal.ids, goal.sizes, goal.poses = det.ids, det.sizes, det.poses
                 self._manipulate(object_id, goal, "collision objects at %s" % previous)
-        raise ObjectFailed("ID %d was not seen within reach at any of the %d table sides"
-                           % (object_id, self.wp.n_sides))
+        if not from_memory and self._reaching_side_of_memory(object_id) is not None:
+            rospy.logwarn("node_a: [ID %d] not seen within reach at any of the %d table sides, but seen from one of "
+                          "them: going round once more to pick it where it was seen", object_id, self.wp.n_sides)
+            self._leave_table(object_id)
+            return self._fetch(object_id, from_memory=True)
+        raise ObjectFailed("ID %d was not seen within reach at any of the %d table sides%s"
+                           % (object_id, self.wp.n_sides, " (twice round)" if from_memory else ""))
 
     def _place(self, object_id):
         cfg = self.cfg
@@ -575,8 +615,6 @@ class Mission:
         with self.phase(object_id, "navigate cylinder landmark", "navigation"):
             res = self._nav(landmark, "cylinder landmark", detect=self.place_mode == "laser")
         with self.phase(object_id, "look at cylinders", "perception") as ph:
-            self._head(*cfg["head_cylinders"])
-            index, dist = sectors.closest_sector(self._frame(), cfg["object_colours"][object_id])
             if self.place_mode == "fixed":
                 ordered = cylinders.fixed_order(cfg["fixed_cylinders"])
             else:
@@ -588,6 +626,10 @@ class Mission:
                     self._retry("cylinder_scan", "%d round obstacles fit the cylinders at the landmark, expected 3: "
                                 "scanning again (%d/%d)", len(ordered), i, rescans)
                     ordered = self._laser_cylinders(self._nav(landmark, "cylinder landmark", detect=True))
+            # the frame after the scan that found the cylinders: the two times a first scan at the landmark did
+            # not, the frame taken then did not show them as they stand either (and chose the wrong one once)
+            self._head(*cfg["head_cylinders"])
+            index, dist = self._colour_sector(object_id)
             try:
                 chosen = cylinders.pick_cylinder(ordered, index)
             except ValueError as err:
@@ -618,6 +660,28 @@ class Mission:
                 raise Slipped("Node C found the gripper empty before placing ID %d: %s" % (object_id, text))
             raise MissionError("place on cylinder %d: %s" % (index, text))
         outcome.placed = True
+
+    def _colour_sector(self, object_id):
+        """(index, distances) of the image sector closest to the object's colour (the report's test), from a frame
+        whose closest sector stands out from the next by ``sector_min_margin``; a frame where it does not is taken
+        again up to ``sector_relooks`` times, a sim second apart, then the last one is used (and the log says so)."""
+        colour = self.cfg["object_colours"][object_id]
+        relooks = int(self.cfg["sector_relooks"])
+        for i in range(relooks + 1):
+            index, dist = sectors.closest_sector(self._frame(), colour)
+            spread = sectors.margin(dist)
+            if spread >= float(self.cfg["sector_min_margin"]):
+                break
+            if i < relooks:
+                self._retry("cylinder_scan", "the colour sectors %s are within %.0f of each other (expected >= %.0f): "
+                            "looking again (%d/%d)", [round(float(d)) for d in dist], spread,
+                            float(self.cfg["sector_min_margin"]), i + 1, relooks)
+                rospy.sleep(1.0)
+            else:
+                rospy.logwarn("node_a: [ID %d] the colour sectors %s stay within %.0f of each other after %d looks: "
+                              "choosing sector %d", object_id, [round(float(d)) for d in dist], spread, relooks + 1,
+                              index)
+        return index, dist
 
     def _laser_cylinders(self, res):
         """The three laser circles that fit the known cylinders, in sector order (map); logs what was dropped."""

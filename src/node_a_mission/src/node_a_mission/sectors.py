@@ -37,3 +37,13 @@ def closest_sector(image, colour, n_sectors=3):
         raise ValueError("expected an RGB colour of 3 numbers, got %r" % (colour,))
     distances = np.linalg.norm(sector_means(image, n_sectors) - target, axis=1)
     return int(np.argmin(distances)), distances
+
+
+def margin(distances):
+    """How much closer the closest sector is than the next one (same units as the distances): a small margin means
+    the frame did not show the three cylinders as they stand (in the bench's frames the margin is 17-39 for the
+    right sector; it was 2-3 in the two frames that showed them otherwise, one of which chose the wrong cylinder)."""
+    d = np.sort(np.asarray(distances, dtype=float).reshape(-1))
+    if d.size < 2:
+        raise ValueError("a margin needs at least two sector distances, got %d" % d.size)
+    return float(d[1] - d[0])

@@ -23,6 +23,10 @@ class TableMemory:
         """A pick has moved this object: where it was last seen no longer says where it is."""
         self._last.pop(int(tag_id), None)
 
+    def last(self, tag_id):
+        """(PoseStamped in map, size) where ``tag_id`` was last seen, or None."""
+        return self._last.get(int(tag_id))
+
     def not_in(self, ids):
         """[(tag ID, PoseStamped in map, size)] of the remembered tags that are not among ``ids``, by ID."""
         shown = {int(i) for i in ids}

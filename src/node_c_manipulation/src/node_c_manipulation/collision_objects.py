@@ -3,9 +3,14 @@
 The report: every detected object of a view becomes a collision object, a cylinder for every ID but 2 and 3 and a
 box for those two; its xy is the tag's, its width the tag size times a scale factor (over-estimating the object),
 its height the tag's z minus the table height. Positions are in base_footprint (m).
+
+An object whose tag faces sideways lies on its side (a slipped hexagon can land so): it becomes a box lying along
+the tag's normal behind the tag (:func:`lying_estimate`, :func:`lying_object`).
 """
 import math
 from dataclasses import dataclass
+
+from tf.transformations import quaternion_matrix
 
 BOX_IDS = (2, 3)
 
@@ -41,6 +46,51 @@ def object_centre(tag_xyz, object_yaw, tag_offset_xy, height, table_z):
     c, s = math.cos(object_yaw), math.sin(object_yaw)
     return (float(tag_xyz[0]) - (c * ox - s * oy), float(tag_xyz[1]) - (s * ox + c * oy),
             float(table_z) + height / 2.0)
+
+
+def tag_normal(quaternion):
+    """The unit vector out of a tag's face (its frame's z axis) for the tag orientation ``quaternion`` (x, y, z, w)."""
+    return tuple(float(v) for v in quaternion_matrix(quaternion)[:3, 2])
+
+
+def is_lying(normal, max_normal_z):
+    """True when a tag with this ``normal`` faces sideways: the z of its normal is at most ``max_normal_z``.
+
+    The tags on top of the hexagon and the cube face up (z 1), the triangle's slanted face 45 degrees (z 0.71); a
+    hexagon on its side shows its top tag on an end face (z 0).
+    """
+    return abs(float(normal[2])) <= float(max_normal_z)
+
+
+def lying_estimate(tag_xyz, normal, tag_to_centre, half_height, table_z):
+    """(centre, height, axis_yaw) of a prism lying on its side with its top tag on an end face.
+
+    The tag sits on the prism's axis, so the centre is ``tag_to_centre`` m behind the tag along its (horizontal)
+    normal. Its height is the known one of the prism on a flat (``half_height`` above the table, twice that high), not
+    the tag's z: a tag seen from across the table is a few mm off in z, which doubled would put the fingertips of the
+    top grasp into the table (it did, 7 mm low from T1). ``axis_yaw`` is the axis' direction (rad), from the centre
+    towards the tag.
+    """
+    nx, ny = float(normal[0]), float(normal[1])
+    norm = math.hypot(nx, ny)
+    if norm < 1e-6:
+        raise ValueError("a tag facing straight up or down does not lie on its side")
+    nx, ny = nx / norm, ny / norm
+    x, y = float(tag_xyz[0]), float(tag_xyz[1])
+    centre = (x - tag_to_centre * nx, y - tag_to_centre * ny, float(table_z) + float(half_height))
+    return centre, 2.0 * float(half_height), math.atan2(ny, nx)
+
+
+def lying_object(tag_id, tag_size, centre, height, axis_yaw, length, scale, table_z, bottom_clearance):
+    """The collision object of a lying prism: a box ``length`` m along its axis (yaw ``axis_yaw``), as wide as a
+    standing object's (``tag_size * scale``), from ``bottom_clearance`` above the table to its top."""
+    if tag_size <= 0 or scale <= 0 or length <= 0:
+        raise ValueError("tag %d: size, scale and length must be > 0 (got %r, %r, %r)"
+                         % (tag_id, tag_size, scale, length))
+    h = max(height - bottom_clearance, 1e-3)
+    return CollisionObject(object_name(tag_id), "box", (float(length), float(tag_size) * float(scale), h),
+                           (float(centre[0]), float(centre[1]), float(table_z) + bottom_clearance + h / 2.0),
+                           float(axis_yaw))
 
 
 def detected_object(tag_id, tag_size, centre, height, object_yaw, scale, table_z, bottom_clearance):

@@ -6,9 +6,10 @@ The TIAGo tool frame: ``arm_tool_link`` +x points out of the wrist through the g
 0.25 m along it, the grasping frame is at 0.15 m) and the fingers open and close along its z axis.
 
 Two grasps, as in the report:
-- **top** (IDs 2 and 3): tool x pointing down, fingers closing along a horizontal axis aligned with the object;
-  approach ``n`` above the object's top, descend by ``m`` onto it, raise by ``m`` again.
-- **side** (every other ID): tool x horizontal, pointing from the robot towards the object; approach ``n`` above
+- **top** (IDs 2 and 3, and an object found lying on its side): tool x pointing down, fingers closing along a
+  horizontal axis aligned with the object; approach ``n`` above the object's top, descend by ``m`` onto it, raise by
+  ``m`` again.
+- **side** (every other ID, standing): tool x horizontal, pointing from the robot towards the object; approach ``n`` above
   the object's centre and ``p`` (< 0) along the approach direction, descend to ``n - m`` above and ``p + q`` along it
   (q > 0), then raise by going back ``-q`` along it and up ``m``.
 """
@@ -89,13 +90,14 @@ def closing_yaw_for(object_yaw, axis_offset, symmetric_quarter):
 
 
 def is_top_grasp(tag_id):
+    """The report's grasp kind of a standing object: True (top) for IDs 2 and 3."""
     return int(tag_id) in TOP_GRASP_IDS
 
 
-def pick_poses(tag_id, centre, height, object_yaw, offsets, axis_offset=0.0, symmetric_quarter=False):
+def pick_poses(top, centre, height, object_yaw, offsets, axis_offset=0.0, symmetric_quarter=False):
     """The pick routine's tool poses.
 
-    :param tag_id: int; IDs 2 and 3 are grasped from the top, the others from the side.
+    :param top: True for a top grasp, False for a side grasp.
     :param centre: (x, y, z) of the object's centre in base_footprint (m).
     :param height: m, the object's estimated height (its top is ``centre z + height/2``).
     :param object_yaw: rad, from the tag.
@@ -104,7 +106,7 @@ def pick_poses(tag_id, centre, height, object_yaw, offsets, axis_offset=0.0, sym
     """
     cx, cy, cz = (float(v) for v in centre)
     n, m, p, q = offsets.n, offsets.m, offsets.p, offsets.q
-    if is_top_grasp(tag_id):
+    if top:
         quat = top_orientation(closing_yaw_for(object_yaw, axis_offset, symmetric_quarter))
         top = cz + height / 2.0
         return {"approach": Pose((cx, cy, top + n), quat),
@@ -119,7 +121,7 @@ def pick_poses(tag_id, centre, height, object_yaw, offsets, axis_offset=0.0, sym
                      Pose((cx + p * ux, cy + p * uy, cz + n), quat)]}
 
 
-def place_pose(tag_id, target_centre, height, offsets, closing_yaw=0.0):
+def place_pose(top, target_centre, height, offsets, closing_yaw=0.0):
     """Tool pose that puts the held object's centre at ``target_centre`` (base_footprint), grasped as at pick.
 
     The object is held where :func:`pick_poses` grasped it: for a top grasp the tool is ``height/2 + n - m``
@@ -128,16 +130,16 @@ def place_pose(tag_id, target_centre, height, offsets, closing_yaw=0.0):
     """
     cx, cy, cz = (float(v) for v in target_centre)
     n, m, p, q = offsets.n, offsets.m, offsets.p, offsets.q
-    if is_top_grasp(tag_id):
+    if top:
         return Pose((cx, cy, cz + height / 2.0 + n - m), top_orientation(closing_yaw))
     yaw = math.atan2(cy, cx)
     return Pose((cx + (p + q) * math.cos(yaw), cy + (p + q) * math.sin(yaw), cz + n - m), side_orientation(yaw))
 
 
-def retreat_pose(tag_id, pose, distance):
+def retreat_pose(top, pose, distance):
     """After releasing: move the tool ``distance`` m away from the object (up for top grasps, back for side)."""
     x, y, z = pose.position
-    if is_top_grasp(tag_id):
+    if top:
         return Pose((x, y, z + distance), pose.orientation)
     yaw = math.atan2(y, x)
     return Pose((x - distance * math.cos(yaw), y - distance * math.sin(yaw), z), pose.orientation)

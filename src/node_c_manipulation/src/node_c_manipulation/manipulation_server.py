@@ -14,6 +14,9 @@ Grasp verification (stage ``verify_grasp``) reads the finger gap on /joint_state
 and at the end of the pick, and before a place. On a miss or a slip the robot is left safe (gripper open, object
 detached in the scene and physically, arm tucked) and the goal is aborted at ``verify_grasp``: the caller
 re-detects and sends the pick again.
+
+An object whose tag faces sideways lies on its side (``lying`` in the config: a slipped hexagon can land so): it is
+planned around as a box along the tag's normal and picked with the top grasp, the fingers closing across its axis.
 """
 import copy
 import math
@@ -37,8 +40,9 @@ from trajectory_msgs.msg import JointTrajectoryPoint
 
 from node_c_manipulation import back_out, grasp, grasp_check
 from node_c_manipulation.attempts import planning_attempts
-from node_c_manipulation.collision_objects import (CollisionObject, detected_object, estimated_height, object_centre,
-                                                   object_name, place_cylinder, table_box)
+from node_c_manipulation.collision_objects import (CollisionObject, detected_object, estimated_height, is_lying,
+                                                   lying_estimate, lying_object, object_centre, object_name,
+                                                   place_cylinder, table_box, tag_normal)
 from node_c_manipulation.fingers import FINGER_JOINTS, FingerGauge
 from node_c_manipulation.goal_check import GoalError, check_goal
 from node_c_manipulation.scene import Scene, pose_stamped
@@ -399,13 +403,30 @@ class ManipulationServer:
             raise GoalError("%s in frame '%s' cannot be transformed to %s: %s"
                             % (what, ps.header.frame_id, FRAME, err))
 
-    def _estimate(self, tag_id, pose):
-        """(centre, height, yaw) of a detected object from its tag pose (base_footprint)."""
+    def _estimate(self, tag_id, size, pose):
+        """(centre, height, yaw, lying, collision object) of a detected object from its tag pose (base_footprint).
+
+        ``yaw`` is the object's yaw for a standing object, its axis' yaw for a lying one (``lying`` True)."""
         p, q = pose.pose.position, pose.pose.orientation
-        yaw = grasp.yaw_of((q.x, q.y, q.z, q.w)) - math.radians(self.cfg.get("tag_yaw_offset_deg", 0.0))
+        quat = (q.x, q.y, q.z, q.w)
+        lying = self.cfg["lying"]
+        shape = lying["objects"].get(int(tag_id))
+        normal = tag_normal(quat)
+        if shape and is_lying(normal, lying["max_normal_z"]):
+            centre, height, yaw = lying_estimate((p.x, p.y, p.z), normal, shape["tag_to_centre"], shape["half_height"],
+                                                 self.table_z)
+            obj = lying_object(tag_id, size, centre, height, yaw, shape["length"], self.cfg["scale_factor"],
+                               self.table_z, self.cfg["bottom_clearance"])
+            rospy.loginfo("node_c: ID %d lies on its side (its tag's normal has z %.2f): centre (%.3f, %.3f, %.3f), "
+                          "axis yaw %.2f rad", tag_id, normal[2], centre[0], centre[1], centre[2], yaw)
+            return centre, height, yaw, True, obj
+        yaw = grasp.yaw_of(quat) - math.radians(self.cfg.get("tag_yaw_offset_deg", 0.0))
         height = estimated_height(p.z, self.table_z, self.cfg["min_height"])
         offset = self.cfg.get("tag_offsets", {}).get(int(tag_id), (0.0, 0.0))
-        return object_centre((p.x, p.y, p.z), yaw, offset, height, self.table_z), height, yaw
+        centre = object_centre((p.x, p.y, p.z), yaw, offset, height, self.table_z)
+        obj = detected_object(tag_id, size, centre, height, yaw, self.cfg["scale_factor"], self.table_z,
+                              self.cfg["bottom_clearance"])
+        return centre, height, yaw, False, obj
 
     def _view_objects(self, ids, sizes, poses):
         """Clear earlier views, re-add the table where it is now, add this view's objects; returns estimates.
@@ -419,11 +440,8 @@ class ManipulationServer:
             for tag_id, size, pose in zip(ids, sizes, poses):
                 if self.held is not None and int(tag_id) == self.held["id"]:
                     continue
-                centre, height, yaw = self._estimate(tag_id, pose)
-                obj = detected_object(tag_id, size, centre, height, yaw, self.cfg["scale_factor"],
-                                      self.table_z, self.cfg["bottom_clearance"])
-                estimates[int(tag_id)] = (centre, height, yaw, obj)
-                self.scene.add(obj)
+                estimates[int(tag_id)] = estimate = self._estimate(tag_id, size, pose)
+                self.scene.add(estimate[-1])
         except (ValueError, RuntimeError, tf2_ros.TransformException) as err:
             raise StageError("collision_objects", str(err))
         return estimates
@@ -520,15 +538,14 @@ class ManipulationServer:
         return StageError(err.stage, str(err) + suffix)
 
     # -- routines -----------------------------------------------------------------------------------------------
-    def _pick_alternatives(self, tag_id, centre, height, yaw, axis, symmetric):
+    def _pick_alternatives(self, top, centre, height, yaw, axis, symmetric):
         """[(label, pick poses)] to try: the nominal approach, then higher approaches; for top grasps each also with
         the closing axis turned by pi (the same grasp for two alike fingers)."""
-        top = grasp.is_top_grasp(tag_id)
         offsets = self.top if top else self.side
         out = []
         for dz in self.cfg["approach_raises"]:
             for flip in ([0.0, math.pi] if top else [0.0]):
-                poses = grasp.pick_poses(tag_id, centre, height, yaw + flip, offsets, axis, symmetric)
+                poses = grasp.pick_poses(top, centre, height, yaw + flip, offsets, axis, symmetric)
                 a = poses["approach"]
                 poses["approach"] = grasp.Pose((a.position[0], a.position[1], a.position[2] + dz), a.orientation)
                 out.append(("approach +%.0f cm%s" % (dz * 100, ", fingers turned" if flip else ""), poses))
@@ -581,10 +598,13 @@ class ManipulationServer:
 
     def _pick(self, goal, estimates):
         tag_id = int(goal.target_id)
-        centre, height, yaw, obj = estimates[tag_id]
-        top = grasp.is_top_grasp(tag_id)
-        axis = math.radians(self.cfg.get("closing_axis_deg", {}).get(tag_id, 0.0))
-        symmetric = tag_id in self.cfg.get("symmetric_ids", [])
+        centre, height, yaw, lying, obj = estimates[tag_id]
+        top = lying or grasp.is_top_grasp(tag_id)
+        if lying:       # the fingers close across the lying prism's axis
+            axis, symmetric = math.pi / 2, False
+        else:
+            axis = math.radians(self.cfg.get("closing_axis_deg", {}).get(tag_id, 0.0))
+            symmetric = tag_id in self.cfg.get("symmetric_ids", [])
         if top:
             try:
                 self._go_named("extend", "unfold_arm")
@@ -593,7 +613,7 @@ class ManipulationServer:
         gap = self._gripper("open_gripper", self.cfg["gripper_open"])
         if gap < 2 * self.cfg["gripper_open"] - 0.01:
             raise StageError("open_gripper", "the fingers opened only to a %.1f mm gap" % (gap * 1e3))
-        alternatives = self._pick_alternatives(tag_id, centre, height, yaw, axis, symmetric)
+        alternatives = self._pick_alternatives(top, centre, height, yaw, axis, symmetric)
         poses = None
         try:
             self._feedback("approach: planning")
@@ -635,7 +655,7 @@ class ManipulationServer:
         self.scene_interface.attach_box(EEF, obj.name, object_pose, size=tuple(size),
                                         touch_links=self.cfg["touch_links"])
         self.held = {"id": tag_id, "height": height, "closing": grasp.closing_yaw_for(yaw, axis, symmetric),
-                     "gap": gap, "size": tuple(size)}
+                     "gap": gap, "size": tuple(size), "top": top, "lying": lying}
         try:
             self._attach_service(self.attach_srv, "attach", tag_id)
             # A side grasp's lift (back by q, then up by m) can reach the arm's workspace edge low and close to the
@@ -648,7 +668,7 @@ class ManipulationServer:
             self._verify_held("at the end of the pick")
         except StageError as err:
             raise self._abandon_pick(self._slip_behind(err), tag_id, True)
-        return "picked ID %d (finger gap %.1f mm)" % (tag_id, gap * 1e3)
+        return "picked ID %d%s (finger gap %.1f mm)" % (tag_id, " lying on its side" if lying else "", gap * 1e3)
 
     def _place(self, goal, place_pose, cylinders):
         tag_id = int(goal.target_id)
@@ -673,9 +693,9 @@ class ManipulationServer:
         except (ValueError, tf2_ros.TransformException) as err:
             raise StageError("collision_objects", str(err))
         tp = place_pose.pose.position
-        top = grasp.is_top_grasp(tag_id)
+        top = self.held["top"]
         offsets = self.top if top else self.side
-        if tag_id in self.cfg["place_extend_first_ids"]:
+        if tag_id in self.cfg["place_extend_first_ids"] or self.held["lying"]:
             self._go_named("extend", "unfold_arm")
         # Alternatives when IK or planning fails: other finger yaws for a top grasp (any is fine on a cylinder), a
         # slightly higher release for a side grasp (a low horizontal tool close to the body is hard to reach).
@@ -684,7 +704,7 @@ class ManipulationServer:
         else:
             candidates = [(0.0, dz) for dz in self.cfg["side_place_raises"]]
         alternatives = [("fingers %+.0f deg, %+.0f cm" % (math.degrees(turn), dz * 100),
-                         grasp.place_pose(tag_id, (tp.x, tp.y, tp.z + dz), self.held["height"], offsets,
+                         grasp.place_pose(top, (tp.x, tp.y, tp.z + dz), self.held["height"], offsets,
                                           self.held["closing"] + turn)) for turn, dz in candidates]
         chosen = self._go_poses("approach_place", alternatives)
         pose = alternatives[chosen][1]
@@ -693,7 +713,7 @@ class ManipulationServer:
             # Reached only a higher release: go down to the requested one along a straight line (IK seeded by the
             # current state often reaches what IK from random restarts did not); an object dropped from higher can
             # bounce off centre.
-            low = grasp.place_pose(tag_id, (tp.x, tp.y, tp.z), self.held["height"], offsets, self.held["closing"])
+            low = grasp.place_pose(top, (tp.x, tp.y, tp.z), self.held["height"], offsets, self.held["closing"])
             if self._linear_if_possible("lower", [low]):
                 pose, dz = low, 0.0
         self._gripper("release", self.cfg["gripper_open"])
@@ -703,7 +723,7 @@ class ManipulationServer:
         self.scene_interface.remove_world_object(object_name(tag_id))
         size, self.held = self.held["size"], None
         if top:
-            retreat = [grasp.retreat_pose(tag_id, pose, self.cfg["retreat"])]
+            retreat = [grasp.retreat_pose(top, pose, self.cfg["retreat"])]
         else:
             r = self.cfg["side_retreat"]
             retreat = grasp.side_retreat_poses(pose, r["up"], r["back"])
