@@ -20,13 +20,13 @@ from gazebo_ros_link_attacher.srv import Attach, AttachRequest
 from geometry_msgs.msg import Pose, PoseStamped
 from pick_place_msgs.msg import DetectionAction, DetectionGoal, ManipulationAction, ManipulationGoal
 from sensor_msgs.msg import JointState
-from tf.transformations import euler_from_quaternion, quaternion_from_matrix
+from tf.transformations import euler_from_quaternion, quaternion_from_euler, quaternion_from_matrix, quaternion_matrix
 from tiago_pybullet.srv import SetModelState
 from trajectory_msgs.msg import JointTrajectoryPoint
 
 from node_a_mission.place import docking_pose, place_point
-from perception_nav_truth import (OBJECT_OF_TAG, model_states, move_joints, place_robot_map, pose_matrix,
-                                  world_to_map, world_to_map_matrix)
+from perception_nav_truth import (OBJECT_OF_TAG, map_to_world, model_states, move_joints, place_robot_map,
+                                  pose_matrix, world_to_map, world_to_map_matrix)
 
 MISSION = yaml.safe_load(open(os.path.join(rospkg.RosPack().get_path("node_a_mission"), "config", "mission.yaml")))
 SIDE = {1: 0, 2: 2, 3: 3}                        # table waypoint index facing each object
@@ -66,6 +66,29 @@ def on_table(tag_id):
     p = pose_of(MODEL[tag_id])[0].position
     x, y = world_to_map(p.x, p.y)
     return TABLE_MAP[0] < x < TABLE_MAP[1] and TABLE_MAP[2] < y < TABLE_MAP[3] and p.z < 0.9
+
+
+def lay_on_side(tag_id, map_xy, axis_yaw):
+    """Put object ``tag_id`` on its side on the table at ``map_xy`` (test hook), its axis (and top tag) pointing along
+    ``axis_yaw`` (map, rad), the robot out of the way at S0; returns its resting height (world z) once settled.
+
+    Raises AssertionError when the sim refuses or the object does not stay on its side."""
+    place_robot_map(6.75, 0.0, 0.0)
+    x, y = map_to_world(*map_xy)
+    pose = Pose()
+    pose.position.x, pose.position.y, pose.position.z = x, y, 0.81
+    # the object's z (its axis) onto +y by a roll of -pi/2, then onto axis_yaw by the yaw
+    q = quaternion_from_euler(-math.pi / 2, 0.0, axis_yaw - math.pi / 2, "sxyz")
+    pose.orientation.x, pose.orientation.y, pose.orientation.z, pose.orientation.w = q
+    res = rospy.ServiceProxy("/sim/set_model_state", SetModelState)(model_name=MODEL[tag_id], pose=pose)
+    assert res.success, res.status_message
+    rospy.sleep(2.0)
+    p = pose_of(MODEL[tag_id])[0]
+    axis = quaternion_matrix([p.orientation.x, p.orientation.y, p.orientation.z, p.orientation.w])[:3, 2]
+    assert abs(axis[2]) < 0.1, "%s did not stay on its side: axis %s" % (MODEL[tag_id], axis)
+    assert math.cos(math.atan2(axis[1], axis[0]) - axis_yaw) > 0.9, "%s settled with its axis along %s" % (
+        MODEL[tag_id], axis)
+    return p.position.z
 
 
 def go_to_table_side(tag_id):

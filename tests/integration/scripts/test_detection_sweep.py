@@ -1,18 +1,12 @@
 #!/usr/bin/env python3
 """Integration: Node A's head sweep (Mission._look) against the simulation, the real detector and Node B."""
 import math
-import os
-import tempfile
-import time
 import unittest
 
-import rospkg
 import rospy
 import rostest
-import yaml
 
-from node_a_mission.mission import Mission
-from node_a_mission.report import MissionReport
+from mission_under_test import mission_for
 from perception_nav_truth import place_robot_map
 
 T0 = (8.10, -2.01, -math.pi / 2)      # Node A's first table waypoint, facing the hexagon (ID 1)
@@ -22,13 +16,7 @@ class TestDetectionSweep(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         rospy.init_node("test_detection_sweep")
-        with open(os.path.join(rospkg.RosPack().get_path("node_a_mission"), "config", "mission.yaml")) as f:
-            cfg = yaml.safe_load(f)
-        cls.mission = m = Mission(cfg, "fixed", os.path.join(tempfile.mkdtemp(), "report"))
-        m.detection.wait_for_server()          # only what _look needs; raises ServerLost when absent
-        assert m.head.wait_for_server(rospy.Duration(60.0)), "no head controller"
-        m.report = MissionReport([1], "fixed")
-        m._current, m._sim0, m._wall0 = 1, rospy.get_time(), time.time()
+        cls.mission = mission_for(1, ["detection"])     # only what _look needs
         place_robot_map(*T0)
         rospy.sleep(1.0)
 

@@ -12,12 +12,8 @@ import unittest
 import rospy
 import rostest
 from actionlib_msgs.msg import GoalStatus
-from geometry_msgs.msg import Pose
-from tf.transformations import quaternion_from_euler, quaternion_matrix
-from tiago_pybullet.srv import SetModelState
 
 import manipulation_truth as mt
-from perception_nav_truth import map_to_world
 
 HALF_LENGTH = 0.053            # m, the hexagon's half length (its axis lies horizontal)
 
@@ -26,23 +22,6 @@ class TestNodeCLying(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         mt.connect(cls, "test_node_c_lying")
-
-    def lay_down(self, map_xy, axis_yaw):
-        """Put the hexagon on its side at ``map_xy`` with its axis (and tag) pointing along ``axis_yaw`` (map)."""
-        mt.place_robot_map(6.75, 0.0, 0.0)               # S0, out of the way
-        x, y = map_to_world(*map_xy)
-        pose = Pose()
-        pose.position.x, pose.position.y, pose.position.z = x, y, 0.81
-        # object z (its axis) onto the horizontal direction axis_yaw: roll by -pi/2 turns z onto +y, then yaw
-        q = quaternion_from_euler(-math.pi / 2, 0.0, axis_yaw - math.pi / 2, "sxyz")
-        pose.orientation.x, pose.orientation.y, pose.orientation.z, pose.orientation.w = q
-        res = rospy.ServiceProxy("/sim/set_model_state", SetModelState)(model_name="Hexagon", pose=pose)
-        self.assertTrue(res.success, res.status_message)
-        rospy.sleep(2.0)
-        o = mt.pose_of("Hexagon")[0].orientation
-        axis = quaternion_matrix([o.x, o.y, o.z, o.w])[:3, 2]
-        self.assertLess(abs(axis[2]), 0.1, "the hexagon did not stay on its side: axis %s" % axis)
-        return mt.pose_of("Hexagon")[0].position.z
 
     def run_goal(self, goal, timeout=400.0):
         stages = []
@@ -54,7 +33,7 @@ class TestNodeCLying(unittest.TestCase):
 
     def test_lying_hexagon_is_picked_across_and_placed(self):
         # its spawn place, 0.70 m ahead of T0; the axis points north (map +y), the tag towards T0
-        z_rest = self.lay_down((8.098, -2.653), math.pi / 2)
+        z_rest = mt.lay_on_side(1, (8.098, -2.653), math.pi / 2)
         mt.go_to_table_side(1)
         d = mt.detect(self.det, 1)
         self.assertTrue(d.found, "the lying hexagon's tag is not seen from T0: %s" % list(d.ids))
