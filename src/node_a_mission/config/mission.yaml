@@ -81,9 +81,10 @@ laser_x_max: 2.0
 # When fewer than three circles fit the cylinders (one mission run in ~20 found only two, from a standing robot), the
 # landmark's /move_detect goal is sent again (the robot is there: 20 fresh scans, ~2 s), at most this many times.
 cylinder_rescans: 2
-# The colour-sector frame is taken again (sector_relooks times, 1 s of sim apart) while its closest sector is less
-# than sector_min_margin (RGB distance) closer than the next: the right sector stood out by 17-39 in the faults bench's
-# frames (red the least, 17), by 2-3 in the two that did not show the cylinders as they stand (one chose wrongly).
+# While the colour-sector frame's closest sector is less than sector_min_margin (RGB distance) closer than the next,
+# the robot drives to the landmark again and takes another frame (sector_relooks times): the right sector stood out
+# by 17-39 in the faults bench's frames (red the least, 17), by 2-3 in the two taken with the base stopped past the
+# landmark's heading (one chose the wrong cylinder; see mission.py _colour_sector).
 sector_min_margin: 8
 sector_relooks: 2
 

@@ -629,7 +629,7 @@ class Mission:
             # the frame after the scan that found the cylinders: the two times a first scan at the landmark did
             # not, the frame taken then did not show them as they stand either (and chose the wrong one once)
             self._head(*cfg["head_cylinders"])
-            index, dist = self._colour_sector(object_id)
+            index, dist = self._colour_sector(object_id, landmark)
             try:
                 chosen = cylinders.pick_cylinder(ordered, index)
             except ValueError as err:
@@ -661,10 +661,13 @@ class Mission:
             raise MissionError("place on cylinder %d: %s" % (index, text))
         outcome.placed = True
 
-    def _colour_sector(self, object_id):
+    def _colour_sector(self, object_id, landmark):
         """(index, distances) of the image sector closest to the object's colour (the report's test), from a frame
-        whose closest sector stands out from the next by ``sector_min_margin``; a frame where it does not is taken
-        again up to ``sector_relooks`` times, a sim second apart, then the last one is used (and the log says so)."""
+        whose closest sector stands out from the next by ``sector_min_margin``. A frame where it does not was taken
+        facing elsewhere: move_base_lite can end a goal while the base still turns (its controller late on a loaded
+        machine, config/move_base_lite.yaml), and the base stops up to 0.2 rad past the goal. So the robot is sent to
+        the ``landmark`` again (which turns it back) and looks again, up to ``sector_relooks`` times; then the last
+        frame is used, and the log says so."""
         colour = self.cfg["object_colours"][object_id]
         relooks = int(self.cfg["sector_relooks"])
         for i in range(relooks + 1):
@@ -674,9 +677,9 @@ class Mission:
                 break
             if i < relooks:
                 self._retry("cylinder_scan", "the colour sectors %s are within %.0f of each other (expected >= %.0f): "
-                            "looking again (%d/%d)", [round(float(d)) for d in dist], spread,
+                            "back to the landmark to look again (%d/%d)", [round(float(d)) for d in dist], spread,
                             float(self.cfg["sector_min_margin"]), i + 1, relooks)
-                rospy.sleep(1.0)
+                self._nav(landmark, "cylinder landmark")
             else:
                 rospy.logwarn("node_a: [ID %d] the colour sectors %s stay within %.0f of each other after %d looks: "
                               "choosing sector %d", object_id, [round(float(d)) for d in dist], spread, relooks + 1,
