@@ -10,6 +10,7 @@ stall_timeout: 20.0            # s sim without progress -> aborted
 blocked_timeout: 8.0           # s sim stopped for an obstacle in front -> aborted
 replan_deviation: 0.5          # m off the path -> replan
 tf_timeout: 1.0                # s
+rest_timeout: 3.0              # s sim: the longest wait for the base at rest after a goal's stop
 costmap:
   robot_radius: 0.27           # m, TIAGo footprint radius
   inflation_margin: 0.05       # m beyond the footprint; the 1.07 m corridor leaves the centre about +-0.2 m
@@ -40,3 +41,9 @@ controller:
   # (2: 0.045-0.046; 4: 0.061, past the tolerance), the unit test's simulated base.
   approach_gain: 2.0
   heading_gain: 2.5
+  # A goal is reached only at rest within the tolerances (base_local_planner's check): the gains above end a turn
+  # 0.04 rad from the goal when the commands arrive 0.05-0.15 s late, but on a loaded machine (0.25-0.3 s) the base
+  # passed the tolerance still turning and stopped 0.14-0.2 rad past it; twice in the faults bench the landmark's
+  # scans then found fewer than three cylinders and the colour frame was taken facing aside (the unit test's base).
+  trans_stopped_vel: 0.02      # m/s
+  rot_stopped_vel: 0.05        # rad/s

@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from move_base_lite.controller import ControllerParams, PathFollower, obstacle_ahead, wrap_angle
+from move_base_lite.controller import ControllerParams, PathFollower, at_rest, obstacle_ahead, wrap_angle
 from move_base_lite.costmap import Costmap, CostmapParams, obstacle_mask
 from move_base_lite.grid import GridFrame, crop_to_obstacles
 from move_base_lite.laser_marks import LaserMarks, MarkParams, scan_points
@@ -179,29 +179,69 @@ def configured_controller():
         return ControllerParams(**yaml.safe_load(f)["controller"])
 
 
-@pytest.mark.parametrize("turn", [np.pi / 2, np.pi])
-@pytest.mark.parametrize("lag", [0.05, 0.15])
-def test_an_in_place_turn_on_the_simulated_base_ends_stopped_within_the_tolerance(turn, lag):
-    """The configured gains against tiago_sim's base (acceleration limits, commands arriving ``lag`` s late, 20 Hz):
-    once the follower says done and the base is told to stop, the heading stays within the yaw tolerance. Harder
-    braking passed the tolerance at 0.9 rad/s and ended 0.19 rad past it (the landmark's scans were smeared)."""
+def turn_on_simulated_base(turn, lag, wait_for_rest):
+    """An in-place turn by ``turn`` rad with the configured gains against tiago_sim's base (acceleration limits,
+    commands arriving ``lag`` s late, a 20 Hz controller), as move_base_lite runs it: once the follower says done the
+    base is told to stop; with ``wait_for_rest`` the goal ends only when the base is at rest within the tolerance
+    (``at_rest`` between two controller periods), otherwise the follower goes on. Returns the heading error (rad)
+    where the base rests at the end."""
     from tiago_sim.base_drive import BaseDrive
     params = configured_controller()
     follower = PathFollower(np.zeros((2, 2)), turn, params)
     base, step, yaw, t, pending = BaseDrive(), 1.0 / 240.0, 0.0, 0.0, []
+    stopping, before = False, None
     for k in range(240 * 20):
         if k % 12 == 0:                                # 20 Hz controller
-            if follower.done(0.0, 0.0, yaw):
-                break
-            pending.append((t + lag, follower.command(0.0, 0.0, yaw, 0.05)))
+            if stopping:
+                if at_rest((0.0, 0.0, before), (0.0, 0.0, yaw), 0.05, params):
+                    if follower.done(0.0, 0.0, yaw):
+                        break
+                    stopping = False                   # at rest past the tolerance: correct it
+                    follower.reset_speed()
+                before = yaw
+            elif follower.done(0.0, 0.0, yaw):
+                pending.append((t + lag, (0.0, 0.0)))
+                if not wait_for_rest:
+                    break
+                stopping, before = True, yaw
+            if not stopping:
+                pending.append((t + lag, follower.command(0.0, 0.0, yaw, 0.05)))
         while pending and pending[0][0] <= t:
             base.command(*pending.pop(0)[1], t)
         yaw = wrap_angle(yaw + base.update(t, step)[1] * step)
         t += step
     else:
         raise AssertionError("turn not done in 20 s")
-    base.command(0.0, 0.0, t)
     for _ in range(240):
+        while pending and pending[0][0] <= t:
+            base.command(*pending.pop(0)[1], t)
         yaw = wrap_angle(yaw + base.update(t, step)[1] * step)
         t += step
-    assert abs(wrap_angle(turn - yaw)) <= params.yaw_goal_tolerance
+    return wrap_angle(turn - yaw)
+
+
+@pytest.mark.parametrize("turn", [np.pi / 2, np.pi])
+@pytest.mark.parametrize("lag", [0.05, 0.15])
+def test_an_in_place_turn_on_the_simulated_base_ends_stopped_within_the_tolerance(turn, lag):
+    """With the commands on time (0.05-0.15 s) the gains alone end the turn within the yaw tolerance. Harder braking
+    passed the tolerance at 0.9 rad/s and ended 0.19 rad past it (the landmark's scans were smeared)."""
+    assert abs(turn_on_simulated_base(turn, lag, wait_for_rest=False)) <= configured_controller().yaw_goal_tolerance
+
+
+@pytest.mark.parametrize("turn", [np.pi / 2, np.pi, 2.44])
+def test_a_late_controller_ends_a_turn_within_the_tolerance_only_by_waiting_for_rest(turn):
+    """On a loaded machine the commands come 0.3 s late: the base stops ~0.2 rad past the goal if the goal ends when
+    the heading first enters the tolerance, and within it when it ends at rest (move_base_lite's goal check); 2.44 rad
+    is the landmark's turn after the drive from S0."""
+    tolerance = configured_controller().yaw_goal_tolerance
+    assert abs(turn_on_simulated_base(turn, 0.3, wait_for_rest=False)) > 2 * tolerance
+    assert abs(turn_on_simulated_base(turn, 0.3, wait_for_rest=True)) <= tolerance
+
+
+def test_at_rest_compares_speeds_with_the_stopped_limits():
+    params = configured_controller()
+    assert at_rest((1.0, 2.0, 0.5), (1.0005, 2.0, 0.501), 0.05, params)
+    assert not at_rest((1.0, 2.0, 0.5), (1.0, 2.0, 0.51), 0.05, params)       # 0.2 rad/s
+    assert not at_rest((1.0, 2.0, 0.5), (1.005, 2.0, 0.5), 0.05, params)      # 0.1 m/s
+    with pytest.raises(ValueError):
+        at_rest((0, 0, 0), (0, 0, 0), 0.0, params)

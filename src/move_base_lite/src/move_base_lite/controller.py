@@ -26,6 +26,8 @@ class ControllerParams:
     xy_goal_tolerance: float = 0.05
     yaw_goal_tolerance: float = 0.05
     max_dt: float = 0.5                # s: a longer gap between states is treated as this for ramps
+    trans_stopped_vel: float = 0.02    # m/s and rad/s: below both the base is at rest (base_local_planner's
+    rot_stopped_vel: float = 0.05      # goal check: a goal is reached only at rest within the tolerances)
 
 
 def wrap_angle(a):
@@ -37,6 +39,20 @@ def ramp(target, previous, limit, dt):
     """``target`` limited to change at most ``limit * dt`` from ``previous``."""
     step = limit * dt
     return float(np.clip(target, previous - step, previous + step))
+
+
+def at_rest(before, after, dt, params):
+    """True when the base moved slower than ``trans_stopped_vel`` and turned slower than ``rot_stopped_vel`` between
+    the poses ``before`` and ``after`` (x, y, yaw), ``dt`` s (sim) apart.
+
+    A goal is reached once the base is at rest within the tolerances, as base_local_planner checks it: a controller
+    that runs late (a loaded machine) sees the heading inside the tolerance while the base still turns at speed, and
+    the base then stops up to 0.2 rad past it (0.25-0.3 s of lag, the unit test's simulated base)."""
+    if dt <= 0:
+        raise ValueError("at_rest needs poses dt > 0 s apart (got %r)" % dt)
+    moved = float(np.hypot(after[0] - before[0], after[1] - before[1]))
+    turned = abs(float(wrap_angle(after[2] - before[2])))
+    return moved / dt < params.trans_stopped_vel and turned / dt < params.rot_stopped_vel
 
 
 class PathFollower:

@@ -18,7 +18,7 @@ from nav_msgs.msg import OccupancyGrid, Path
 from sensor_msgs.msg import LaserScan
 from tf.transformations import euler_from_quaternion, quaternion_from_euler, quaternion_matrix
 
-from move_base_lite.controller import PathFollower, obstacle_ahead, wrap_angle
+from move_base_lite.controller import PathFollower, at_rest, obstacle_ahead, wrap_angle
 from move_base_lite.costmap import Costmap, obstacle_mask
 from move_base_lite.grid import GridFrame, crop_to_obstacles
 from move_base_lite.laser_marks import LaserMarks, scan_points
@@ -47,7 +47,8 @@ class MoveBaseLite:
     :param costmap_params: / :param mark_params: / :param controller_params: the pure modules' parameters.
     :param settings: dict with ``global_frame``, ``robot_frame``, ``controller_frequency`` (Hz sim),
         ``stall_timeout`` (s sim without progress), ``blocked_timeout`` (s sim stopped for an obstacle),
-        ``replan_deviation`` (m), ``tf_timeout`` (s).
+        ``replan_deviation`` (m), ``tf_timeout`` (s), ``rest_timeout`` (s sim: the longest wait for the base at
+        rest once a goal's pose is within the tolerances; a goal is reached at rest).
     """
 
     def __init__(self, costmap_params, mark_params, controller_params, settings):
@@ -114,6 +115,27 @@ class MoveBaseLite:
 
     def stop(self):
         self.cmd_pub.publish(Twist())
+
+    def _come_to_rest(self, rate, pose):
+        """Stop the base and wait, a control period at a time, until TF shows it at rest (``at_rest``); returns
+        that pose (x, y, yaw, stamp), or the last one after ``rest_timeout`` s (sim)."""
+        self.stop()
+        deadline = rospy.Time.now() + rospy.Duration(self.s["rest_timeout"])
+        before = pose
+        while not rospy.is_shutdown():
+            rate.sleep()
+            if self.server.is_preempt_requested():
+                raise _Preempted()
+            now = self.robot_pose()
+            dt = (now[3] - before[3]).to_sec()
+            if dt > 0 and at_rest(before[:3], now[:3], dt, self.ctl):
+                return now
+            if rospy.Time.now() > deadline:
+                rospy.logwarn("move_base_lite: the base is not at rest %.1f s after the stop", self.s["rest_timeout"])
+                return now
+            if dt > 0:
+                before = now
+        raise _Preempted()
 
     def _costmap(self):
         with self._lock:
@@ -261,8 +283,16 @@ class MoveBaseLite:
                 raise _Preempted()
             x, y, yaw, stamp = self.robot_pose()
             if follower.done(x, y, yaw):
-                return "goal reached: %.3f m and %.3f rad from the target" % (
-                    follower.distance_to_goal(x, y), abs(wrap_angle(goal_yaw - yaw)))
+                x, y, yaw, stamp = self._come_to_rest(rate, (x, y, yaw, stamp))
+                if follower.done(x, y, yaw):
+                    return "goal reached: %.3f m and %.3f rad from the target, at rest" % (
+                        follower.distance_to_goal(x, y), abs(wrap_angle(goal_yaw - yaw)))
+                rospy.loginfo("move_base_lite: the base came to rest %.3f m and %.3f rad from the target, past the "
+                              "tolerance: correcting", follower.distance_to_goal(x, y),
+                              abs(wrap_angle(goal_yaw - yaw)))
+                follower.reset_speed()
+                last_stamp = stamp
+                continue
             dt = (stamp - last_stamp).to_sec()
             last_stamp = stamp
             path_blocked = self._update_marks() and np.any(self._costmap().is_lethal(follower.remaining_path()))
