@@ -5,11 +5,14 @@
   <arg name="bag"/>
   <arg name="rate" default="1.0"/>        <!-- playback speed factor -->
   <arg name="start" default="0"/>         <!-- s into the bag -->
+  <arg name="loop" default="false"/>      <!-- replay the bag over and over (the launch then ends only on Ctrl-C) -->
   <arg name="rviz" default="true"/>
+  <arg if="$(arg loop)" name="loop_flag" value="--loop"/>
+  <arg unless="$(arg loop)" name="loop_flag" value=""/>
   <param name="use_sim_time" value="true"/>
   <param name="robot_description" textfile="$(dirname)/../sim/tiago_sim/data/tiago.urdf"/>
   <node name="playback" pkg="rosbag" type="play" required="true" output="screen"
-        args="--clock -r $(arg rate) -s $(arg start) $(arg bag)"/>
+        args="--clock -r $(arg rate) -s $(arg start) $(arg loop_flag) $(arg bag)"/>
   <node name="preview_decoder" pkg="tiago_pybullet" type="preview_decoder">
     <param name="output" value="/xtion/rgb/image_raw"/>
   </node>

@@ -138,14 +138,17 @@ class TestRecordPlayback(unittest.TestCase):
         env = dict(os.environ, ROS_MASTER_URI=f"http://localhost:{port}", DISPLAY=display, HOME=tmp,
                    ROS_LOG_DIR=tmp)
         launch = subprocess.Popen(["roslaunch", "-p", str(port), str(ROOT / "launch" / "playback.launch"),
-                                   f"bag:={self.bag_path}", "rate:=0.5"], env=env, stdout=subprocess.DEVNULL,
-                                  stderr=subprocess.DEVNULL)
+                                   f"bag:={self.bag_path}", "rate:=0.5", "loop:=true"], env=env,
+                                  stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
         shot, pixels, img = os.path.join(tmp, "shot.png"), 0, None
         try:
-            deadline = time.monotonic() + 180.0   # rviz starts slowly on a loaded machine
-            while time.monotonic() < deadline and pixels < MIN_ROBOT_PIXELS:
+            # rviz starts slowly on a loaded machine: CI's first rviz after a boot was not up within the 80 s one
+            # play of the bag takes at rate 0.5, so the bag loops and the deadline alone bounds the wait
+            start = time.monotonic()
+            while time.monotonic() < start + 180.0 and pixels < MIN_ROBOT_PIXELS:
                 time.sleep(3.0)
-                self.assertIsNone(launch.poll(), "playback.launch ended before rviz showed the robot")
+                self.assertIsNone(launch.poll(), "playback.launch ended %.0f s after its start, before rviz showed "
+                                  "the robot" % (time.monotonic() - start))
                 img = screenshot(display, shot)
                 pixels = robot_pixels(img)
             ARTIFACTS.mkdir(parents=True, exist_ok=True)
