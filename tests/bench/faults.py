@@ -9,7 +9,7 @@ the median mission wall time against the fault-free median. Each run is bounded 
 and counts as a failure when it hits it.
 
     python tests/bench/faults.py [--seeds 10] [--first-seed 0] [--faults camera_drop tag_jitter ...] [--mode laser]
-                                 [--timeout 900]
+                                 [--timeout 900] [--no-baseline]
 """
 import argparse
 import os
@@ -37,6 +37,9 @@ def main():
                         help="the first seed (default 0): a long bench split in parts runs the rest later")
     parser.add_argument("--faults", nargs="+", default=list(FAULTS), choices=list(FAULTS),
                         help="scenarios besides the fault-free one (default: each alone and all)")
+    parser.add_argument("--no-baseline", action="store_true",
+                        help="skip the fault-free runs (a later part of a split bench, whose baseline an earlier part "
+                             "ran for the same seeds); 'vs none' is then '-'")
     parser.add_argument("--mode", default="laser", choices=["laser", "fixed"])
     parser.add_argument("--timeout", type=float, default=900.0, help="wall s per run, start-up included (900)")
     parser.add_argument("--out", default="/tmp/faults_bench", help="reports, logs and ground truth per run")
@@ -45,7 +48,7 @@ def main():
         parser.error("--seeds must be >= 1, --first-seed >= 0 and --timeout > 0")
     seeds = range(args.first_seed, args.first_seed + args.seeds)
     os.makedirs(args.out, exist_ok=True)
-    scenarios = ["none"] + [f for f in args.faults if f != "none"]
+    scenarios = ([] if args.no_baseline else ["none"]) + [f for f in args.faults if f != "none"]
     print("faults bench: seeds %d..%d x %s, place_mode %s, timeout %.0f s per run, load average %.1f"
           % (seeds[0], seeds[-1], ", ".join(scenarios), args.mode, args.timeout, os.getloadavg()[0]), flush=True)
     results = {}
@@ -55,7 +58,7 @@ def main():
             run = run_mission(args.mode, seed, args.out, args.timeout, FAULTS.get(name, {}), tag=name)
             results[name].append(run)
             print("%-11s %s" % (name, run_line(run)), flush=True)
-    base = median([r.mission["wall"] for r in results["none"] if r.success])
+    base = median([r.mission["wall"] for r in results.get("none", []) if r.success])
     print("\n%-11s %-9s %8s %8s %10s  retries (sum over runs: %s)" % ("scenario", "success", "wall med", "wall p95",
                                                                       "vs none", " / ".join(RETRY_KEYS)))
     for name, runs in results.items():
