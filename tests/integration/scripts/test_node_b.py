@@ -26,6 +26,9 @@ class TestNodeB(unittest.TestCase):
         cls.listener = tf2_ros.TransformListener(cls.tf)
         cls.client = actionlib.SimpleActionClient("/detection", DetectionAction)
         assert cls.client.wait_for_server(rospy.Duration(120.0)), "/detection not available"
+        # the test's own TF must be flowing before the first look: in CI its first transform arrived 0.18 s (sim)
+        # after the frame Node B detected in, and the detection could not be brought into map
+        assert cls.tf.can_transform("map", "base_footprint", rospy.Time(0), rospy.Duration(30.0)), "no map TF"
         place_robot_map(*T0)
         move_joints("head_controller", ["head_1_joint", "head_2_joint"], HEAD_TABLE, duration=1.5)
         rospy.sleep(1.0)
