@@ -33,14 +33,17 @@ tag_offsets: {2: [0.015, 0.0]}
 # (its flat end faces); the cube either way (symmetric: any quarter turn).
 closing_axis_deg: {2: 90.0, 3: 0.0}
 symmetric_ids: [3]
-# Objects found lying on their side (a slipped hexagon can land so; the faults bench lost it: no grasp fitted): a
-# tag whose normal has |z| <= max_normal_z faces sideways (the triangle's slanted tag has 0.71). For the objects
-# listed, the centre is tag_to_centre behind the tag along its normal (the hexagon's tag is 0.0475 above its origin,
-# whose centre is 0.00525 below: z -0.058..0.0475 in the world file), its axis half_height above the table (it rests
-# on a flat: 0.03 x cos 30 deg; from the shape, not from the tag's z, which is a few mm off when seen from afar), and
-# the collision box is `length` long along it (its 0.1055 plus 5 mm), as wide as a standing object's. It is picked
-# with the top grasp, the fingers closing across its axis (0.06 across its corners when it rests on a flat).
-lying: {max_normal_z: 0.5, objects: {1: {tag_to_centre: 0.05275, half_height: 0.026, length: 0.11}}}
+# Objects found lying on their side (a slipped hexagon can land so; the faults bench lost it: no grasp fitted). For
+# the objects listed, the tag's height above the table decides: its top tag is at the axis when it lies (half_height,
+# 0.026) and 0.1055 up when it stands; max_tag_height is between. (Not the normal: a small tag seen from afar has
+# two poses, mirror images about the line of sight, and a far view from T1 reported the one with z 0.6.) A lying
+# tag's normal has |z| <= max_normal_z (the triangle's slanted tag has 0.71); when the reported one has not, its
+# mirror is taken. The centre is tag_to_centre behind the tag along its normal (the hexagon's tag is 0.0475 above its
+# origin, whose centre is 0.00525 below: z -0.058..0.0475 in the world file), its axis half_height above the table
+# (it rests on a flat: 0.03 x cos 30 deg; from the shape, not from the tag's z, which is a few mm off when seen from
+# afar), and the collision box is `length` long along it (its 0.1055 plus 5 mm), as wide as a standing object's. It
+# is picked with the top grasp, the fingers closing across its axis (0.06 across its corners when it rests on a flat).
+lying: {max_tag_height: 0.066, max_normal_z: 0.5, objects: {1: {tag_to_centre: 0.05275, half_height: 0.026, length: 0.11}}}
 
 # The report's offsets (m). Tool = arm_tool_link; the fingertips are 0.25 m along its x, the fingers 0.11 long.
 # Top grasp (IDs 2, 3): reference = the object's top. n - m = 0.215 puts the fingertips 3.5 cm below the top and

@@ -85,3 +85,56 @@ def test_a_lying_prism_is_top_grasped_across_its_axis():
     assert closing_yaw_for(yaw, math.pi / 2, False) == pytest.approx(0.0)
     tips = poses["grasp"].position[2] - 0.2506
     assert TABLE_Z + 0.01 < tips < TABLE_Z + 0.052 - 0.02       # below the middle of its 5.2 cm, above the table
+
+
+def ippe_normals(R, t, size=0.026):
+    """Both IPPE solutions' tag normals (camera frame) for a tag at (R, t) in the camera frame: what OpenCV's
+    solver finds from its exactly projected corners."""
+    import cv2
+    import numpy as np
+    K = np.array([[522.0, 0.0, 320.0], [0.0, 522.0, 240.0], [0.0, 0.0, 1.0]])
+    s = size / 2
+    square = np.array([[-s, s, 0.0], [s, s, 0.0], [s, -s, 0.0], [-s, -s, 0.0]])
+    pixels = (K @ (square @ R.T + t).T).T
+    _, rvecs, _, _ = cv2.solvePnPGeneric(square, pixels[:, :2] / pixels[:, 2:], K, np.zeros(5),
+                                         flags=cv2.SOLVEPNP_IPPE_SQUARE)
+    return [cv2.Rodrigues(r)[0][:, 2] for r in rvecs]
+
+
+def test_the_mirror_normal_is_the_other_ippe_solution():
+    """The far view from T1 of a hexagon lying with its tag facing it, 22 degrees aside and 0.35 m below the camera:
+    the reflection of either solution's normal about the line of sight is the other one."""
+    import numpy as np
+    from node_c_manipulation.collision_objects import mirror_normal
+    from tf.transformations import euler_matrix
+    R = euler_matrix(0.35, math.pi + 0.38, 0.0, "sxyz")[:3, :3]
+    t = np.array([0.1, 0.3, 0.9])
+    first, second = ippe_normals(R, t)
+    assert np.degrees(np.arccos(first @ second)) > 20    # far apart: the ambiguity matters
+    for a, b in ((first, second), (second, first)):
+        assert np.asarray(mirror_normal(a, t, (0.0, 0.0, 0.0))) == pytest.approx(b, abs=1e-3)
+    with pytest.raises(ValueError):
+        mirror_normal((0, 0, 1), (0.5, 0.0, 0.8), (0.5, 0.0, 0.8))
+
+
+def test_a_low_tag_means_lying_and_its_mirror_is_taken_when_the_normal_is_not_horizontal():
+    from node_c_manipulation.collision_objects import lying_normal, mirror_normal
+    camera = (0.0, 0.0, 1.15)
+    tag = (0.82, -0.33, TABLE_Z + 0.026)                 # on the lying hexagon's axis
+    true = (-1.0, 0.0, 0.0)                              # facing the robot
+    args = (camera, TABLE_Z, 0.066, 0.5)
+    normal, why = lying_normal(tag, true, *args)
+    assert normal == pytest.approx(true) and "facing sideways" in why
+    mirror = mirror_normal(true, tag, camera)
+    assert mirror[2] > 0.5                               # the far view's wrong reading
+    normal, why = lying_normal(tag, mirror, *args)
+    assert normal == pytest.approx(true, abs=1e-9) and "mirror of an ambiguous view" in why
+    normal, why = lying_normal(tag, mirror, None, TABLE_Z, 0.066, 0.5)
+    assert normal == pytest.approx(mirror) and "without a viewpoint" in why
+    # standing: its top tag is 0.1055 up, whatever its normal says
+    for n in ((0.0, 0.0, 1.0), true):
+        normal, why = lying_normal((0.7, 0.0, TABLE_Z + 0.105), n, *args)
+        assert normal is None and "0.105 m above the table" in why
+    # a low tag facing up (its mirror too): the more horizontal of the two, and said so
+    normal, why = lying_normal((0.7, 0.0, TABLE_Z + 0.03), (0.0, 0.0, 1.0), (0.7, 0.0, 1.2), TABLE_Z, 0.066, 0.5)
+    assert normal == pytest.approx((0.0, 0.0, 1.0)) and "kept the reported one" in why

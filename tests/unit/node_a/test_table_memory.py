@@ -1,5 +1,5 @@
 """Node A's memory of the table: what earlier views saw goes to Node C, except objects a pick has moved since."""
-from geometry_msgs.msg import PoseStamped
+from geometry_msgs.msg import PointStamped, PoseStamped
 
 from node_a_mission.table_memory import TableMemory
 
@@ -13,7 +13,7 @@ def seen_at(x, y):
 
 
 def xy(entries):
-    return [(tag_id, pose.pose.position.x, pose.pose.position.y, size) for tag_id, pose, size in entries]
+    return [(tag_id, pose.pose.position.x, pose.pose.position.y, size) for tag_id, pose, size, _ in entries]
 
 
 def test_tags_seen_earlier_but_not_in_this_view_are_returned_obstacles_and_objects_alike():
@@ -47,7 +47,18 @@ def test_last_says_where_a_tag_was_last_seen_until_it_is_forgotten():
     assert memory.last(1) is None
     memory.remember(1, seen_at(8.1, -2.65), 0.026)
     memory.remember(1, seen_at(8.17, -2.66), 0.026)   # seen again from another side
-    pose, size = memory.last(1)
-    assert (pose.pose.position.x, pose.pose.position.y, size) == (8.17, -2.66, 0.026)
+    pose, size, viewpoint = memory.last(1)
+    assert (pose.pose.position.x, pose.pose.position.y, size, viewpoint) == (8.17, -2.66, 0.026, None)
     memory.forget(1)
     assert memory.last(1) is None
+
+
+def test_where_the_camera_saw_a_tag_from_is_kept_with_it():
+    memory = TableMemory()
+    camera_at_t1 = PointStamped()
+    camera_at_t1.header.frame_id = "map"
+    camera_at_t1.point.x, camera_at_t1.point.y, camera_at_t1.point.z = 8.9, -2.98, 1.15
+    memory.remember(1, seen_at(8.1, -2.65), 0.026, camera_at_t1)
+    memory.remember(7, seen_at(8.4, -2.6), 0.04)
+    assert [(e[0], e[3]) for e in memory.not_in([])] == [(1, camera_at_t1), (7, None)]
+    assert memory.last(1)[2] is camera_at_t1

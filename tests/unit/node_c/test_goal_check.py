@@ -2,7 +2,7 @@
 import math
 
 import pytest
-from geometry_msgs.msg import PoseStamped
+from geometry_msgs.msg import PointStamped, PoseStamped
 from pick_place_msgs.msg import ManipulationGoal
 
 from node_c_manipulation.goal_check import GoalError, check_goal
@@ -59,6 +59,23 @@ def test_pick_target_must_be_seen_pickable_and_hands_free():
 def test_arrays_of_different_lengths():
     refused(view(ids=(1, 7), sizes=[0.026]), match=r"ids \(2\), sizes \(1\) and poses \(2\) differ")
     refused(view(ids=(1,), poses=[pose(), pose()]), match=r"ids \(1\), sizes \(1\) and poses \(2\) differ")
+
+
+def viewpoint(x=0.1, y=0.0, z=1.1):
+    ps = PointStamped()
+    ps.header.frame_id = "base_footprint"
+    ps.point.x, ps.point.y, ps.point.z = x, y, z
+    return ps
+
+
+def test_viewpoints_are_one_per_pose_or_none():
+    goal = view(ids=(1, 7))
+    goal.viewpoints = [viewpoint(), viewpoint()]
+    check_goal(goal, None, PICKABLE)
+    goal.viewpoints = [viewpoint()]
+    refused(goal, match=r"viewpoints \(1\) and poses \(2\) differ in length")
+    goal.viewpoints = [viewpoint(), viewpoint(z=math.nan)]
+    refused(goal, match=r"viewpoints\[1\] is not finite")
 
 
 @pytest.mark.parametrize("bad", [dict(x=math.nan), dict(z=math.inf), dict(q=(0.0, 0.0, math.nan, 1.0)),

@@ -6,6 +6,7 @@ within reach); go back by the return-path rule; at the cylinder landmark choose 
 sectors (its position fixed or from the laser); dock in front of it and ask Node C to place. Every phase is logged
 in one line and recorded in the mission report. Node A never reads /sim/* to decide anything.
 """
+import copy
 import math
 import threading
 import time
@@ -19,7 +20,7 @@ import tf2_ros
 from actionlib_msgs.msg import GoalStatus
 from control_msgs.msg import FollowJointTrajectoryAction, FollowJointTrajectoryGoal
 from cv_bridge import CvBridge
-from geometry_msgs.msg import PoseStamped
+from geometry_msgs.msg import PointStamped, PoseStamped
 from pick_place_msgs.msg import (DetectionAction, DetectionGoal, DetectionResult, ManipulationAction,
                                  ManipulationGoal, MoveDetectAction, MoveDetectGoal)
 from sensor_msgs.msg import Image, JointState
@@ -38,6 +39,7 @@ from node_a_mission.servers import STATE_NAMES, GoalTimeout, ResilientClient, Se
 from node_a_mission.table_memory import TableMemory
 
 
+CAMERA_FRAME = "xtion_rgb_optical_frame"   # where Node B's detections are seen from
 REMEMBERED_RANGE = 1.3   # m from the robot: remembered tags farther than this are beyond the arm's sweep
 
 
@@ -410,10 +412,22 @@ class Mission:
         r = self.cfg["reach"]
         return in_reach(p.x, p.y, r["min_x"], r["max_x"], r["max_abs_y"], SEEN_MARGIN)
 
+    def _camera_point(self, frame, stamp):
+        """The camera's origin at ``stamp`` as a PointStamped in ``frame``, or None when TF cannot say (logged)."""
+        try:
+            t = self.tf_buffer.lookup_transform(frame, CAMERA_FRAME, stamp, rospy.Duration(1.0)).transform.translation
+        except tf2_ros.TransformException as err:
+            rospy.logwarn("node_a: where the camera was is not known (%s)", err)
+            return None
+        ps = PointStamped()
+        ps.header.frame_id, ps.header.stamp = frame, stamp
+        ps.point.x, ps.point.y, ps.point.z = t.x, t.y, t.z
+        return ps
+
     def _remember_tags(self, det):
         """Keep where each tag of a view was last seen, in map: a mission object's (x, y), to know at which side it
         should be seen again and which sides its fetch may pass, whether or not it was this view's target; every
-        tag's pose and size, for Node C's later plans (``TableMemory``)."""
+        tag's pose and size, and where the camera saw it from, for Node C's later plans (``TableMemory``)."""
         objects = set(int(i) for i in self.cfg["object_colours"])
         for tag_id, size, pose in zip(det.ids, det.sizes, det.poses):
             try:
@@ -423,18 +437,19 @@ class Mission:
                 continue
             if int(tag_id) in objects:
                 self._seen_map[int(tag_id)] = (in_map.pose.position.x, in_map.pose.position.y)
-            self._table_tags.remember(tag_id, in_map, size)
+            self._table_tags.remember(tag_id, in_map, size, self._camera_point("map", pose.header.stamp))
 
     def _with_remembered_tags(self, det):
-        """(ids, sizes, poses) of this view plus the tags seen from earlier views but not in this one (obstacles, and
-        mission objects not picked since), in base_footprint where they were seen: see ``table_memory``."""
+        """(ids, sizes, poses, viewpoints) of this view plus the tags seen from earlier views but not in this one
+        (obstacles, and mission objects not picked since), in base_footprint where they were seen and from where:
+        see ``table_memory``. The viewpoints are empty (Node C takes the camera's place now) when one is unknown."""
         ids, sizes, poses = list(det.ids), list(det.sizes), list(det.poses)
+        viewpoints = [self._camera_point("base_footprint", p.header.stamp) for p in poses]
         added = []
-        for tag_id, pose, size in self._table_tags.not_in(ids):
-            ps = PoseStamped(header=pose.header, pose=pose.pose)
-            ps.header.stamp = rospy.Time.now()
+        for tag_id, pose, size, viewpoint in self._table_tags.not_in(ids):
             try:
-                base = self.tf_buffer.transform(ps, "base_footprint", rospy.Duration(5.0))
+                base = self._now_in_base(pose)
+                seen_from = None if viewpoint is None else self._now_in_base(viewpoint)
             except tf2_ros.TransformException as err:
                 rospy.logwarn("node_a: cannot bring tag %d into base_footprint (%s)", tag_id, err)
                 continue
@@ -443,20 +458,25 @@ class Mission:
             ids.append(tag_id)
             sizes.append(size)
             poses.append(base)
+            viewpoints.append(seen_from)
             added.append(tag_id)
         if added:
             rospy.loginfo("node_a: tags %s not in this view, seen from earlier ones, go to Node C too", added)
-        return ids, sizes, poses
+        return ids, sizes, poses, [] if None in viewpoints else viewpoints
+
+    def _now_in_base(self, stamped):
+        """A remembered map PoseStamped/PointStamped in base_footprint where the robot is now."""
+        now = copy.deepcopy(stamped)
+        now.header.stamp = rospy.Time.now()
+        return self.tf_buffer.transform(now, "base_footprint", rospy.Duration(5.0))
 
     def _remembered_in_reach(self, object_id):
         """Is the target's last remembered tag pose (from any earlier view) within reach of where the robot is?"""
         last = self._table_tags.last(object_id)
         if last is None:
             return False
-        ps = PoseStamped(header=last[0].header, pose=last[0].pose)
-        ps.header.stamp = rospy.Time.now()
         try:
-            p = self.tf_buffer.transform(ps, "base_footprint", rospy.Duration(5.0)).pose.position
+            p = self._now_in_base(last[0]).pose.position
         except tf2_ros.TransformException as err:
             rospy.logwarn("node_a: [ID %d] cannot bring its remembered pose into base_footprint (%s)", object_id, err)
             return False
@@ -474,7 +494,7 @@ class Mission:
 
     def _pick_goal(self, object_id, det):
         goal = ManipulationGoal(mode=ManipulationGoal.PICK, target_id=object_id)
-        goal.ids, goal.sizes, goal.poses = self._with_remembered_tags(det)
+        goal.ids, goal.sizes, goal.poses, goal.viewpoints = self._with_remembered_tags(det)
         return goal
 
     def _pick_here(self, object_id, where, det):

@@ -10,24 +10,27 @@ is seen again).
 
 
 class TableMemory:
-    """The last map pose and tag size of each tag seen, obstacles and mission objects alike."""
+    """The last map pose and tag size of each tag seen, obstacles and mission objects alike, with where the camera
+    saw it from: a small tag seen from afar has two poses its corners fit alike (mirror images about the line of
+    sight), and Node C, which knows the objects' shapes, needs the viewpoint to tell them apart."""
 
     def __init__(self):
-        self._last = {}   # tag ID -> (PoseStamped in map, tag size)
+        self._last = {}   # tag ID -> (PoseStamped in map, tag size, PointStamped in map or None)
 
-    def remember(self, tag_id, pose_in_map, size):
-        """A view saw ``tag_id`` at ``pose_in_map``: this replaces what an earlier view saw."""
-        self._last[int(tag_id)] = (pose_in_map, float(size))
+    def remember(self, tag_id, pose_in_map, size, viewpoint=None):
+        """A view from ``viewpoint`` (the camera's origin, None when unknown) saw ``tag_id`` at ``pose_in_map``: this
+        replaces what an earlier view saw."""
+        self._last[int(tag_id)] = (pose_in_map, float(size), viewpoint)
 
     def forget(self, tag_id):
         """A pick has moved this object: where it was last seen no longer says where it is."""
         self._last.pop(int(tag_id), None)
 
     def last(self, tag_id):
-        """(PoseStamped in map, size) where ``tag_id`` was last seen, or None."""
+        """(PoseStamped in map, size, viewpoint) where ``tag_id`` was last seen, or None."""
         return self._last.get(int(tag_id))
 
     def not_in(self, ids):
-        """[(tag ID, PoseStamped in map, size)] of the remembered tags that are not among ``ids``, by ID."""
+        """[(tag ID, PoseStamped in map, size, viewpoint)] of the remembered tags that are not among ``ids``, by ID."""
         shown = {int(i) for i in ids}
-        return [(tag_id, pose, size) for tag_id, (pose, size) in sorted(self._last.items()) if tag_id not in shown]
+        return [(tag_id,) + seen for tag_id, seen in sorted(self._last.items()) if tag_id not in shown]

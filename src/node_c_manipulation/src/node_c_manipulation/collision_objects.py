@@ -4,8 +4,9 @@ The report: every detected object of a view becomes a collision object, a cylind
 box for those two; its xy is the tag's, its width the tag size times a scale factor (over-estimating the object),
 its height the tag's z minus the table height. Positions are in base_footprint (m).
 
-An object whose tag faces sideways lies on its side (a slipped hexagon can land so): it becomes a box lying along
-the tag's normal behind the tag (:func:`lying_estimate`, :func:`lying_object`).
+An object whose tag is at its axis' height lies on its side (a slipped hexagon can land so): it becomes a box lying
+along the tag's (horizontal) normal behind the tag (:func:`lying_normal`, :func:`lying_estimate`,
+:func:`lying_object`).
 """
 import math
 from dataclasses import dataclass
@@ -60,6 +61,50 @@ def is_lying(normal, max_normal_z):
     hexagon on its side shows its top tag on an end face (z 0).
     """
     return abs(float(normal[2])) <= float(max_normal_z)
+
+
+def mirror_normal(normal, tag_xyz, viewpoint):
+    """The normal of the other pose a small tag's corners admit: ``normal`` reflected about the line of sight.
+
+    A small tag seen nearly face-on projects its corners almost alike in two poses (the planar pose ambiguity:
+    IPPE's two solutions, a fraction of a pixel apart); they share the position and their normals are mirror images
+    about the line from the tag to the camera at ``viewpoint``. Which one the detector reports is decided by the
+    corners' noise.
+    """
+    t = [float(v) for v in tag_xyz]
+    sight = [float(c) - v for c, v in zip(viewpoint, t)]
+    norm = math.sqrt(sum(v * v for v in sight))
+    if norm < 1e-6:
+        raise ValueError("the viewpoint is at the tag: no line of sight")
+    sight = [v / norm for v in sight]
+    along = sum(float(n) * v for n, v in zip(normal, sight))
+    return tuple(2.0 * along * v - float(n) for n, v in zip(normal, sight))
+
+
+def lying_normal(tag_xyz, normal, viewpoint, table_z, max_tag_height, max_normal_z):
+    """(normal, why) of a prism's top tag when the prism lies on its side, or (None, why) when it stands.
+
+    The tag's height above the table decides: the tag of a lying prism is at its axis, that of a standing one at its
+    top (``max_tag_height`` lies between), and the height does not depend on which of the two ambiguous poses the
+    detector chose (:func:`mirror_normal`). The normal of a lying prism's tag is horizontal: when the reported one is
+    not (a far view gave the mirror; from T1 across the table its z was 0.6), the mirror's is taken when it is
+    horizontal, else the more horizontal of the two, and ``why`` says so. ``viewpoint`` (the camera's position, in the
+    tag's frame) None: the reported normal is kept.
+    """
+    height = float(tag_xyz[2]) - float(table_z)
+    if height > max_tag_height:
+        return None, "its tag is %.3f m above the table" % height
+    if is_lying(normal, max_normal_z):
+        return tuple(normal), "its tag is %.3f m above the table, facing sideways" % height
+    if viewpoint is None:
+        return tuple(normal), ("its tag is %.3f m above the table, but its normal has z %.2f, and without a viewpoint "
+                               "its mirror is not known" % (height, normal[2]))
+    mirror = mirror_normal(normal, tag_xyz, viewpoint)
+    why = ("its tag is %.3f m above the table, but its normal has z %.2f: the mirror of an ambiguous view, whose "
+           "normal has z %.2f" % (height, normal[2], mirror[2]))
+    if is_lying(mirror, max_normal_z) or abs(mirror[2]) < abs(normal[2]):
+        return mirror, why
+    return tuple(normal), why + "; kept the reported one, the more horizontal"
 
 
 def lying_estimate(tag_xyz, normal, tag_to_centre, half_height, table_z):

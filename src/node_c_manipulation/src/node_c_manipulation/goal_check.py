@@ -49,6 +49,12 @@ def check_goal(goal, held_id, pickable_ids):
     if not (len(goal.ids) == len(goal.sizes) == len(goal.poses)):
         raise GoalError("ids (%d), sizes (%d) and poses (%d) differ in length"
                         % (len(goal.ids), len(goal.sizes), len(goal.poses)))
+    if goal.viewpoints and len(goal.viewpoints) != len(goal.poses):
+        raise GoalError("viewpoints (%d) and poses (%d) differ in length (give one per pose, or none)"
+                        % (len(goal.viewpoints), len(goal.poses)))
+    for i, v in enumerate(goal.viewpoints):
+        if not _finite(v.point.x, v.point.y, v.point.z):
+            raise GoalError("viewpoints[%d] is not finite: (%r, %r, %r)" % (i, v.point.x, v.point.y, v.point.z))
     for tag_id, size, ps in zip(goal.ids, goal.sizes, goal.poses):
         if int(tag_id) not in KNOWN_IDS:
             raise GoalError("unknown detected ID %d (the tags are %d..%d)" % (tag_id, KNOWN_IDS[0], KNOWN_IDS[-1]))

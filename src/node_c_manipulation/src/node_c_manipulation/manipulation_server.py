@@ -40,8 +40,9 @@ from trajectory_msgs.msg import JointTrajectoryPoint
 
 from node_c_manipulation import back_out, grasp, grasp_check
 from node_c_manipulation.attempts import planning_attempts
-from node_c_manipulation.collision_objects import (CollisionObject, detected_object, estimated_height, is_lying,
-                                                   lying_estimate, lying_object, object_centre, object_name,
+from node_c_manipulation.collision_objects import (CollisionObject, detected_object, estimated_height,
+                                                   lying_estimate, lying_normal, lying_object, object_centre,
+                                                   object_name,
                                                    place_cylinder, table_box, tag_normal)
 from node_c_manipulation.fingers import FINGER_JOINTS, FingerGauge
 from node_c_manipulation.goal_check import GoalError, check_goal
@@ -53,6 +54,7 @@ FRAME = "base_footprint"
 # Named configurations whose IK seeds give the approach postures tried (besides the current state's): the extended
 # arm the top grasps start from, and the arm raised in front that side grasps reach from.
 APPROACH_SEEDS = ("unfold_arm", "prepare_grasp")
+CAMERA_FRAME = "xtion_rgb_optical_frame"
 TF_TIMEOUT = 2.0          # s (sim) to wait for a transform of a goal's pose
 
 
@@ -403,23 +405,27 @@ class ManipulationServer:
             raise GoalError("%s in frame '%s' cannot be transformed to %s: %s"
                             % (what, ps.header.frame_id, FRAME, err))
 
-    def _estimate(self, tag_id, size, pose):
+    def _estimate(self, tag_id, size, pose, viewpoint):
         """(centre, height, yaw, lying, collision object) of a detected object from its tag pose (base_footprint).
 
-        ``yaw`` is the object's yaw for a standing object, its axis' yaw for a lying one (``lying`` True)."""
+        ``yaw`` is the object's yaw for a standing object, its axis' yaw for a lying one (``lying`` True).
+        ``viewpoint`` (x, y, z, base_footprint) is where the camera saw the tag from: it resolves an ambiguous tag's
+        orientation (:func:`~node_c_manipulation.collision_objects.lying_normal`)."""
         p, q = pose.pose.position, pose.pose.orientation
         quat = (q.x, q.y, q.z, q.w)
         lying = self.cfg["lying"]
         shape = lying["objects"].get(int(tag_id))
-        normal = tag_normal(quat)
-        if shape and is_lying(normal, lying["max_normal_z"]):
-            centre, height, yaw = lying_estimate((p.x, p.y, p.z), normal, shape["tag_to_centre"], shape["half_height"],
-                                                 self.table_z)
-            obj = lying_object(tag_id, size, centre, height, yaw, shape["length"], self.cfg["scale_factor"],
-                               self.table_z, self.cfg["bottom_clearance"])
-            rospy.loginfo("node_c: ID %d lies on its side (its tag's normal has z %.2f): centre (%.3f, %.3f, %.3f), "
-                          "axis yaw %.2f rad", tag_id, normal[2], centre[0], centre[1], centre[2], yaw)
-            return centre, height, yaw, True, obj
+        if shape:
+            normal, why = lying_normal((p.x, p.y, p.z), tag_normal(quat), viewpoint, self.table_z,
+                                       lying["max_tag_height"], lying["max_normal_z"])
+            if normal is not None:
+                centre, height, yaw = lying_estimate((p.x, p.y, p.z), normal, shape["tag_to_centre"],
+                                                     shape["half_height"], self.table_z)
+                obj = lying_object(tag_id, size, centre, height, yaw, shape["length"], self.cfg["scale_factor"],
+                                   self.table_z, self.cfg["bottom_clearance"])
+                rospy.loginfo("node_c: ID %d lies on its side (%s): centre (%.3f, %.3f, %.3f), axis yaw %.2f rad",
+                              tag_id, why, centre[0], centre[1], centre[2], yaw)
+                return centre, height, yaw, True, obj
         yaw = grasp.yaw_of(quat) - math.radians(self.cfg.get("tag_yaw_offset_deg", 0.0))
         height = estimated_height(p.z, self.table_z, self.cfg["min_height"])
         offset = self.cfg.get("tag_offsets", {}).get(int(tag_id), (0.0, 0.0))
@@ -428,7 +434,35 @@ class ManipulationServer:
                               self.cfg["bottom_clearance"])
         return centre, height, yaw, False, obj
 
-    def _view_objects(self, ids, sizes, poses):
+    def _camera_origin(self):
+        """Where the camera is now (x, y, z in base_footprint), or None when TF cannot say (logged): the viewpoint
+        of a goal's poses when it has none."""
+        try:
+            t = self.tf_buffer.lookup_transform(FRAME, CAMERA_FRAME, rospy.Time(0),
+                                                rospy.Duration(TF_TIMEOUT)).transform.translation
+        except tf2_ros.TransformException as err:
+            rospy.logwarn("node_c: the goal has no viewpoints and the camera (%s) is not in TF (%s): an ambiguous "
+                          "tag orientation cannot be resolved", CAMERA_FRAME, err)
+            return None
+        return t.x, t.y, t.z
+
+    def _viewpoints(self, goal):
+        """The goal's viewpoints as (x, y, z) in base_footprint, one per pose; the camera's place now for all of
+        them when the goal has none (a goal from a view just taken). GoalError when one cannot be transformed."""
+        if not goal.viewpoints:
+            return [self._camera_origin()] * len(goal.poses)
+        points = []
+        for i, v in enumerate(goal.viewpoints):
+            if v.header.frame_id not in ("", FRAME):
+                try:
+                    v = self.tf_buffer.transform(v, FRAME, rospy.Duration(TF_TIMEOUT))
+                except tf2_ros.TransformException as err:
+                    raise GoalError("viewpoints[%d] in frame '%s' cannot be transformed to %s: %s"
+                                    % (i, v.header.frame_id, FRAME, err))
+            points.append((v.point.x, v.point.y, v.point.z))
+        return points
+
+    def _view_objects(self, ids, sizes, poses, viewpoints):
         """Clear earlier views, re-add the table where it is now, add this view's objects; returns estimates.
 
         ``poses`` are already in base_footprint, so nothing here can fail half-way for a bad frame."""
@@ -437,10 +471,10 @@ class ManipulationServer:
         try:
             self.scene.clear_world()
             self._add_table()
-            for tag_id, size, pose in zip(ids, sizes, poses):
+            for tag_id, size, pose, viewpoint in zip(ids, sizes, poses, viewpoints):
                 if self.held is not None and int(tag_id) == self.held["id"]:
                     continue
-                estimates[int(tag_id)] = estimate = self._estimate(tag_id, size, pose)
+                estimates[int(tag_id)] = estimate = self._estimate(tag_id, size, pose, viewpoint)
                 self.scene.add(estimate[-1])
         except (ValueError, RuntimeError, tf2_ros.TransformException) as err:
             raise StageError("collision_objects", str(err))
@@ -749,7 +783,7 @@ class ManipulationServer:
                 text = self._place(goal, place_pose, cylinders)
             else:
                 poses = [self._in_frame(p, "pose of tag %d" % i) for i, p in zip(goal.ids, goal.poses)]
-                estimates = self._view_objects(goal.ids, goal.sizes, poses)
+                estimates = self._view_objects(goal.ids, goal.sizes, poses, self._viewpoints(goal))
                 text = "added %d collision objects %s" % (len(estimates), sorted(estimates))
                 if goal.mode == ManipulationGoal.PICK:
                     text = self._pick(goal, estimates) + "; " + text
