@@ -36,7 +36,7 @@ symmetric_ids: [3]
 # Objects found lying on their side (a slipped hexagon can land so; the faults bench lost it: no grasp fitted). For
 # the objects listed, the tag's height above the table decides: its top tag is at the axis when it lies (half_height,
 # 0.026) and 0.1055 up when it stands; max_tag_height is between. (Not the normal: a small tag seen from afar has
-# two poses, mirror images about the line of sight, and a far view from T1 reported the one with z 0.6.) A lying
+# two poses, mirror images about the line of sight, and a far view from T1 reported the one with z 0.71.) A lying
 # tag's normal has |z| <= max_normal_z (the triangle's slanted tag has 0.71); when the reported one has not, its
 # mirror is taken. The centre is tag_to_centre behind the tag along its normal (the hexagon's tag is 0.0475 above its
 # origin, whose centre is 0.00525 below: z -0.058..0.0475 in the world file), its axis half_height above the table
