@@ -88,8 +88,8 @@ def lying_normal(tag_xyz, normal, viewpoint, table_z, max_tag_height, max_normal
     top (``max_tag_height`` lies between), and the height does not depend on which of the two ambiguous poses the
     detector chose (:func:`mirror_normal`). The normal of a lying prism's tag is horizontal: when the reported one is
     not (a far view gave the mirror; from T1 across the table its z was 0.71), the mirror's is taken when it is
-    horizontal, else the more horizontal of the two, and ``why`` says so. ``viewpoint`` is the camera's position in the frame
-    of ``tag_xyz``; when it is None, the reported normal is kept.
+    horizontal, else the more horizontal of the two, and ``why`` says so. ``viewpoint`` is the camera's position in
+    the frame of ``tag_xyz``; when it is None, the reported normal is kept.
     """
     height = float(tag_xyz[2]) - float(table_z)
     if height > max_tag_height:
