@@ -83,7 +83,11 @@ gripper_open: 0.044
 gripper_closed: 0.0
 
 # Placing cylinders as collision objects: r 0.21, h 0.69 (facts/world.md), padded by 2 cm.
-cylinder: {radius: 0.21, height: 0.69, margin: 0.02}
+# The placing cylinders, over-estimated by `margin`. A release is planned with the held object's box at least
+# release_gap above that (collision_objects.release_raise): Node A asks for the object's base place_clearance
+# (0.015) above the top, and the box starts bottom_clearance above the estimated base, so an object estimated
+# 1 cm taller than it is would have been planned into the cylinder.
+cylinder: {radius: 0.21, height: 0.69, margin: 0.02, release_gap: 0.003}
 
 # Planning (moveit_lite): attempts per request, velocity/acceleration scaling, Cartesian step (m).
 # Velocity scaling 1.0: moveit_lite caps its limits at the URDF's that the simulated controllers enforce (arm_1 1.95,

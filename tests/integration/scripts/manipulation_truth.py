@@ -68,21 +68,26 @@ def on_table(tag_id):
     return TABLE_MAP[0] < x < TABLE_MAP[1] and TABLE_MAP[2] < y < TABLE_MAP[3] and p.z < 0.9
 
 
+def put(tag_id, pose):
+    """Put object ``tag_id`` at ``pose`` (world, test hook), the robot out of the way at S0, and let it settle."""
+    place_robot_map(6.75, 0.0, 0.0)
+    res = rospy.ServiceProxy("/sim/set_model_state", SetModelState)(model_name=MODEL[tag_id], pose=pose)
+    assert res.success, res.status_message
+    rospy.sleep(2.0)
+
+
 def lay_on_side(tag_id, map_xy, axis_yaw):
     """Put object ``tag_id`` on its side on the table at ``map_xy`` (test hook), its axis (and top tag) pointing along
     ``axis_yaw`` (map, rad), the robot out of the way at S0; returns its resting height (world z) once settled.
 
     Raises AssertionError when the sim refuses or the object does not stay on its side."""
-    place_robot_map(6.75, 0.0, 0.0)
     x, y = map_to_world(*map_xy)
     pose = Pose()
     pose.position.x, pose.position.y, pose.position.z = x, y, 0.81
     # the object's z (its axis) onto +y by a roll of -pi/2, then onto axis_yaw by the yaw
     q = quaternion_from_euler(-math.pi / 2, 0.0, axis_yaw - math.pi / 2, "sxyz")
     pose.orientation.x, pose.orientation.y, pose.orientation.z, pose.orientation.w = q
-    res = rospy.ServiceProxy("/sim/set_model_state", SetModelState)(model_name=MODEL[tag_id], pose=pose)
-    assert res.success, res.status_message
-    rospy.sleep(2.0)
+    put(tag_id, pose)
     p = pose_of(MODEL[tag_id])[0]
     axis = quaternion_matrix([p.orientation.x, p.orientation.y, p.orientation.z, p.orientation.w])[:3, 2]
     assert abs(axis[2]) < 0.1, "%s did not stay on its side: axis %s" % (MODEL[tag_id], axis)

@@ -7,6 +7,10 @@ by the pick and land on its cylinder, resting on the top: the top-grasped ones c
 the side-grasped hexagon on the top (within the radius minus its half-width). The hexagon's landing still scatters
 0-4 cm (it is released 2.5-3.5 cm above the top, the lowest pose IK reaches, and moved up to 4.6 cm in the gripper
 across this test's teleport of the robot), so a 2 cm bound on it would make this test fail at random.
+
+The last test puts the cube back and picks it from a detection whose tag is 1.5 cm high (as tag jitter can make
+it): Node C then holds it as a taller box, which a release at the nominal height would plan into the cylinder's
+over-estimated top (every IK solution in collision; the faults bench, "all" seed 6).
 """
 import math
 import unittest
@@ -25,7 +29,8 @@ class TestNodeC(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         mt.connect(cls, "test_node_c")
-        cls.rest = {i: mt.pose_of(m)[0].position.z for i, m in mt.MODEL.items()}   # resting height on the table
+        cls.spawn = {i: mt.pose_of(m)[0] for i, m in mt.MODEL.items()}
+        cls.rest = {i: p.position.z for i, p in cls.spawn.items()}   # resting height on the table
 
     def manipulate(self, goal, timeout=400.0, on_feedback=None):
         stages = []
@@ -42,10 +47,12 @@ class TestNodeC(unittest.TestCase):
         self.assertTrue(r.success)
         return r, stages
 
-    def pick_and_place(self, tag_id):
+    def pick_and_place(self, tag_id, tag_dz=0.0):
+        """Pick ``tag_id`` from its side (its detected tag raised by ``tag_dz`` m) and place it on its cylinder."""
         mt.go_to_table_side(tag_id)
         d = mt.detect(self.det, tag_id)
         self.assertTrue(d.found, "ID %d not seen from its side: %s" % (tag_id, list(d.ids)))
+        d.poses[d.target_index].pose.position.z += tag_dz
         lifted = []
 
         def on_feedback(stage):            # the object's height (ground truth) when the lift is over
@@ -86,6 +93,11 @@ class TestNodeC(unittest.TestCase):
 
     def test_3_cube_top_grasp(self):
         self.pick_and_place(3)
+
+    def test_4_cube_estimated_taller_is_placed(self):
+        mt.put(3, self.spawn[3])
+        self.assertTrue(mt.on_table(3), "the cube was not put back on the table")
+        self.pick_and_place(3, tag_dz=0.015)
 
 
 if __name__ == "__main__":

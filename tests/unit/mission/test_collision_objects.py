@@ -138,3 +138,15 @@ def test_a_low_tag_means_lying_and_its_mirror_is_taken_when_the_normal_is_not_ho
     # a low tag facing up (its mirror too): the more horizontal of the two, and said so
     normal, why = lying_normal((0.7, 0.0, TABLE_Z + 0.03), (0.0, 0.0, 1.0), (0.7, 0.0, 1.2), TABLE_Z, 0.066, 0.5)
     assert normal == pytest.approx((0.0, 0.0, 1.0)) and "kept the reported one" in why
+
+
+def test_a_release_is_raised_only_as_far_as_the_held_box_needs_to_clear_the_cylinder():
+    from node_c_manipulation.collision_objects import nearest_index, release_raise
+    top, margin, gap, clearance = 0.69, 0.02, 0.003, 0.01
+    target = top + 0.025 + 0.015                 # Node A's place point for the cube (half height 0.025)
+    # the cube estimated at its 5 cm: its box's bottom is 0.715, above the cylinder's 0.71 + gap
+    assert release_raise(target, 0.05, clearance, top, margin, gap) == 0.0
+    # estimated 1.5 cm taller (its tag seen high): the box would start at 0.7075, inside the over-estimated top
+    assert release_raise(target, 0.065, clearance, top, margin, gap) == pytest.approx(0.0055)
+    assert nearest_index((0.65, 0.0), [(0.66, 1.0), (0.66, 0.02), (0.6, -1.0)]) == 1
+    assert nearest_index((0.65, 0.0), []) is None

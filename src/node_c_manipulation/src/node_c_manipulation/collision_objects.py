@@ -158,6 +158,26 @@ def detected_object(tag_id, tag_size, centre, height, object_yaw, scale, table_z
     return CollisionObject(object_name(tag_id), "cylinder", (h, width / 2.0), (centre[0], centre[1], z))
 
 
+def release_raise(target_z, held_height, bottom_clearance, support_top_z, support_margin, gap):
+    """How much higher (m, >= 0) a release must be for the held object's box to clear the support's collision object.
+
+    The held object is planned as the box of its collision object, from ``bottom_clearance`` above its estimated
+    bottom; its centre goes to ``target_z``. The placing cylinder is over-estimated by ``support_margin`` on top, so a
+    release planned ``gap`` above that is collision-free whatever the arm's posture. An object estimated taller than
+    it is (its tag seen a few mm high) puts that box lower in the gripper: released at the nominal height, every IK
+    solution had it inside the cylinder (the faults bench, "all" seed 6: NO_IK_SOLUTION for all ten place plans).
+    """
+    bottom = float(target_z) - float(held_height) / 2.0 + float(bottom_clearance)
+    return max(0.0, float(support_top_z) + float(support_margin) + float(gap) - bottom)
+
+
+def nearest_index(xy, points_xy):
+    """Index of the point of ``points_xy`` nearest to ``xy`` (the cylinder under a place pose), None when empty."""
+    if not points_xy:
+        return None
+    return min(range(len(points_xy)), key=lambda i: math.hypot(points_xy[i][0] - xy[0], points_xy[i][1] - xy[1]))
+
+
 def table_box(centre_xy, size_xy, surface_z, margin_xy, margin_z, frame="map", yaw=0.0):
     """The pick table as one box from the floor to just above its top, over-estimated by the margins (m)."""
     h = float(surface_z) + float(margin_z)

@@ -41,9 +41,9 @@ from trajectory_msgs.msg import JointTrajectoryPoint
 from node_c_manipulation import back_out, grasp, grasp_check
 from node_c_manipulation.attempts import planning_attempts
 from node_c_manipulation.collision_objects import (CollisionObject, detected_object, estimated_height,
-                                                   lying_estimate, lying_normal, lying_object, object_centre,
-                                                   object_name,
-                                                   place_cylinder, table_box, tag_normal)
+                                                   lying_estimate, lying_normal, lying_object, nearest_index,
+                                                   object_centre, object_name,
+                                                   place_cylinder, release_raise, table_box, tag_normal)
 from node_c_manipulation.fingers import FINGER_JOINTS, FingerGauge
 from node_c_manipulation.goal_check import GoalError, check_goal
 from node_c_manipulation.scene import Scene, pose_stamped
@@ -732,24 +732,27 @@ class ManipulationServer:
         if tag_id in self.cfg["place_extend_first_ids"] or self.held["lying"]:
             self._go_named("extend", "unfold_arm")
         # Alternatives when IK or planning fails: other finger yaws for a top grasp (any is fine on a cylinder), a
-        # slightly higher release for a side grasp (a low horizontal tool close to the body is hard to reach).
+        # slightly higher release for a side grasp (a low horizontal tool close to the body is hard to reach); none
+        # below where the held box clears the cylinder it goes on.
+        lift = self._release_raise(tp, cylinders)
         if top:
-            candidates = [(turn, 0.0) for turn in (0.0, math.pi / 2, math.pi, -math.pi / 2)]
+            candidates = [(turn, lift) for turn in (0.0, math.pi / 2, math.pi, -math.pi / 2)]
         else:
-            candidates = [(0.0, dz) for dz in self.cfg["side_place_raises"]]
-        alternatives = [("fingers %+.0f deg, %+.0f cm" % (math.degrees(turn), dz * 100),
+            candidates = [(0.0, dz) for dz in sorted({max(dz, lift) for dz in self.cfg["side_place_raises"]})]
+        alternatives = [("fingers %+.0f deg, %+.1f cm" % (math.degrees(turn), dz * 100),
                          grasp.place_pose(top, (tp.x, tp.y, tp.z + dz), self.held["height"], offsets,
                                           self.held["closing"] + turn)) for turn, dz in candidates]
         chosen = self._go_poses("approach_place", alternatives)
         pose = alternatives[chosen][1]
         dz = candidates[chosen][1]
-        if dz > 0:
+        if dz > lift:
             # Reached only a higher release: go down to the requested one along a straight line (IK seeded by the
             # current state often reaches what IK from random restarts did not); an object dropped from higher can
             # bounce off centre.
-            low = grasp.place_pose(top, (tp.x, tp.y, tp.z), self.held["height"], offsets, self.held["closing"])
+            low = grasp.place_pose(top, (tp.x, tp.y, tp.z + lift), self.held["height"], offsets,
+                                   self.held["closing"])
             if self._linear_if_possible("lower", [low]):
-                pose, dz = low, 0.0
+                pose, dz = low, lift
         self._gripper("release", self.cfg["gripper_open"])
         self._feedback("detach")
         self._attach_service(self.detach_srv, "detach", tag_id)
@@ -766,6 +769,22 @@ class ManipulationServer:
             self._go_joints("extend", self.cfg["place_extended_id1"])
         self._go_named("tuck", "home")
         return "placed ID %d" % tag_id
+
+    def _release_raise(self, target, cylinders):
+        """How much above ``target`` (the held object's centre) the release must be for the held box to clear the
+        collision object of the cylinder under it (:func:`~node_c_manipulation.collision_objects.release_raise`);
+        logged from half a millimetre."""
+        i = nearest_index((target.x, target.y), [(c.pose.position.x, c.pose.position.y) for c in cylinders])
+        if i is None:
+            return 0.0
+        c = self.cfg["cylinder"]
+        lift = release_raise(target.z, self.held["height"], self.cfg["bottom_clearance"],
+                             cylinders[i].pose.position.z, c["margin"], c["release_gap"])
+        if lift >= 0.0005:
+            rospy.loginfo("node_c: approach_place: releasing %.1f cm higher, where the held box (%.3f m tall, as "
+                          "estimated at the pick) clears cylinder %d's collision object", lift * 100,
+                          self.held["height"], i)
+        return lift
 
     def execute(self, goal):
         result = ManipulationResult(success=False)
