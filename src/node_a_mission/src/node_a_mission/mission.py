@@ -427,8 +427,10 @@ class Mission:
     def _remember_tags(self, det):
         """Keep where each tag of a view was last seen, in map: a mission object's (x, y), to know at which side it
         should be seen again and which sides its fetch may pass, whether or not it was this view's target; every
-        tag's pose and size, and where the camera saw it from, for Node C's later plans (``TableMemory``)."""
+        tag's pose and size, and where the camera saw it from, for Node C's later plans (``TableMemory``). The
+        poses of a view are all at its image's stamp, so the camera is looked up once."""
         objects = set(int(i) for i in self.cfg["object_colours"])
+        seen_from = self._camera_point("map", det.poses[0].header.stamp) if det.poses else None
         for tag_id, size, pose in zip(det.ids, det.sizes, det.poses):
             try:
                 in_map = self.tf_buffer.transform(pose, "map", rospy.Duration(1.0))
@@ -437,14 +439,14 @@ class Mission:
                 continue
             if int(tag_id) in objects:
                 self._seen_map[int(tag_id)] = (in_map.pose.position.x, in_map.pose.position.y)
-            self._table_tags.remember(tag_id, in_map, size, self._camera_point("map", pose.header.stamp))
+            self._table_tags.remember(tag_id, in_map, size, seen_from)
 
     def _with_remembered_tags(self, det):
         """(ids, sizes, poses, viewpoints) of this view plus the tags seen from earlier views but not in this one
         (obstacles, and mission objects not picked since), in base_footprint where they were seen and from where:
         see ``table_memory``. The viewpoints are empty (Node C takes the camera's place now) when one is unknown."""
         ids, sizes, poses = list(det.ids), list(det.sizes), list(det.poses)
-        viewpoints = [self._camera_point("base_footprint", p.header.stamp) for p in poses]
+        viewpoints = [self._camera_point("base_footprint", poses[0].header.stamp) if poses else None] * len(poses)
         added = []
         for tag_id, pose, size, viewpoint in self._table_tags.not_in(ids):
             try:

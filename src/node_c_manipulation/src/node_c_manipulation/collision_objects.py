@@ -11,6 +11,8 @@ along the tag's (horizontal) normal behind the tag (:func:`lying_normal`, :func:
 import math
 from dataclasses import dataclass
 
+import numpy as np
+
 from tf.transformations import quaternion_matrix
 
 BOX_IDS = (2, 3)
@@ -71,14 +73,13 @@ def mirror_normal(normal, tag_xyz, viewpoint):
     about the line from the tag to the camera at ``viewpoint``. Which one the detector reports is decided by the
     corners' noise.
     """
-    t = [float(v) for v in tag_xyz]
-    sight = [float(c) - v for c, v in zip(viewpoint, t)]
-    norm = math.sqrt(sum(v * v for v in sight))
+    sight = np.subtract(viewpoint, tag_xyz).astype(float)
+    norm = np.linalg.norm(sight)
     if norm < 1e-6:
         raise ValueError("the viewpoint is at the tag: no line of sight")
-    sight = [v / norm for v in sight]
-    along = sum(float(n) * v for n, v in zip(normal, sight))
-    return tuple(2.0 * along * v - float(n) for n, v in zip(normal, sight))
+    sight /= norm
+    n = np.asarray(normal, dtype=float)
+    return tuple(float(v) for v in 2.0 * (n @ sight) * sight - n)
 
 
 def lying_normal(tag_xyz, normal, viewpoint, table_z, max_tag_height, max_normal_z):

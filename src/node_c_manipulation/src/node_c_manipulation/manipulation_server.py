@@ -396,7 +396,8 @@ class ManipulationServer:
 
     # -- goal input -----------------------------------------------------------------------------------------------
     def _in_frame(self, ps, what):
-        """``ps`` in base_footprint (an empty frame means base_footprint); GoalError when TF cannot say."""
+        """``ps`` (a PoseStamped or PointStamped) in base_footprint (an empty frame means base_footprint); GoalError
+        when TF cannot say."""
         if ps.header.frame_id in ("", FRAME):
             return ps
         try:
@@ -451,16 +452,8 @@ class ManipulationServer:
         them when the goal has none (a goal from a view just taken). GoalError when one cannot be transformed."""
         if not goal.viewpoints:
             return [self._camera_origin()] * len(goal.poses)
-        points = []
-        for i, v in enumerate(goal.viewpoints):
-            if v.header.frame_id not in ("", FRAME):
-                try:
-                    v = self.tf_buffer.transform(v, FRAME, rospy.Duration(TF_TIMEOUT))
-                except tf2_ros.TransformException as err:
-                    raise GoalError("viewpoints[%d] in frame '%s' cannot be transformed to %s: %s"
-                                    % (i, v.header.frame_id, FRAME, err))
-            points.append((v.point.x, v.point.y, v.point.z))
-        return points
+        points = [self._in_frame(v, "viewpoints[%d]" % i).point for i, v in enumerate(goal.viewpoints)]
+        return [(p.x, p.y, p.z) for p in points]
 
     def _view_objects(self, ids, sizes, poses, viewpoints):
         """Clear earlier views, re-add the table where it is now, add this view's objects; returns estimates.
