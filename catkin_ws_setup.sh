@@ -24,7 +24,7 @@ APT_PACKAGES=(
   python3-actionlib python3-actionlib-msgs libactionlib-msgs-dev libactionlib-dev
   python3-tf2-ros python3-tf2-geometry-msgs python3-tf python3-tf2-msgs libtf2-msgs-dev
   libstd-msgs-dev libgeometry-msgs-dev libsensor-msgs-dev libnav-msgs-dev libtrajectory-msgs-dev
-  libvisualization-msgs-dev libmove-base-msgs-dev ros-rosgraph-msgs libros-rosgraph-msgs-dev
+  libvisualization-msgs-dev libmove-base-msgs-dev ros-shape-msgs libshape-msgs-dev python3-shape-msgs ros-rosgraph-msgs libros-rosgraph-msgs-dev
   python3-std-msgs python3-geometry-msgs python3-sensor-msgs python3-nav-msgs python3-trajectory-msgs
   python3-visualization-msgs python3-move-base-msgs python3-rosgraph-msgs ros-std-srvs
   python3-cv-bridge python3-apriltag python3-pykdl python3-numpy python3-yaml python3-venv python3-dev

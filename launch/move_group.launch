@@ -1,7 +1,9 @@
 <launch>
   <!-- moveit_lite's move_group: needs robot_description (sim.launch loads it) and /joint_states.
-       config: the planning config (groups, named targets, limits, planner settings). -->
-  <arg name="config" default="$(find moveit_lite)/config/tiago.yaml"/>
-  <rosparam command="load" file="$(arg config)" ns="robot_description_planning"/>
-  <node name="move_group" pkg="moveit_lite" type="move_group" output="screen" required="false"/>
+       config: the MoveIt configuration directory (SRDF, joint limits, kinematics, OMPL, controllers, execution,
+       moveit_lite's settings), tiago_moveit_config's config/ by default. -->
+  <arg name="config" default="$(find tiago_moveit_config)/config"/>
+  <include file="$(find tiago_moveit_config)/launch/move_group.launch">
+    <arg name="config_dir" value="$(arg config)"/>
+  </include>
 </launch>

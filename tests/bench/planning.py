@@ -127,7 +127,7 @@ def _with_scene(pipeline, held, removed, fn):
             scene.collision.remove_object(i)
         scene.attached.clear()
         for i, o in saved.items():
-            scene.add(i, o.shape, o.dims, o.pose)
+            scene.add_object(i, o.primitives, o.pose)
 
 
 def run(pipeline, queries, baseline):

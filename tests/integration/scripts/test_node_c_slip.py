@@ -4,22 +4,20 @@ with the measured finger gap, and leaves the robot safe for a retry: gripper ope
 planning scene, the object not held (ground truth), the arm tucked. Node C sees the slip only through
 /joint_states (the finger gap); the test checks it against /sim/model_states.
 """
-import os
 import re
 import unittest
 
-import rospkg
 import rospy
 import rostest
-import yaml
 from actionlib_msgs.msg import GoalStatus
 from moveit_lite import PlanningSceneInterface
+from moveit_lite.config_loader import from_config_dir, package_config_dir
 from sensor_msgs.msg import JointState
 from tiago_pybullet.srv import SetModelState
 
 import manipulation_truth as mt
 
-TIAGO = yaml.safe_load(open(os.path.join(rospkg.RosPack().get_path("moveit_lite"), "config", "tiago.yaml")))
+TIAGO = from_config_dir(package_config_dir("tiago_moveit_config"))
 HOME = dict(zip(TIAGO["groups"]["arm_torso"]["joints"], TIAGO["named_targets"]["arm_torso"]["home"]))
 
 

@@ -11,9 +11,9 @@ def exact_world(pipeline):
     world = CollisionWorld(pipeline.model, world_padding=0.0,
                            allowed_penetration=pipeline.collision.allowed_penetration)
     for o in pipeline.scene.world.values():
-        world.set_world_object(o.id, o.shape, o.dims, o.pose)
+        world.set_world_object(o.id, o.shapes(), o.pose)
     for a in pipeline.scene.attached.values():
-        world.set_attached_object(a.obj.id, a.obj.shape, a.obj.dims, a.link, a.obj.pose, a.touch_links)
+        world.set_attached_object(a.obj.id, a.obj.shapes(), a.link, a.obj.pose, a.touch_links)
     return world
 
 

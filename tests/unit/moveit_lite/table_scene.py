@@ -3,15 +3,14 @@ table top (0.913 x 0.913, surface z 0.775) in front of the robot, its edge 0.55 
 put it 0.5-0.6 m away), the three objects and two gold obstacles on it. Top grasps reach to x ~0.75 with the
 facts' arm, so the objects sit 0.09-0.15 m beyond the edge."""
 import numpy as np
-import yaml
 from tf import transformations as tft
 
 from moveit_lite.collision import BOX, CYLINDER
+from moveit_lite.config_loader import from_config_dir, package_config_dir
 from moveit_lite.planning_pipeline import PlanningPipeline
 from moveit_lite.robot_model import RobotModel
 from tiago_sim.paths import URDF_PATH
 
-CONFIG_PATH = __import__("pathlib").Path(__file__).resolve().parents[3] / "src/moveit_lite/config/tiago.yaml"
 TABLE_SURFACE = 0.775
 TABLE_CENTRE_X = 0.55 + 0.4565
 # id: (shape, dimensions, centre xyz)
@@ -29,8 +28,8 @@ FINGER_BELOW_GRASP = 0.10                         # fingertips reach 0.10 m past
 
 
 def load_config():
-    with open(CONFIG_PATH) as f:
-        return yaml.safe_load(f)
+    """moveit_lite's config dict from tiago_moveit_config's files (checked against the URDF)."""
+    return from_config_dir(package_config_dir("tiago_moveit_config"), URDF_PATH.read_text())
 
 
 def make_pipeline(with_objects=True, config=None):

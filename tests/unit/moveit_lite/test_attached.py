@@ -5,6 +5,7 @@ from tf import transformations as tft
 
 from moveit_lite.collision import BOX
 from moveit_lite.errors import ErrorCode
+from moveit_lite.planning_scene import Primitive
 from replay import replay_violations
 from table_scene import TABLE_SURFACE, make_pipeline, named_state, tool_pose_top_down
 
@@ -18,8 +19,8 @@ def holding_pipeline():
     """Scene with only the table; a 0.22 m bar held in the gripper, sticking 0.17 m out past the grasp frame."""
     p = make_pipeline(with_objects=False)
     state = named_state(p.model, "unfold_arm", gripper=0.02)
-    p.scene.attach("held", GRIP, p.model.gripper_touch_links, p.link_pose(GRIP, state), BOX, [BAR, 0.04, 0.04],
-                   tft.translation_matrix([BAR / 2 - 0.05, 0.0, 0.0]))
+    p.scene.attach("held", GRIP, p.model.gripper_touch_links, p.link_pose(GRIP, state),
+            [Primitive(BOX, [BAR, 0.04, 0.04])], tft.translation_matrix([BAR / 2 - 0.05, 0.0, 0.0]))
     return p, state
 
 
@@ -54,8 +55,8 @@ def test_touch_links_are_honoured():
         p = make_pipeline(with_objects=False)
         state = named_state(p.model, "unfold_arm", gripper=0.01)
         # a 6 cm cube centred 5 cm past the grasping frame: inside the closed fingers
-        p.scene.attach("held", GRIP, touch or [GRIP], p.link_pose(GRIP, state), BOX, [0.06, 0.06, 0.06],
-                       tft.translation_matrix([0.0, 0.0, 0.0]))
+        p.scene.attach("held", GRIP, touch or [GRIP], p.link_pose(GRIP, state),
+                [Primitive(BOX, [0.06, 0.06, 0.06])], tft.translation_matrix([0.0, 0.0, 0.0]))
         pairs = p.state_collisions(state)
         assert bool(pairs) == colliding, pairs
         if colliding:
@@ -87,7 +88,8 @@ def test_held_object_resting_in_the_table_lifts_off():
     grip = p.link_pose(GRIP, state)
     # a 4 cm cube whose bottom is 5 mm below the table surface, centred under the grasping frame
     cube = tft.translation_matrix([grip[0, 3], grip[1, 3], TABLE_SURFACE + 0.02 - 0.005])
-    p.scene.attach("held", GRIP, p.model.gripper_touch_links, grip, BOX, [0.04, 0.04, 0.04], np.linalg.inv(grip) @ cube)
+    p.scene.attach("held", GRIP, p.model.gripper_touch_links, grip,
+            [Primitive(BOX, [0.04, 0.04, 0.04])], np.linalg.inv(grip) @ cube)
     out = p.plan_to_joints("arm_torso", state, dict(zip(joints, p.model.group("arm_torso").named_targets["unfold_arm"])))
     assert out.error_code == ErrorCode.START_STATE_IN_COLLISION
     assert "object 'held' - object 'table'" in out.message
@@ -108,7 +110,8 @@ def test_objects_added_after_a_detach_collide_with_the_touch_links():
     far = tft.translation_matrix([5.0, 5.0, 5.0])
     for k in range(4):
         p.scene.add("filler_%d" % k, BOX, [0.02] * 3, far)
-    p.scene.attach("held", GRIP, p.model.gripper_touch_links, grip, BOX, [0.02] * 3, tft.translation_matrix([0.1, 0, 0]))
+    p.scene.attach("held", GRIP, p.model.gripper_touch_links, grip,
+            [Primitive(BOX, [0.02] * 3)], tft.translation_matrix([0.1, 0, 0]))
     for k in range(4):
         p.scene.remove("filler_%d" % k)
     p.scene.detach("held", lambda link: far)        # placed: back in the world, far away, then cleared

@@ -69,8 +69,8 @@ class CollisionWorld:
             if a in self.link_index and b in self.link_index:
                 pb.setCollisionFilterPair(self.robot, self.robot, self.link_index[a], self.link_index[b], 0,
                                           physicsClientId=self.client)
-        self.world = {}      # id -> (exact body, padded body or None)
-        self.attached = {}   # id -> (body, link index, link->object transform 4x4)
+        self.world = {}      # id -> bodies (exact and, with padding, padded ones)
+        self.attached = {}   # id -> [(body, link index, link->shape transform 4x4)]
         self.touch_links = {}  # id -> link indices the attached object may touch
         self.body_name = {self.robot: "robot"}
 
@@ -99,42 +99,61 @@ class CollisionWorld:
         pb.removeBody(body, physicsClientId=self.client)
         self.body_name.pop(body, None)
 
-    def set_world_object(self, obj_id, shape, dims, T):
-        """Add or replace world object ``obj_id`` (shape code, dimensions as SolidPrimitive, pose 4x4)."""
+    def set_world_object(self, obj_id, shapes, T):
+        """Add or replace world object ``obj_id`` at pose ``T`` (4x4): ``shapes`` is a list of (shape code,
+        dimensions as SolidPrimitive, pose of the shape in the object's frame 4x4)."""
         self.remove_object(obj_id)
-        if self.world_padding > 0:
-            exact = self._body(shape, dims, T, 0.0, WORLD_EXACT_GROUP, ATTACHED_GROUP, 0)
-            padded = self._body(shape, dims, T, self.world_padding, WORLD_PADDED_GROUP, ROBOT_GROUP, 0)
-            self.body_name[padded] = obj_id
-        else:
-            exact = self._body(shape, dims, T, 0.0, WORLD_EXACT_GROUP | WORLD_PADDED_GROUP,
-                               ATTACHED_GROUP | ROBOT_GROUP, 0)
-            padded = None
-        self.body_name[exact] = obj_id
-        self.world[obj_id] = (exact, padded)
+        bodies = []
+        for shape, dims, offset in shapes:
+            pose = T @ offset
+            if self.world_padding > 0:
+                exact = self._body(shape, dims, pose, 0.0, WORLD_EXACT_GROUP, ATTACHED_GROUP, 0)
+                padded = self._body(shape, dims, pose, self.world_padding, WORLD_PADDED_GROUP, ROBOT_GROUP, 0)
+                self.body_name[padded] = obj_id
+                bodies.append(padded)
+            else:
+                exact = self._body(shape, dims, pose, 0.0, WORLD_EXACT_GROUP | WORLD_PADDED_GROUP,
+                                   ATTACHED_GROUP | ROBOT_GROUP, 0)
+            self.body_name[exact] = obj_id
+            bodies.append(exact)
+        self.world[obj_id] = bodies
 
-    def set_attached_object(self, obj_id, shape, dims, link, link_T_object, touch_links):
-        """Attach ``obj_id`` to robot ``link`` at ``link_T_object`` (4x4); it may touch ``touch_links``."""
+    def set_attached_object(self, obj_id, shapes, link, link_T_object, touch_links):
+        """Attach ``obj_id`` (``shapes`` as in set_world_object) to robot ``link`` at ``link_T_object`` (4x4); it
+        may touch ``touch_links``."""
         self.remove_object(obj_id)
-        body = self._body(shape, dims, np.eye(4), 0.0, ATTACHED_GROUP, ROBOT_GROUP | ATTACHED_GROUP | WORLD_EXACT_GROUP, 1.0)
-        self.touch_links[obj_id] = {self.link_index[n] for n in set(touch_links) | {link} if n in self.link_index}
-        for i in self.touch_links[obj_id]:
-            pb.setCollisionFilterPair(body, self.robot, -1, i, 0, physicsClientId=self.client)
-        self.body_name[body] = obj_id
-        self.attached[obj_id] = (body, self.link_index[link], link_T_object)
+        touch = {self.link_index[n] for n in set(touch_links) | {link} if n in self.link_index}
+        parts = []
+        for shape, dims, offset in shapes:
+            body = self._body(shape, dims, np.eye(4), 0.0, ATTACHED_GROUP,
+                              ROBOT_GROUP | ATTACHED_GROUP | WORLD_EXACT_GROUP, 1.0)
+            for i in touch:
+                pb.setCollisionFilterPair(body, self.robot, -1, i, 0, physicsClientId=self.client)
+            self.body_name[body] = obj_id
+            parts.append((body, self.link_index[link], link_T_object @ offset))
+        # parts of one object never collide with each other
+        for a, _, _ in parts:
+            for b, _, _ in parts:
+                if a < b:
+                    pb.setCollisionFilterPair(a, b, -1, -1, 0, physicsClientId=self.client)
+        self.touch_links[obj_id] = touch
+        self.attached[obj_id] = parts
 
     def remove_object(self, obj_id):
-        if obj_id in self.world:
-            for body in self.world.pop(obj_id):
-                if body is not None:
-                    self._remove_body(body)
-        if obj_id in self.attached:
-            body = self.attached.pop(obj_id)[0]
-            # PyBullet keeps pair filters by body id after removeBody and hands the id to the next body created: a
-            # world object (the table's padded body, in the mission) would inherit "never collide with the touch
-            # links" and the planner would route the fingers through it. Re-enable the pairs first.
-            for i in self.touch_links.pop(obj_id, ()):
+        for body in self.world.pop(obj_id, ()):
+            self._remove_body(body)
+        touch = self.touch_links.pop(obj_id, ())
+        bodies = [body for body, _, _ in self.attached.pop(obj_id, ())]
+        # PyBullet keeps pair filters by body id after removeBody and hands the id to the next body created: a
+        # world object (the table's padded body, in the mission) would inherit "never collide with the touch
+        # links" and the planner would route the fingers through it. Re-enable the pairs first.
+        for body in bodies:
+            for i in touch:
                 pb.setCollisionFilterPair(body, self.robot, -1, i, 1, physicsClientId=self.client)
+            for other in bodies:
+                if body < other:
+                    pb.setCollisionFilterPair(body, other, -1, -1, 1, physicsClientId=self.client)
+        for body in bodies:
             self._remove_body(body)
 
     # ---- state
@@ -146,8 +165,11 @@ class CollisionWorld:
             pb.resetJointStatesMultiDof(self.robot, idx, vals, physicsClientId=self.client)
         self._place_attached()
 
+    def _attached_parts(self):
+        return [part for parts in self.attached.values() for part in parts]
+
     def _place_attached(self):
-        for body, link, link_T_obj in self.attached.values():
+        for body, link, link_T_obj in self._attached_parts():
             state = pb.getLinkState(self.robot, link, computeForwardKinematics=True, physicsClientId=self.client)
             pos, quat = pb.multiplyTransforms(state[4], state[5], *pose_to_pb(link_T_obj), physicsClientId=self.client)
             pb.resetBasePositionAndOrientation(body, pos, quat, physicsClientId=self.client)
@@ -187,7 +209,7 @@ class CollisionWorld:
             self.set_joint_positions(fixed_values)
         idx = [self.joint_index[n] for n in joint_names]
         robot, client = self.robot, self.client
-        attached = list(self.attached.values())
+        attached = self._attached_parts()
         penetration = -self.allowed_penetration
 
         def collision_fn(q):

@@ -1,4 +1,4 @@
-"""Error codes with the values of moveit_msgs/MoveItErrorCodes (and of moveit_lite/MoveItErrorCodes.msg)."""
+"""Error codes with the values of moveit_msgs/MoveItErrorCodes, and the exceptions move_group maps onto them."""
 
 
 class ErrorCode:
@@ -25,3 +25,11 @@ class ErrorCode:
             if k.isupper() and v == code:
                 return k
         return str(code)
+
+
+class FrameError(Exception):
+    """A pose in a frame that neither the robot model nor tf2 can relate to the planning frame."""
+
+
+class StateError(ValueError):
+    """A RobotState that cannot be used (unknown joints, lengths that differ, values that are not finite)."""

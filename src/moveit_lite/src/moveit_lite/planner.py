@@ -23,15 +23,21 @@ PLANNERS = ("RRTConnect", "RRT", "RRTstar", "PRM", "PRMstar", "KPIECE1", "BKPIEC
             "BITstar", "InformedRRTstar", "SORRTstar", "AORRTC")
 
 
+# MoveIt's names of the planners whose OMPL class is named otherwise (geometric::KPIECE, KPIECEkConfigDefault).
+MOVEIT_NAMES = {"KPIECE": "KPIECE1", "BKPIECE": "BKPIECE1", "LBKPIECE": "LBKPIECE1"}
+
+
 def planner_name(planner_id):
-    """OMPL class name of a planner id ('RRTConnect', 'RRTConnectkConfigDefault', 'geometric::RRTConnect')."""
+    """OMPL class name of a planner id ('RRTConnect', 'RRTConnectkConfigDefault', 'geometric::RRTConnect',
+    'KPIECEkConfigDefault'), or None when moveit_lite cannot run it."""
     name = (planner_id or "").split("::")[-1].replace("kConfigDefault", "")
+    name = MOVEIT_NAMES.get(name, name)
     return name if name in PLANNERS else None
 
 
 @dataclass
 class PlannerSettings:
-    """How to plan. Defaults are the project's (config/tiago.yaml, planning)."""
+    """How to plan. Defaults are the project's (tiago_moveit_config, see moveit_lite.config_loader)."""
     planner_id: str = "RRTConnect"
     planning_time: float = 5.0          # wall s for all attempts
     num_attempts: int = 1

@@ -55,6 +55,8 @@ class MotionRequest:
     position_only: bool = False
     approximate: bool = False
     link: str = None
+    position_tolerance: float = None       # m the goal pose may be off (None: the kinematics config's)
+    orientation_tolerance: float = None    # rad
 
 
 class PlanningPipeline:
@@ -216,7 +218,8 @@ class PlanningPipeline:
         fn = self.collision_fn(group, full) if avoid_collisions else None
         seed = [full[j] for j in kin.joint_names]
         found = kin.solve(target, seed, timeout or 10 * self.ik_timeout, req.position_only, req.approximate,
-                          self.position_tolerance, self.orientation_tolerance,
+                          req.position_tolerance or self.position_tolerance,
+                          req.orientation_tolerance or self.orientation_tolerance,
                           (lambda q: not fn(q)) if fn else None, self.rng, max_solutions,
                           soft_timeout=self.ik_timeout)
         if not found:

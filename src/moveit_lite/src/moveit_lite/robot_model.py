@@ -1,7 +1,8 @@
 """The robot model: joints, links and limits from the URDF, planning groups and named targets from the config.
 
 Plain values only (no rospy): the URDF is an XML string (what ``robot_description`` holds), the config a dict
-(``config/tiago.yaml``). Lengths in metres, angles in radians, transforms as 4x4 numpy arrays.
+(``moveit_lite.config_loader`` builds it from a MoveIt config package). Lengths in metres, angles in radians,
+transforms as 4x4 numpy arrays.
 """
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field

@@ -1,1 +1,1 @@
-"""Node C of the original group 06 solution: collision objects, pick and place through moveit_lite."""
+"""Node C of the original group 06 solution: collision objects, pick and place through moveit_commander."""

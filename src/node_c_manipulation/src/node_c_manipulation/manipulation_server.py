@@ -1,4 +1,4 @@
-"""The Manipulation action server (``/manipulation``, pick_place_msgs/Manipulation) on moveit_lite.
+"""The Manipulation action server (``/manipulation``, pick_place_msgs/Manipulation) on MoveIt's interfaces.
 
 Modes: COLLISIONS_ONLY adds this view's collision objects; PICK adds them and runs the report's pick routine on
 ``arm_torso``; PLACE adds the placing cylinders and runs the place routine. Poses are ``arm_tool_link`` targets in
@@ -9,6 +9,9 @@ different lengths, frames TF cannot transform, a place of an object not held) is
 anything moves or the planning scene changes; a failed stage aborts with that stage and the reason; a cancel ends
 preempted with the stage it interrupted, the arm stopped. Feedback names the stage (``<stage>: planning`` /
 ``<stage>: executing`` while a motion is planned and run).
+
+Node C speaks only MoveIt's client interface (moveit_commander, moveit_msgs, the ``/execute_trajectory``
+action) and standard ROS messages, so it runs against a real MoveIt as well as against moveit_lite's move_group.
 
 Grasp verification (stage ``verify_grasp``) reads the finger gap on /joint_states after the close, after the lift
 and at the end of the pick, and before a place. On a miss or a slip the robot is left safe (gripper open, object
@@ -24,15 +27,13 @@ import time
 from collections import OrderedDict
 
 import actionlib
-import moveit_lite as moveit_commander
+import moveit_commander
 import rospy
 import tf2_ros
 from actionlib_msgs.msg import GoalStatus
 from control_msgs.msg import FollowJointTrajectoryAction, FollowJointTrajectoryGoal
 from gazebo_ros_link_attacher.srv import Attach, AttachRequest
-from moveit_lite.commander import load_model
-from moveit_lite.errors import ErrorCode
-from moveit_lite.msg import ExecuteTrajectoryAction, ExecuteTrajectoryGoal
+from moveit_msgs.msg import ExecuteTrajectoryAction, ExecuteTrajectoryGoal, MoveItErrorCodes, RobotState
 from sensor_msgs.msg import JointState
 from pick_place_msgs.msg import ManipulationAction, ManipulationFeedback, ManipulationGoal, ManipulationResult
 from tf.transformations import quaternion_from_euler
@@ -46,6 +47,7 @@ from node_c_manipulation.collision_objects import (CollisionObject, detected_obj
                                                    place_cylinder, release_raise, table_box, tag_normal)
 from node_c_manipulation.fingers import FINGER_JOINTS, FingerGauge
 from node_c_manipulation.goal_check import GoalError, check_goal
+from node_c_manipulation.joint_speeds import joint_speeds
 from node_c_manipulation.scene import Scene, pose_stamped
 
 EEF = "arm_tool_link"
@@ -56,6 +58,19 @@ FRAME = "base_footprint"
 APPROACH_SEEDS = ("unfold_arm", "prepare_grasp")
 CAMERA_FRAME = "xtion_rgb_optical_frame"
 TF_TIMEOUT = 2.0          # s (sim) to wait for a transform of a goal's pose
+
+
+def error_name(code):
+    """MoveItErrorCodes constant name of ``code`` (the number itself when none has it)."""
+    for name, value in vars(MoveItErrorCodes).items():
+        if name.isupper() and value == code:
+            return name
+    return str(code)
+
+
+def robot_state(names, positions):
+    """A start state for the commander: these joints changed, the rest as they are now."""
+    return RobotState(joint_state=JointState(name=list(names), position=[float(v) for v in positions]), is_diff=True)
 
 
 class StageError(Exception):
@@ -102,23 +117,25 @@ class ManipulationServer:
         while True:
             try:
                 self.robot = moveit_commander.RobotCommander()
-                self.scene_interface = moveit_commander.PlanningSceneInterface()
+                self.scene_interface = moveit_commander.PlanningSceneInterface(synchronous=True)
                 self.arm = moveit_commander.MoveGroupCommander("arm_torso")
                 break
-            except Exception as err:   # moveit_lite raises when move_group is not up yet
+            except Exception as err:   # the commanders raise while move_group is not up yet
                 if time.time() > deadline or rospy.is_shutdown():
                     raise RuntimeError("node_c: move_group not available after %.0f s: %s" % (timeout, err))
                 rospy.logwarn_throttle(10.0, "node_c: waiting for move_group: %s" % err)
                 time.sleep(1.0)
         # Trajectories are executed through move_group's action directly (what MoveGroupCommander.execute sends) so
         # that a cancel of the goal can stop the arm mid-motion.
-        self.exec_client = actionlib.SimpleActionClient("/move_group/execute_trajectory", ExecuteTrajectoryAction)
+        self.exec_client = actionlib.SimpleActionClient("/execute_trajectory", ExecuteTrajectoryAction)
         self.gripper_client = actionlib.SimpleActionClient("/gripper_controller/follow_joint_trajectory",
                                                            FollowJointTrajectoryAction)
         for client in (self.exec_client, self.gripper_client):
             if not client.wait_for_server(rospy.Duration(30.0)):
                 raise RuntimeError("node_c: %s not available" % client.action_client.ns)
         plan = self.cfg["planning"]
+        self.speeds = joint_speeds(rospy.get_param("robot_description"),
+                                   rospy.get_param("robot_description_planning/joint_limits", {}))
         self.planner = self.arm.get_planner_id()
         self.arm.set_num_planning_attempts(int(plan["attempts"]))
         self.arm.set_max_velocity_scaling_factor(float(plan["velocity_scaling"]))
@@ -198,7 +215,7 @@ class ManipulationServer:
                                           len(attempts), a.describe(labels), "; ".join(tried))
                         return a.target
                 else:
-                    tried.append("%s: %s" % (a.describe(labels), ErrorCode.name(getattr(error, "val", error))))
+                    tried.append("%s: %s" % (a.describe(labels), error_name(getattr(error, "val", error))))
                 rospy.logwarn("node_c: %s: attempt %d/%d failed (%s)", stage, n, len(attempts), tried[-1])
         finally:
             self.arm.set_planner_id(self.planner)
@@ -252,8 +269,7 @@ class ManipulationServer:
                 raise StageError(stage, "execution of %s did not end within its duration + 30 s" % what)
         if self.exec_client.get_state() == GoalStatus.SUCCEEDED:
             return None
-        result = self.exec_client.get_result()
-        return result.message if result else self.exec_client.get_goal_status_text()
+        return self.exec_client.get_goal_status_text() or "state %d" % self.exec_client.get_state()
 
     def _back_out(self, stage, traj, current):
         """Take the arm back along the part of ``traj`` it followed, to the trajectory's start; returns the text
@@ -261,9 +277,7 @@ class ManipulationServer:
         names = traj.joint_trajectory.joint_names
         if current is None:
             return ""
-        model, _ = load_model()
-        way_back = back_out.reversed_prefix(traj.joint_trajectory, current,
-                                            [model.joints[n].max_velocity for n in names])
+        way_back = back_out.reversed_prefix(traj.joint_trajectory, current, [self.speeds[n] for n in names])
         if way_back is None:
             return "; the arm had not left its start"
         rospy.logwarn("node_c: %s: the arm stopped part-way: going back along the %d points it followed", stage,
@@ -309,7 +323,8 @@ class ManipulationServer:
         plan = self.cfg["planning"]
         for n, path in enumerate([poses] + ([detour] if detour else [])):
             waypoints = [pose_stamped(FRAME, p.position, p.orientation).pose for p in path]
-            traj, fraction = self.arm.compute_cartesian_path(waypoints, float(plan["eef_step"]), 0.0)
+            traj, fraction = self.arm.compute_cartesian_path(waypoints, float(plan["eef_step"]),
+                                                             avoid_collisions=True)
             if fraction >= float(plan["min_cartesian_fraction"]):
                 self._execute(stage, traj, "the Cartesian path")
                 return
@@ -330,7 +345,7 @@ class ManipulationServer:
         self._feedback("retreat: planning")
         plan = self.cfg["planning"]
         waypoints = [pose_stamped(FRAME, p.position, p.orientation).pose for p in poses]
-        traj, fraction = self.arm.compute_cartesian_path(waypoints, float(plan["eef_step"]), 0.0)
+        traj, fraction = self.arm.compute_cartesian_path(waypoints, float(plan["eef_step"]), avoid_collisions=True)
         if len(traj.joint_trajectory.points) > 1:
             self._execute("retreat", traj, "the straight retreat")
         self.scene.add(placed)
@@ -345,7 +360,8 @@ class ManipulationServer:
         self._check_preempt()
         self._feedback("%s: planning" % stage)
         waypoints = [pose_stamped(FRAME, p.position, p.orientation).pose for p in poses]
-        traj, fraction = self.arm.compute_cartesian_path(waypoints, float(self.cfg["planning"]["eef_step"]), 0.0)
+        traj, fraction = self.arm.compute_cartesian_path(waypoints, float(self.cfg["planning"]["eef_step"]),
+                                                         avoid_collisions=True)
         if fraction < float(self.cfg["planning"]["min_cartesian_fraction"]):
             rospy.logwarn("node_c: %s: the Cartesian path reached only %.0f %%: skipped", stage, 100 * fraction)
             return False
@@ -591,8 +607,7 @@ class ManipulationServer:
         plan = self.cfg["planning"]
         joints = self.arm.get_active_joints()
         seeds = [None] + [self.arm.get_named_target_values(name) for name in APPROACH_SEEDS]
-        model, _ = load_model()
-        speeds = [model.joints[n].max_velocity for n in joints]
+        speeds = [self.speeds[n] for n in joints]
         now = self.arm.get_current_joint_values()
 
         def travel(q):
@@ -607,14 +622,15 @@ class ManipulationServer:
                     if seed is None:
                         self.arm.set_start_state_to_current_state()
                     else:
-                        self.arm.set_start_state(JointState(name=list(seed), position=list(seed.values())))
+                        self.arm.set_start_state(robot_state(list(seed), list(seed.values())))
                     try:
                         self.arm.set_joint_value_target(approach, EEF)
                     except moveit_commander.MoveItCommanderException:
                         continue
                     q = self.arm.get_joint_value_target()
-                    self.arm.set_start_state(JointState(name=list(joints), position=list(q)))
-                    _, fraction = self.arm.compute_cartesian_path([grasp_pose], float(plan["eef_step"]), 0.0)
+                    self.arm.set_start_state(robot_state(joints, q))
+                    _, fraction = self.arm.compute_cartesian_path([grasp_pose], float(plan["eef_step"]),
+                                                                  avoid_collisions=True)
                     if fraction >= float(plan["min_cartesian_fraction"]):
                         feasible.append(q)
                 if feasible:

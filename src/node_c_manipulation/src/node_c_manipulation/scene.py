@@ -24,9 +24,9 @@ def pose_stamped(frame, position, orientation=(0.0, 0.0, 0.0, 1.0), stamp=None):
 
 
 class Scene:
-    """Adds and removes collision objects through a moveit_lite PlanningSceneInterface.
+    """Adds and removes collision objects through a moveit_commander PlanningSceneInterface.
 
-    :param interface: moveit_lite.PlanningSceneInterface.
+    :param interface: moveit_commander.PlanningSceneInterface (synchronous).
     :param tf_buffer: tf2_ros.Buffer, used to bring map-frame objects (the table) into ``frame``.
     :param frame: the planning frame (base_footprint).
     """

@@ -1,2 +1,0 @@
-# A robot state (subset of moveit_msgs/RobotState): joint positions by name.
-sensor_msgs/JointState joint_state

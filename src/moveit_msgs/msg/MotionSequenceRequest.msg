@@ -1,0 +1,2 @@
+# Ordered segments to plan as one continuous motion.
+MotionSequenceItem[] items

@@ -1,0 +1,4 @@
+# A planning pipeline and the planners it offers.
+string name
+string pipeline_id
+string[] planner_ids

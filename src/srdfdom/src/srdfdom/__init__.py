@@ -1,0 +1,1 @@
+"""SRDF (Semantic Robot Description Format) parsing: ``from srdfdom.srdf import SRDF``."""
