@@ -11,8 +11,14 @@ above -> tucked. The chain of start states is fixed (IK with fixed random stream
   baseline: OMPL's stock RRTConnect (no direct connection), one IK goal, and a plain pairwise collision checker
             (one getClosestPoints call per link pair, no broad phase).
 Prints success rate, median and p95 planning time (wall and process CPU) and median joint-space path length.
+
+With --ros (the default; --no-ros skips it) the project configuration's queries are also planned through MoveIt's
+ROS API, as the mission plans: a private ROS master + move_group (move_group_client.py), the same scene through
+/apply_planning_scene, each query a plan-only /move_group goal with the same planner and planning time, timed
+from send_goal to the result. The difference of the medians is what the ROS API adds to a plan.
 """
 import argparse
+import contextlib
 import copy
 import os
 import sys
@@ -26,10 +32,25 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "unit" / "moveit_li
 from table_scene import (OBJECTS, PICKABLE, grasp_tool_z, load_config, make_pipeline, named_state,  # noqa: E402
                          tool_pose_top_down)
 
+from moveit_lite.config_loader import PLANNING_KEYS  # noqa: E402
 from moveit_lite.planner import path_length  # noqa: E402
 
 GROUP = "arm_torso"
 YAWS = (0.0, 0.4, -0.4)
+
+
+def _world_bodies(world):
+    """(exact, padded) PyBullet bodies of the world objects: the robot is checked against the padded ones, held
+    objects against the exact ones. With padding, CollisionWorld.set_world_object adds each shape's padded body, then
+    its exact one; without, one body serves both."""
+    exact, padded = [], []
+    for bodies in world.world.values():
+        if world.world_padding > 0:
+            padded += bodies[0::2]
+            exact += bodies[1::2]
+        else:
+            exact += bodies
+    return exact, padded if world.world_padding > 0 else exact
 
 
 def plain_collision_fn(world, joint_names, fixed_values):
@@ -43,15 +64,17 @@ def plain_collision_fn(world, joint_names, fixed_values):
         for b in links[i + 1:]:
             if (a in moving or b in moving) and frozenset((world.link_name[a], world.link_name[b])) not in model.disabled_pairs:
                 pairs.append((robot, a, robot, b))
-    for exact, padded in world.world.values():
-        for a in moving:
-            pairs.append((robot, a, padded if padded is not None else exact, -1))
-    for obj_id, (body, _, _) in world.attached.items():
-        for exact, _ in world.world.values():
-            pairs.append((body, -1, exact, -1))
-        for a in links:
-            if a not in world.touch_links[obj_id]:
-                pairs.append((body, -1, robot, a))
+    exact, padded = _world_bodies(world)
+    for a in moving:
+        for body in padded:
+            pairs.append((robot, a, body, -1))
+    for obj_id, parts in world.attached.items():
+        for body, _, _ in parts:
+            for other in exact:
+                pairs.append((body, -1, other, -1))
+            for a in links:
+                if a not in world.touch_links[obj_id]:
+                    pairs.append((body, -1, robot, a))
     idx = [world.joint_index[n] for n in joint_names]
     pen = -world.allowed_penetration
 
@@ -157,6 +180,57 @@ def run(pipeline, queries, baseline):
     return ok, times, cpu, lengths
 
 
+@contextlib.contextmanager
+def _with_ros_scene(client, pipeline, held, state, removed):
+    """``_with_scene`` through move_group's planning scene: ``held`` attached at the gripper where it lies in
+    ``state``, ``removed`` out of the world, both put back afterwards (the objects as ``pipeline``'s scene has them)."""
+    with contextlib.ExitStack() as stack:
+        if removed:
+            stack.enter_context(client.removed(pipeline.scene.world[removed]))
+        if held:
+            link = "gripper_grasping_frame"
+            stack.enter_context(client.held(pipeline.scene.world[held], link, pipeline.link_pose(link, state)))
+        yield
+
+
+def run_ros(client, pipeline, queries):
+    """(successes, round trip s, move_group's planning time s, send_goal -> PLANNING feedback s, path lengths) of
+    the queries as /move_group goals with ``pipeline``'s planner, planning time and attempts, start states complete."""
+    settings = pipeline.defaults
+    ok, times, inside, to_feedback, lengths = 0, [], [], [], []
+    for label, start, kind, goal, held, removed in queries:
+        with _with_ros_scene(client, pipeline, held, start, removed):
+            out = client.plan(GROUP, pipeline.full_state(start), kind, goal, settings.planner_id,
+                              settings.planning_time, settings.num_attempts)
+        times.append(out.wall)
+        inside.append(out.planning_time)
+        to_feedback.append(out.to_feedback)
+        if out.success:
+            ok += 1
+            lengths.append(path_length(np.array(out.positions)))
+        else:
+            print("  [action] %s failed: %s" % (label, out.status_text))
+    return ok, times, inside, to_feedback, lengths
+
+
+def bench_ros(pipeline, queries, repeat, overrides):
+    """The action's row and the ROS API's figures: a private move_group given ``pipeline``'s scene, the queries
+    planned ``repeat`` times."""
+    from move_group_client import MoveGroupClient, private_move_group   # ROS only when asked for
+    with private_move_group(overrides) as log:
+        client = MoveGroupClient(pipeline.model)
+        client.add(list(pipeline.scene.world.values()))
+        have, want = client.world_object_ids(), sorted(pipeline.scene.world)
+        if have != want:
+            raise RuntimeError("move_group's world holds %s, the benchmark's %s" % (have, want))
+        print("move_group up (log %s), scene: %s" % (log, ", ".join(have)))
+        ok, times, inside, to_feedback, lengths = 0, [], [], [], []
+        for _ in range(repeat):
+            o, t, i, f, l_ = run_ros(client, pipeline, queries)
+            ok, times, inside, to_feedback, lengths = ok + o, times + t, inside + i, to_feedback + f, lengths + l_
+    return ok, np.array(times), np.array(inside), np.array(to_feedback), lengths
+
+
 def _timed(call):
     t0, c0 = time.perf_counter(), time.process_time()
     out = call()
@@ -168,14 +242,20 @@ def main():
     parser.add_argument("--repeat", type=int, default=1, help="runs of the query set per configuration")
     parser.add_argument("--only", choices=("project", "baseline"), help="run one configuration")
     parser.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
-                        help="override a planning setting of the project configuration, e.g. rrt_range=0.5")
+                        help="override a planning setting of the project configuration, e.g. rrt_range=0.5 "
+                             "(move_group's too where it is a moveit_lite.yaml planning key)")
+    parser.add_argument("--ros", action=argparse.BooleanOptionalAction, default=True,
+                        help="also plan the project configuration's queries through move_group's /move_group action "
+                             "(private ROS master; default: on)")
     args = parser.parse_args()
     reference = make_pipeline()
     queries = build_queries(reference)
     reference.collision.close()
     project_config = load_config()
+    overridden = []
     for item in args.set:
         key, value = item.split("=", 1)
+        overridden.append(key)
         project_config["planning"][key] = type(project_config["planning"].get(key, 0.0))(value)
     project = make_pipeline(config=project_config)
     config = load_config()
@@ -184,7 +264,7 @@ def main():
     base = make_pipeline(config=config)
     print("%d queries x %d repeat(s); load average %.1f on %d cores" % (len(queries), args.repeat, os.getloadavg()[0],
                                                                       os.cpu_count()))
-    rows = []
+    rows, project_times = [], None
     for label, pipeline, is_base in (("project", project, False), ("baseline", base, True)):
         if args.only and args.only != label:
             continue
@@ -194,14 +274,36 @@ def main():
             ok, times, cpu, lengths = ok + o, times + t, cpu + c, lengths + l_
         n = len(queries) * args.repeat
         rows.append((label, 100.0 * ok / n, 1e3 * np.median(times), 1e3 * np.percentile(times, 95),
-                     1e3 * np.median(cpu), 1e3 * np.percentile(cpu, 95),
+                     "%.1f" % (1e3 * np.median(cpu)), "%.1f" % (1e3 * np.percentile(cpu, 95)),
                      float(np.median(lengths)) if lengths else float("nan")))
-    print("planning time per query: wall clock, and CPU time of this process (less sensitive to machine load)")
+        if label == "project":
+            project_times = np.array(times)
+    ros = None
+    if args.ros and project_times is not None:
+        overrides = {key: project_config["planning"][key] for key in overridden if key in PLANNING_KEYS}
+        if set(overridden) - set(overrides):
+            print("note: %s reach(es) the in-process planner only (move_group reads them elsewhere than "
+                  "moveit_lite.yaml)" % ", ".join(sorted(set(overridden) - set(overrides))))
+        ros = bench_ros(project, queries, args.repeat, overrides)
+        ok, times, _, _, lengths = ros
+        rows.append(("action", 100.0 * ok / len(times), 1e3 * np.median(times), 1e3 * np.percentile(times, 95),
+                     "-", "-", float(np.median(lengths)) if lengths else float("nan")))
+    print("planning time per query: wall clock, and CPU time of this process (less sensitive to machine load)%s"
+          % ("; action: project's queries through /move_group, send_goal -> result" if ros else ""))
     print("%-9s %8s %11s %8s %11s %8s %14s" % ("config", "success", "median ms", "p95 ms", "CPU med ms", "CPU p95",
                                                 "median length"))
     for r in rows:
-        print("%-9s %7.1f%% %11.1f %8.1f %11.1f %8.1f %14.3f" % r)
+        print("%-9s %7.1f%% %11.1f %8.1f %11s %8s %14.3f" % r)
     print("(path length: joint-space Euclidean, rad with the torso in m)")
+    if ros:
+        _, times, inside, to_feedback, _ = ros
+        print("ROS API overhead (action median - in-process median): %+.1f ms" % (
+            1e3 * (np.median(times) - np.median(project_times))))
+        # per query (less noisy than a difference of two runs' medians): what move_group spends outside its planner
+        print("  per goal: move_group's own planning_time median %.1f ms; round trip - planning_time median %.1f ms, "
+              "p95 %.1f ms; send_goal -> PLANNING feedback median %.1f ms" % (
+                  1e3 * np.nanmedian(inside), 1e3 * np.nanmedian(times - inside),
+                  1e3 * np.nanpercentile(times - inside, 95), 1e3 * np.nanmedian(to_feedback)))
 
 
 if __name__ == "__main__":

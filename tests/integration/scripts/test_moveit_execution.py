@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Integration: moveit_lite's move_group + commander on sim_node (see moveit_execution.test)."""
+"""Integration: move_group + moveit_commander on sim_node (see moveit_execution.test)."""
 import unittest
 
 import numpy as np
@@ -8,7 +8,7 @@ import rostest
 from geometry_msgs.msg import PoseStamped
 from visualization_msgs.msg import MarkerArray
 
-import moveit_lite as moveit_commander
+import moveit_commander
 from sim_client import OPEN_FLOOR, SimClient, wait_for
 
 
@@ -21,7 +21,7 @@ class TestMoveItExecution(unittest.TestCase):
         cls.sim.teleport("tiago", *OPEN_FLOOR)
         cls.robot = moveit_commander.RobotCommander()
         cls.group = moveit_commander.MoveGroupCommander("arm_torso", wait_for_servers=60.0)
-        cls.scene = moveit_commander.PlanningSceneInterface()
+        cls.scene = moveit_commander.PlanningSceneInterface(synchronous=True)
         cls.scene.clear()
 
     def joints_near(self, target, tol):

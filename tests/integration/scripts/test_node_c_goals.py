@@ -19,7 +19,7 @@ import rostest
 import yaml
 from actionlib_msgs.msg import GoalStatus
 from geometry_msgs.msg import PoseStamped
-from moveit_lite import PlanningSceneInterface
+from moveit_commander import PlanningSceneInterface
 from pick_place_msgs.msg import ManipulationGoal
 from sensor_msgs.msg import JointState
 
@@ -38,7 +38,7 @@ class TestNodeCGoals(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         mt.connect(cls, "test_node_c_goals")
-        cls.scene = PlanningSceneInterface()
+        cls.scene = PlanningSceneInterface(synchronous=True)
         mt.go_to_table_side(1)
         cls.view = mt.detect(cls.det, 1)
         assert cls.view.found, "ID 1 not seen from its table side: %s" % list(cls.view.ids)

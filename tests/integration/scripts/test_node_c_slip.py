@@ -10,7 +10,7 @@ import unittest
 import rospy
 import rostest
 from actionlib_msgs.msg import GoalStatus
-from moveit_lite import PlanningSceneInterface
+from moveit_commander import PlanningSceneInterface
 from moveit_lite.config_loader import from_config_dir, package_config_dir
 from sensor_msgs.msg import JointState
 from tiago_pybullet.srv import SetModelState

@@ -112,7 +112,9 @@ def test_the_launch_file_loads_what_from_config_dir_reads():
     assert node.get("name") == "move_group" and node.get("pkg") == "moveit_lite"
     context = ET.parse(os.path.join(pkg, "launch", "planning_context.launch")).getroot()
     assert context.find("param").get("name") == "robot_description_semantic"
-    assert context.find("group").get("ns") == "robot_description_planning"
+    groups = {g.get("ns"): os.path.basename(g.find("rosparam").get("file")) for g in context.findall("group")}
+    assert groups == {"robot_description_planning": "joint_limits.yaml",
+                      "robot_description_kinematics": "kinematics.yaml"}
 
 
 def test_from_parameter_server_reads_the_moveit_namespaces(monkeypatch, config):

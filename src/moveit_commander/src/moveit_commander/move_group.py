@@ -719,7 +719,7 @@ class MoveGroupCommander(object):
                                            % type(path_constraints).__name__)
         req = GetCartesianPath._request_class()
         req.header.frame_id = self._pose_frame
-        req.header.stamp = rospy.Time.now()
+        req.header.stamp = conversions._now()
         req.start_state = self._start_state if self._start_state is not None else RobotState(is_diff=True)
         req.group_name = self._name
         req.link_name = link
@@ -795,11 +795,17 @@ class MoveGroupCommander(object):
         return ok
 
     def default_touch_links(self, link):
-        """``link`` and the links of the group of the end effector attached to this group."""
+        """Links an attached object may touch by default: ``link``, the links of the end effector's group (the
+        fingers) and the links fixed rigidly to the end effector link (the gripper's body, wrist and tool
+        frames)."""
         touch = [link]
-        if self._group.end_effector_group and self._group.end_effector_group in self._robot.groups:
-            touch += [lk for lk in self._robot.groups[self._group.end_effector_group].links if lk not in touch]
-        return touch
+        eef_group = self._robot.groups.get(self._group.end_effector_group)
+        if eef_group is not None:
+            touch += eef_group.links
+        if self._eef:
+            touch += self._robot.rigid_links(self._eef)
+        touch += self._robot.rigid_links(link)
+        return list(dict.fromkeys(touch))
 
     def detach_object(self, name=""):
         """Detach: the objects on link ``name``, else object ``name``, else (``""``) every object attached to a

@@ -3,7 +3,6 @@
 Structure comes from the URDF and SRDF (robot_description), positions from joint_states, link poses from
 move_group's ``compute_fk``. ``robot.<group>``, ``robot.<joint>`` and ``robot.<link>`` work as in MoveIt.
 """
-import rospy
 from rosgraph.names import ns_join
 
 from moveit_commander.exception import MoveItCommanderException

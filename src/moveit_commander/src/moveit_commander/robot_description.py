@@ -5,7 +5,8 @@ effectors from the SRDF, velocity and acceleration limits from ``<robot_descript
 rospy, so it is unit-tested on the real URDF; :func:`load` reads them from the parameter server once per
 process and description name. Group semantics follow MoveIt's RobotModel: a group's joints are the union of
 its ``<joint>``s, the parent joints of its ``<link>``s, the joints along its ``<chain>``s and those of its
-subgroups, in the URDF's depth-first order; its links are those joints' child links.
+subgroups, in the robot model's depth-first order (MoveIt visits a link's child joints sorted by name); its
+links are those joints' child links.
 """
 import math
 import threading
@@ -65,7 +66,10 @@ class RobotDescription:
     """URDF + SRDF of one robot. ``joint_limits``: the ``joint_limits`` dict of joint_limits.yaml (may be empty)."""
 
     def __init__(self, urdf_xml, srdf_xml=None, joint_limits=None, srdf=None):
-        root = ET.fromstring(urdf_xml)
+        try:
+            root = ET.fromstring(urdf_xml)
+        except ET.ParseError as e:
+            raise MoveItCommanderException("the URDF is not XML: %s" % e)
         self.name = root.get("name", "robot")
         self.links = [el.get("name") for el in root.findall("link")]
         self.joints = {}
@@ -82,7 +86,10 @@ class RobotDescription:
 
         if srdf is None and srdf_xml:
             from srdfdom.srdf import SRDF
-            srdf = SRDF.from_xml_string(srdf_xml)
+            try:
+                srdf = SRDF.from_xml_string(srdf_xml)
+            except (ValueError, ET.ParseError) as e:
+                raise MoveItCommanderException("the SRDF cannot be used: %s" % e)
         self.srdf = srdf
         virtual = list(getattr(srdf, "virtual_joints", None) or [])
         self.planning_frame = getattr(virtual[0], "parent_frame", "") if virtual else ""
@@ -131,11 +138,11 @@ class RobotDescription:
         children = {}
         for j in self.joints.values():
             children.setdefault(j.parent, []).append(j.name)
-        order, stack = [], list(reversed(children.get(self.root_link, [])))
+        order, stack = [], sorted(children.get(self.root_link, []), reverse=True)
         while stack:
             name = stack.pop()
             order.append(name)
-            stack.extend(reversed(children.get(self.joints[name].child, [])))
+            stack.extend(sorted(children.get(self.joints[name].child, []), reverse=True))
         return order
 
     def chain_joints(self, base_link, tip_link):
@@ -200,8 +207,9 @@ class RobotDescription:
         return info
 
     def _end_effector_of(self, info, chain_tip):
-        """(link, eef group): the SRDF end effector whose parent_group is this group; else one whose parent
-        group lies inside this group (``arm`` inside ``arm_torso``); else the chain's tip link."""
+        """(link, eef group) of a group. In order: the SRDF end effector whose parent_group is this group; one
+        whose parent group lies inside this group (``arm`` inside ``arm_torso``); one mounted on the chain's tip
+        or on a link fixed to it (``arm_tool_link`` on ``arm_7_link``); else the chain's tip link itself."""
         for eef in self.end_effectors:
             if eef.parent_group == info.name:
                 return eef.parent_link, eef.group
@@ -210,10 +218,22 @@ class RobotDescription:
             if parent and parent in self._srdf_groups and parent != info.name:
                 if set(self._resolve_group(parent, (info.name,)).joints) <= set(info.joints):
                     return eef.parent_link, eef.group
-        for eef in self.end_effectors:
-            if not eef.parent_group and eef.parent_link == chain_tip:
-                return eef.parent_link, eef.group
+        if chain_tip:
+            for eef in self.end_effectors:
+                if self._rigidly_below(eef.parent_link, chain_tip):
+                    return eef.parent_link, eef.group
         return chain_tip, ""
+
+    def _rigidly_below(self, link, ancestor):
+        """True if ``link`` is ``ancestor`` or hangs below it through fixed joints only."""
+        while link != ancestor:
+            if link not in self.parent_joint:
+                return False
+            joint = self.joints[self.parent_joint[link]]
+            if joint.type != "fixed":
+                return False
+            link = joint.parent
+        return True
 
     def _state_values(self, state, info):
         values = {}
@@ -224,6 +244,20 @@ class RobotDescription:
             v = jv.value
             values[jv.name] = float(v[0] if isinstance(v, (list, tuple)) else v)
         return values
+
+    def rigid_links(self, link):
+        """Links joined to ``link`` through fixed joints only (``link`` first): one rigid body of the robot."""
+        out, frontier = [link], [link]
+        while frontier:
+            current = frontier.pop()
+            for j in self.joints.values():
+                if j.type != "fixed":
+                    continue
+                other = j.child if j.parent == current else j.parent if j.child == current else None
+                if other is not None and other not in out:
+                    out.append(other)
+                    frontier.append(other)
+        return out
 
     # ---- queries
     def group(self, name):

@@ -24,7 +24,7 @@ import os
 import yaml
 from srdfdom.srdf import SRDF
 
-from moveit_lite.exceptions import MoveItCommanderException
+from moveit_lite.errors import ModelError
 from moveit_lite.planner import planner_name
 from moveit_lite.robot_model import RobotModel
 
@@ -200,7 +200,7 @@ def _group_joints(srdf, name, urdf, check, seen=()):
         check.link(chain.tip_link, where + " chain tip_link")
         try:
             out += [j.name for j in urdf.chain(chain.tip_link, chain.base_link)]
-        except MoveItCommanderException:
+        except ModelError:
             raise ConfigError("%s: link '%s' is not below '%s' in the URDF"
                               % (where, chain.tip_link, chain.base_link)) from None
     for link in group.links:

@@ -27,6 +27,10 @@ class ErrorCode:
         return str(code)
 
 
+class ModelError(ValueError):
+    """A name the robot model does not know (group, link) or a chain it does not have; the message says which."""
+
+
 class FrameError(Exception):
     """A pose in a frame that neither the robot model nor tf2 can relate to the planning frame."""
 

@@ -10,7 +10,7 @@ import numpy as np
 import PyKDL as kdl
 from tf import transformations as tft
 
-from moveit_lite.exceptions import MoveItCommanderException
+from moveit_lite.errors import ModelError
 
 
 def _kdl_frame(T):
@@ -55,12 +55,12 @@ class GroupKinematics:
         self.joint_names = list(group.joints)
         self.tip = tip or group.end_effector_link
         if not self.tip:
-            raise MoveItCommanderException("group '%s' has no end effector link" % group_name)
+            raise ModelError("group '%s' has no end effector link" % group_name)
         self.base = model.joints[self.joint_names[0]].parent
         chain_joints = model.chain(self.tip, self.base)
         movable = [j.name for j in chain_joints if j.movable]
         if movable != self.joint_names:
-            raise MoveItCommanderException("link '%s' is not at the end of group '%s' (chain joints %s)"
+            raise ModelError("link '%s' is not at the end of group '%s' (chain joints %s)"
                                            % (self.tip, group_name, movable))
         self.chain = kdl.Chain()
         segments = []

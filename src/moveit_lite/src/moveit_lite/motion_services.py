@@ -18,7 +18,7 @@ from moveit_msgs.srv import (GetCartesianPath, GetCartesianPathResponse, GetMoti
 from visualization_msgs.msg import Marker, MarkerArray
 
 from moveit_lite import conversions as cv
-from moveit_lite.errors import ErrorCode, FrameError, StateError
+from moveit_lite.errors import ErrorCode, FrameError, ModelError, StateError
 from moveit_lite.goal_constraints import GoalError, JointGoal, goals_of
 from moveit_lite.planner import PLANNERS, planner_name
 from moveit_lite.planning_pipeline import MotionRequest
@@ -39,6 +39,12 @@ def _finite_pose(pose, what):
         raise RequestError(ErrorCode.INVALID_GOAL_CONSTRAINTS, "%s is not finite: %s" % (what, values))
     if math.sqrt(o.x ** 2 + o.y ** 2 + o.z ** 2 + o.w ** 2) < 1e-6:
         raise RequestError(ErrorCode.INVALID_GOAL_CONSTRAINTS, "%s has a zero quaternion" % what)
+
+
+def _code(error):
+    """MoveItErrorCodes value of a refusal: a RequestError's own, INVALID_LINK_NAME for a link the group's
+    chain does not end in (ModelError)."""
+    return error.code if isinstance(error, RequestError) else ErrorCode.INVALID_LINK_NAME
 
 
 class MotionServices:
@@ -112,9 +118,9 @@ class MotionServices:
         try:
             with self.node.lock:
                 outcome, state = self._plan(r)
-        except RequestError as e:
-            res.error_code = MoveItErrorCodes(val=e.code)
-            rospy.logwarn("plan for '%s' refused (%s): %s", r.group_name, ErrorCode.name(e.code), e)
+        except (RequestError, ModelError) as e:
+            res.error_code = MoveItErrorCodes(val=_code(e))
+            rospy.logwarn("plan for '%s' refused (%s): %s", r.group_name, ErrorCode.name(_code(e)), e)
             return res, str(e)
         res.trajectory_start = self.node.robot_state_msg(state)
         res.error_code, res.planning_time = MoveItErrorCodes(val=outcome.error_code), outcome.planning_time
@@ -174,9 +180,9 @@ class MotionServices:
                 timeout = r.timeout.to_sec() if r.timeout.to_sec() > 0 else None
                 out = self.pipeline.ik(r.group_name, pose, state, MotionRequest(link=link), r.avoid_collisions, 1,
                                        timeout)
-        except RequestError as e:
-            rospy.logwarn("compute_ik refused (%s): %s", ErrorCode.name(e.code), e)
-            res.error_code.val = e.code
+        except (RequestError, ModelError) as e:
+            rospy.logwarn("compute_ik refused (%s): %s", ErrorCode.name(_code(e)), e)
+            res.error_code.val = _code(e)
             return res
         res.error_code.val = out.error_code
         if out.success:
@@ -205,10 +211,10 @@ class MotionServices:
                     ps.header.stamp = rospy.Time.now()
                     res.pose_stamped.append(ps)
                     res.fk_link_names.append(link)
-        except RequestError as e:
-            rospy.logwarn("compute_fk refused (%s): %s", ErrorCode.name(e.code), e)
+        except (RequestError, ModelError) as e:
+            rospy.logwarn("compute_fk refused (%s): %s", ErrorCode.name(_code(e)), e)
             res.pose_stamped, res.fk_link_names = [], []
-            res.error_code.val = e.code
+            res.error_code.val = _code(e)
             return res
         res.error_code.val = ErrorCode.SUCCESS
         return res
@@ -229,9 +235,9 @@ class MotionServices:
                              for i, wp in enumerate(req.waypoints)]
                 out = self.pipeline.cartesian(req.group_name, state, waypoints, req.max_step, req.jump_threshold,
                                               req.avoid_collisions, MotionRequest(link=link))
-        except RequestError as e:
-            rospy.logwarn("compute_cartesian_path refused (%s): %s", ErrorCode.name(e.code), e)
-            res.error_code.val = e.code
+        except (RequestError, ModelError) as e:
+            rospy.logwarn("compute_cartesian_path refused (%s): %s", ErrorCode.name(_code(e)), e)
+            res.error_code.val = _code(e)
             return res
         res.error_code.val, res.fraction = out.error_code, out.fraction
         if out.fraction < 1.0:

@@ -10,7 +10,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from tf import transformations as tft
 
-from moveit_lite.exceptions import MoveItCommanderException
+from moveit_lite.errors import ModelError
 
 
 @dataclass
@@ -120,9 +120,9 @@ class RobotModel:
         return [n for n, j in self.joints.items() if j.movable]
 
     def group(self, name):
-        """The Group called ``name``; raises MoveItCommanderException naming the known groups otherwise."""
+        """The Group called ``name``; raises ModelError naming the known groups otherwise."""
         if name not in self.groups:
-            raise MoveItCommanderException("unknown planning group '%s' (known: %s)" % (name, ", ".join(sorted(self.groups))))
+            raise ModelError("unknown planning group '%s' (known: %s)" % (name, ", ".join(sorted(self.groups))))
         return self.groups[name]
 
     def chain(self, tip, base=None):
@@ -132,7 +132,7 @@ class RobotModel:
         link = tip
         while link != base:
             if link not in self.parent_joint:
-                raise MoveItCommanderException("link '%s' is not below '%s' in the URDF" % (tip, base))
+                raise ModelError("link '%s' is not below '%s' in the URDF" % (tip, base))
             joint = self.parent_joint[link]
             joints.append(joint)
             link = joint.parent
