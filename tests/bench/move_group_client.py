@@ -45,8 +45,9 @@ GOAL_ORIENTATION_TOLERANCE = 1e-3    # rad, about each axis
 @contextlib.contextmanager
 def private_move_group(overrides=None, timeout=120.0):
     """Start a ROS master + move_group (move_group_alone.launch) on a free port, point this process at it
-    (ROS_MASTER_URI, a rospy node) and yield the launch log's path once /move_group and /apply_planning_scene are up.
-    Everything started is stopped on the way out, on errors and Ctrl-C too.
+    (ROS_MASTER_URI, a rospy node) and yield the launch log's path once move_group's scene services are up
+    (MoveGroupClient waits for the action). Everything started is stopped on the way out, on errors, Ctrl-C and
+    SIGTERM too.
 
     ``overrides``: moveit_lite planning settings ({key: value}) move_group takes over moveit_lite.yaml."""
     port = free_port()

@@ -277,7 +277,10 @@ class MotionServices:
 
     # ---- display
     def publish_path_marker(self, group, start_state, traj):
-        """The planned path of ``group``'s end effector (planning frame) as a line strip, for rviz."""
+        """The planned path of ``group``'s end effector (planning frame) as a line strip, for rviz; only while
+        someone subscribes (FK of every trajectory point costs more than the plan itself)."""
+        if self.path_marker_pub.get_num_connections() == 0:
+            return
         link = self.model.group(group).end_effector_link or self.model.groups["arm"].end_effector_link
         m = Marker(type=Marker.LINE_STRIP, action=Marker.ADD, ns="planned_path", id=0)
         m.header.frame_id = self.model.planning_frame
