@@ -42,7 +42,7 @@
 
   <node name="navigation_server" pkg="navigation_server" type="navigation_server" output="screen"/>
 
-  <!-- Nodes B and C come back when they die (issue 7): Node A waits for the server and resends its goal. -->
+  <!-- Nodes B and C come back when they die: Node A waits for the server and resends its goal. -->
   <node name="node_b" pkg="node_b_detection" type="node_b" output="screen" respawn="true" respawn_delay="1">
     <rosparam command="load" file="$(find node_b_detection)/config/detection.yaml"/>
   </node>

@@ -11,7 +11,7 @@
   <arg name="camera_rate" default="6.0"/>
   <!-- the world description; empty = tiago_sim's data/world.yaml -->
   <arg name="world_file" default=""/>
-  <!-- fault injection (issue 7; sim/README.md), all off by default, each reproducible from the seed -->
+  <!-- fault injection (sim/README.md), all off by default, each reproducible from the seed -->
   <arg name="camera_drop_rate" default="0.0"/>   <!-- 0..1: probability a due camera frame is not published -->
   <arg name="tag_jitter" default="0.0"/>         <!-- m / rad σ of the tag quads' pose error per frame -->
   <arg name="laser_spurious" default="0"/>       <!-- 0..2 extra r 0.05 m obstacles between the cylinders -->

@@ -1,7 +1,7 @@
 <?xml version="1.0"?>
 <!-- TIAGo (tiago-arm, wrist-2010, schunk-ft, pal-gripper) with primitive shapes, for PyBullet, robot_state_publisher
      and the motion planner alike: the single robot model of the workspace.
-     Joint origins, axes, position and velocity limits: /work/shared/facts/tiago.md (PAL Robotics' tiago_description).
+     Joint origins, axes, position and velocity limits: the course facts on TIAGo (PAL Robotics' tiago_description).
      Efforts: PAL's tiago_description values (N / N m). Shapes: the facts' primitive table (approximate hulls); base
      collision cylinder uses the footprint radius 0.27 m. Masses are plausible estimates (the sim drives the base
      kinematically, so only the arm/head masses matter, for the position controllers). Frame links carry a 1 g

@@ -1,5 +1,5 @@
 # The course world `ias_lab_room_full_tables` (Intelligent Robotics 2023/24, Assignment 2), from
-# /work/shared/facts/world.md. All poses in the Gazebo world frame (metres, radians); map = world + (6.58, -1.37).
+# the course facts on its world. All poses in the Gazebo world frame (metres, radians); map = world + (6.58, -1.37).
 # Loaded by tiago_sim.world_model.load_world, which rejects a malformed file naming the bad entry.
 # Shapes: box {size: [x, y, z]}; cylinder {radius, length}; hex_prism {radius (circumradius), z_min, z_max};
 # tri_prism {run (x), rise (z), width (y), x_min, z_min} (right triangle, slanted face descending towards +x).
