@@ -1,4 +1,4 @@
-"""Fault injection (issue 7): the configuration, its validation and the seeded random draws of each fault.
+"""Fault injection: the configuration, its validation and the seeded random draws of each fault.
 
 Every fault is off by default and draws from its own numpy Generator seeded with ``(seed, offset)`` (a
 SeedSequence of the run's seed and a per-fault constant), so turning one fault on never changes another's

@@ -113,7 +113,7 @@ object_half_heights: {1: 0.053, 2: 0.025, 3: 0.025}
 timeouts: {move_detect: 180.0, detection: 3.0, glance: 3.0, manipulation: 400.0, server_wait_wall: 120.0, head: 20.0,
            human_wait_wall: 120.0, report_truth_wall: 10.0}
 
-# Recovery (issue 7). An action server that dies mid-goal (Node B/C are respawned by mission.launch) is waited for
+# Recovery. An action server that dies mid-goal (Node B/C are respawned by mission.launch) is waited for
 # and the goal resent, at most this many times per goal.
 servers: {max_resends: 3}
 # Target not seen at a table side where it was expected (recovery.sweep_reason: no tag at all, seen before within

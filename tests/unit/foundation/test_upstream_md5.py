@@ -1,7 +1,7 @@
 """The workspace's interface packages are wire-compatible with upstream ROS 1.
 
 Each generated Python class must carry the md5 sum that genmsg computes for the upstream definition
-(the sums are those of /work/shared/facts/upstream_md5.md, copied here as data): moveit_msgs 0.11.4,
+(the sums are those of the upstream sources, computed with genmsg and copied here as data): moveit_msgs 0.11.4,
 apriltag_ros, control_msgs, gazebo_ros_link_attacher. octomap_msgs/OctomapWithPose and
 object_recognition_msgs/ObjectType are checked through the moveit_msgs types that embed them
 (PlanningSceneWorld, CollisionObject, ...). A second group round-trips filled-in moveit_msgs messages

@@ -1,4 +1,4 @@
-"""Fault injection (issue 7) in tiago_sim and sim_node's parameter validation, without ROS: each fault off
+"""Fault injection in tiago_sim and sim_node's parameter validation, without ROS: each fault off
 leaves the simulation as it was, each fault on has its measurable effect with the expected statistics, and
 a seed reproduces it."""
 import contextlib

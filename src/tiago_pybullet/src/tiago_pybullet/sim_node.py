@@ -11,7 +11,7 @@ subscribers (the count of rendered frames is on /sim/camera_frames, 1 Hz, for te
 goes, half size and JPEG-compressed, to /xtion/rgb/image_raw/compressed while that has subscribers (rosbag):
 a subscriber there does not switch the camera on, so a bag holds the frames the mission looked at.
 
-Faults (issue 7, :mod:`tiago_sim.faults`) are applied by the simulation; a dropped camera frame is neither
+Faults (:mod:`tiago_sim.faults`) are applied by the simulation; a dropped camera frame is neither
 rendered nor published, and fault events (grasp slips) go to this node's log only.
 
 Speed (rtf 0): the loop publishes without rospy's per-message GIL yield (:mod:`~tiago_pybullet.publish_yield`),
