@@ -7,6 +7,7 @@ from moveit_msgs.msg import AttachedCollisionObject, CollisionObject, PlanningSc
 from shape_msgs.msg import Mesh, SolidPrimitive
 from tf import transformations as tft
 
+from moveit_lite import conversions as cv
 from moveit_lite import scene_messages
 from moveit_lite.errors import ErrorCode
 from moveit_lite.planning_scene import SceneError
@@ -40,22 +41,8 @@ def p():
 
 
 def _frames(pipeline, state):
-    return lambda ps: pipeline.link_pose(ps.header.frame_id, state) @ _matrix(ps.pose) \
-        if ps.header.frame_id in pipeline.model.links and ps.header.frame_id != "base_footprint" else _matrix(ps.pose)
-
-
-def _matrix(pose):
-    from moveit_lite import conversions as cv
-    return cv.pose_to_matrix(pose)
-
-
-def _collides_at(pipeline, state, xyz):
-    """True when a 2 cm probe box at ``xyz`` touches something attached or in the world (via the arm's state)."""
-    pipeline.scene.add("probe", 1, [0.02] * 3, tft.translation_matrix(xyz))
-    try:
-        return bool(pipeline.state_collisions(state))
-    finally:
-        pipeline.scene.remove("probe")
+    """The node's ``to_planning_frame`` for these tests: a robot link's pose by FK, an empty frame is base_footprint."""
+    return lambda ps: pipeline.link_pose(ps.header.frame_id or "base_footprint", state) @ cv.pose_to_matrix(ps.pose)
 
 
 def test_object_of_two_boxes_blocks_the_arm_at_both(p):

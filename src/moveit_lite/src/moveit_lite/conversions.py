@@ -7,8 +7,13 @@ from tf import transformations as tft
 from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
 
 
-def identity():
-    return np.eye(4)
+def pose_problem(pose):
+    """Why a geometry_msgs/Pose cannot be used (a value that is not finite), or None."""
+    p, o = pose.position, pose.orientation
+    values = [p.x, p.y, p.z, o.x, o.y, o.z, o.w]
+    if not all(np.isfinite(values)):
+        return "has a value that is not finite: %s" % values
+    return None
 
 
 def pose_to_matrix(pose):

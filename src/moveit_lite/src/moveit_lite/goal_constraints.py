@@ -36,8 +36,7 @@ class PoseGoal:
     pose: np.ndarray             # 4x4 target of the link in the planning frame
     position_tolerance: float    # m
     orientation_tolerance: float  # rad
-    position_only: bool = False
-    orientation_only: bool = False
+    position_only: bool = False  # an orientation-only goal has a position tolerance so large any position passes
 
 
 def _finite(values, what):
@@ -113,7 +112,7 @@ def pose_goal(constraints, known_links, current_link_pose, to_planning_frame):
         # the offset point of the link is to be at ``position``: the link's origin goes there minus the rotated offset
         T[:3, 3] = position - T[:3, :3] @ np.array([off.x, off.y, off.z])
         position_tolerance = max(1e-6, position_tolerance)
-    return PoseGoal(link, T, position_tolerance, orientation_tolerance, position_only=not ocs, orientation_only=not pcs)
+    return PoseGoal(link, T, position_tolerance, orientation_tolerance, position_only=not ocs)
 
 
 def goals_of(request_constraints, group_joints, known_links, current_link_pose, to_planning_frame):

@@ -33,10 +33,10 @@ class RequestError(Exception):
 
 
 def _finite_pose(pose, what):
-    p, o = pose.position, pose.orientation
-    values = [p.x, p.y, p.z, o.x, o.y, o.z, o.w]
-    if not all(math.isfinite(v) for v in values):
-        raise RequestError(ErrorCode.INVALID_GOAL_CONSTRAINTS, "%s is not finite: %s" % (what, values))
+    problem = cv.pose_problem(pose)
+    if problem:
+        raise RequestError(ErrorCode.INVALID_GOAL_CONSTRAINTS, "%s %s" % (what, problem))
+    o = pose.orientation
     if math.sqrt(o.x ** 2 + o.y ** 2 + o.z ** 2 + o.w ** 2) < 1e-6:
         raise RequestError(ErrorCode.INVALID_GOAL_CONSTRAINTS, "%s has a zero quaternion" % what)
 
@@ -265,9 +265,8 @@ class MotionServices:
             c.body_type_1 = ContactInformation.WORLD_OBJECT if a.startswith("object ") else ContactInformation.ROBOT_LINK
             c.body_type_2 = ContactInformation.WORLD_OBJECT if b.startswith("object ") else ContactInformation.ROBOT_LINK
             res.contacts.append(c)
-        lo_ok = all(self.model.within_limits([n], [v], tol=1e-3) for n, v in state.items() if n in self.model.joints
-                    and self.model.joints[n].movable)
-        res.valid = not pairs and lo_ok
+        movable = [n for n in state if n in self.model.joints and self.model.joints[n].movable]
+        res.valid = not pairs and self.model.within_limits(movable, [state[n] for n in movable], tol=1e-3)
         return res
 
     def _on_query(self, _req):

@@ -11,6 +11,7 @@ execution_services); this one holds what they share: the current state from /joi
 import math
 import threading
 
+import numpy as np
 import rospy
 import tf2_ros
 from geometry_msgs.msg import Pose
@@ -82,7 +83,7 @@ class MoveGroupNode:
         """Pose (4x4) of ``frame`` in the planning frame: a robot link by FK of ``state``, anything else by tf2."""
         frame = (frame or self.model.planning_frame).lstrip("/")
         if frame == self.model.planning_frame:
-            return cv.identity()
+            return np.eye(4)
         if frame in self.model.links:
             return self.pipeline.link_pose(frame, state)
         try:

@@ -6,8 +6,6 @@ the current one), and the reverse: the scene as moveit_msgs for GetPlanningScene
 Frames: ``to_planning_frame(PoseStamped) -> 4x4`` is the node's transform (robot links by FK, others by tf2);
 it raises for a frame it cannot relate.
 """
-import math
-
 import numpy as np
 from geometry_msgs.msg import Pose, PoseStamped
 from moveit_msgs.msg import (AttachedCollisionObject, CollisionObject, PlanningScene, PlanningSceneComponents,
@@ -29,13 +27,12 @@ def _is_zero_pose(pose):
 
 def _matrix(pose, what):
     """4x4 of a Pose; an unset orientation is the identity; NaN or a zero-length quaternion is refused."""
-    p, o = pose.position, pose.orientation
-    values = [p.x, p.y, p.z, o.x, o.y, o.z, o.w]
-    if not all(math.isfinite(v) for v in values):
-        raise SceneError("%s has a value that is not finite: %s" % (what, values))
+    problem = cv.pose_problem(pose)
+    if problem:
+        raise SceneError("%s %s" % (what, problem))
     if _is_zero_pose(pose):
         out = np.eye(4)
-        out[:3, 3] = values[:3]
+        out[:3, 3] = [pose.position.x, pose.position.y, pose.position.z]
         return out
     return cv.pose_to_matrix(pose)
 
@@ -97,15 +94,15 @@ def apply_attached_object(scene, msg, link_pose, to_planning_frame, default_touc
     if not obj.id:
         raise SceneError("an object to attach needs an id")
     link = msg.link_name
-    touch = set(msg.touch_links or default_touch_links) | {link}
-    to_link = np.linalg.inv(link_pose(link)) if link in scene.collision.link_index else None
+    if link not in scene.collision.link_index:
+        raise SceneError("cannot attach '%s': unknown link '%s'" % (obj.id, link))
+    touch = sorted(set(msg.touch_links or default_touch_links) | {link})
+    held_at = link_pose(link)
     if obj.primitives or obj.meshes or obj.planes:
-        if to_link is None:
-            raise SceneError("cannot attach '%s': unknown link '%s'" % (obj.id, link))
-        scene.attach(obj.id, link, sorted(touch), link_pose(link), primitives_of(obj),
-                     to_link @ object_pose(obj, to_planning_frame))
+        scene.attach(obj.id, link, touch, held_at, primitives_of(obj),
+                     np.linalg.inv(held_at) @ object_pose(obj, to_planning_frame))
     else:
-        scene.attach(obj.id, link, sorted(touch), link_pose(link) if to_link is not None else None)
+        scene.attach(obj.id, link, touch, held_at)
     return "attached '%s' to %s" % (obj.id, link)
 
 
