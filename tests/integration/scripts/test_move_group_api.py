@@ -174,6 +174,24 @@ class TestMoveGroupApi(unittest.TestCase):
         state, _, text = self.go(UNFOLD)       # and it serves the next request
         self.assertEqual(state, GoalStatus.SUCCEEDED, text)
 
+    def test_path_constraints_reach_the_planner(self):
+        """A joint path constraint on the torso: a goal inside it is planned and every point keeps it, a goal
+        outside it is refused with GOAL_VIOLATES_PATH_CONSTRAINTS."""
+        bound = JointConstraint(joint_name="torso_lift_joint", position=0.25, tolerance_above=0.11,
+                                tolerance_below=0.11, weight=1.0)
+        for goal_values, code in ((UNFOLD, MoveItErrorCodes.SUCCESS),
+                                  ([0.05] + UNFOLD[1:], MoveItErrorCodes.GOAL_VIOLATES_PATH_CONSTRAINTS)):
+            goal = joint_goal(goal_values)
+            goal.planning_options.plan_only = True
+            goal.request.path_constraints.joint_constraints = [bound]
+            self.move.send_goal_and_wait(goal, rospy.Duration(60))
+            result = self.move.get_result()
+            self.assertEqual(result.error_code.val, code, self.move.get_goal_status_text())
+            traj = result.planned_trajectory.joint_trajectory
+            for point in traj.points:
+                torso = point.positions[traj.joint_names.index("torso_lift_joint")]
+                self.assertTrue(0.14 - 1e-9 <= torso <= 0.36 + 1e-9, torso)
+
     def test_bad_trajectories_are_refused_before_anything_moves(self):
         empty = ExecuteTrajectoryGoal(trajectory=RobotTrajectory())
         self.execute.send_goal_and_wait(empty, rospy.Duration(30))

@@ -121,11 +121,17 @@ class TestMoveItExecution(unittest.TestCase):
         target.header.frame_id = "base_footprint"
         target.pose = pose
         target.pose.position.z -= 0.05
+        # rviz's view of the plan: the tool path as a line strip ending at the target, drawn while someone
+        # subscribes (as rviz does)
+        paths = []
+        sub = rospy.Subscriber("/move_group/display_planned_path_markers", MarkerArray, paths.append)
+        wait_for(lambda: sub.get_num_connections() > 0, 30.0, "a connection to the path markers")
         g.set_pose_target(target)
         self.assertTrue(g.go(wait=True))
         g.clear_pose_targets()
-        # rviz's view of the plan: the tool path as a line strip ending at the target
-        path = rospy.wait_for_message("/move_group/display_planned_path_markers", MarkerArray, timeout=10.0)
+        wait_for(lambda: paths, 10.0, "the planned path's marker")
+        sub.unregister()
+        path = paths[-1]
         end = path.markers[0].points[-1]
         self.assertGreater(len(path.markers[0].points), 1)
         self.assertLess(np.linalg.norm([end.x - pose.position.x, end.y - pose.position.y, end.z - pose.position.z]),

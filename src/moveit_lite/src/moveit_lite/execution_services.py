@@ -9,12 +9,12 @@ in a terminal state whose text says why.
 import math
 import threading
 
-import actionlib
 import rospy
 from moveit_msgs.msg import (ExecuteTrajectoryAction, ExecuteTrajectoryFeedback, ExecuteTrajectoryResult,
                              MoveGroupAction, MoveGroupFeedback, MoveGroupResult, MoveItErrorCodes)
 from std_msgs.msg import String
 
+from moveit_lite.action_server import PromptActionServer
 from moveit_lite.errors import ErrorCode
 from moveit_lite.execution import TrajectoryExecutor
 
@@ -28,9 +28,9 @@ class ExecutionServices:
         self.allowed_start_tolerance = ex.get("allowed_start_tolerance", 0.01)
         self.settle_velocity = ex.get("settle_velocity", 0.02)
         self._one_motion = threading.Lock()         # the robot runs one trajectory at a time
-        self.execute_server = actionlib.SimpleActionServer("/execute_trajectory", ExecuteTrajectoryAction,
+        self.execute_server = PromptActionServer("/execute_trajectory", ExecuteTrajectoryAction,
                                                            self._on_execute, auto_start=False)
-        self.move_server = actionlib.SimpleActionServer("/move_group", MoveGroupAction, self._on_move,
+        self.move_server = PromptActionServer("/move_group", MoveGroupAction, self._on_move,
                                                         auto_start=False)
 
     def start(self):

@@ -18,6 +18,7 @@ from moveit_msgs.srv import (GetCartesianPath, GetCartesianPathResponse, GetMoti
 from visualization_msgs.msg import Marker, MarkerArray
 
 from moveit_lite import conversions as cv
+from moveit_lite import path_constraints
 from moveit_lite.errors import ErrorCode, FrameError, ModelError, StateError
 from moveit_lite.goal_constraints import GoalError, JointGoal, goals_of
 from moveit_lite.planner import PLANNERS, planner_name
@@ -88,6 +89,13 @@ class MotionServices:
         except FrameError as e:
             raise RequestError(ErrorCode.FRAME_TRANSFORM_FAILURE, str(e))
 
+    def _path_bounds(self, constraints, group, state):
+        try:
+            return path_constraints.from_msg(constraints, group.joints, self.model.links,
+                                             lambda ps: self._frame(ps, state, "path constraint pose"))
+        except GoalError as e:
+            raise RequestError(ErrorCode.INVALID_GOAL_CONSTRAINTS, str(e))
+
     def planner(self, planner_id):
         """OMPL planner class of a request's planner_id: MoveIt's config names (ompl_planning.yaml's
         planner_configs, e.g. RRTConnectkConfigDefault), OMPL class names, '' for the default."""
@@ -144,10 +152,7 @@ class MotionServices:
                              lambda ps: self._frame(ps, state, "goal constraint pose"))
         except GoalError as e:
             raise RequestError(ErrorCode.INVALID_GOAL_CONSTRAINTS, str(e))
-        if r.path_constraints.joint_constraints or r.path_constraints.position_constraints \
-                or r.path_constraints.orientation_constraints or r.path_constraints.visibility_constraints:
-            raise RequestError(ErrorCode.INVALID_GOAL_CONSTRAINTS, "path constraints are not supported by this "
-                                                                   "planner; plan without them")
+        options.path_bounds = self._path_bounds(r.path_constraints, group, state)
         outcome = None
         for goal in goals:          # any goal reached is success, as MoveIt's goal sets
             if isinstance(goal, JointGoal):
@@ -233,8 +238,9 @@ class MotionServices:
                     raise RequestError(ErrorCode.FAILURE, "max_step must be > 0 m, got %s" % req.max_step)
                 waypoints = [self._frame(PoseStamped(header=req.header, pose=wp), state, "waypoint %d" % i)
                              for i, wp in enumerate(req.waypoints)]
+                options = MotionRequest(link=link, path_bounds=self._path_bounds(req.path_constraints, group, state))
                 out = self.pipeline.cartesian(req.group_name, state, waypoints, req.max_step, req.jump_threshold,
-                                              req.avoid_collisions, MotionRequest(link=link))
+                                              req.avoid_collisions, options)
         except (RequestError, ModelError) as e:
             rospy.logwarn("compute_cartesian_path refused (%s): %s", ErrorCode.name(_code(e)), e)
             res.error_code.val = _code(e)

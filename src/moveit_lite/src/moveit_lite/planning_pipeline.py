@@ -13,6 +13,7 @@ from moveit_lite.cartesian import cartesian_path
 from moveit_lite.collision import CollisionWorld
 from moveit_lite.errors import ErrorCode
 from moveit_lite.kinematics import GroupKinematics
+from moveit_lite.path_constraints import violation
 from moveit_lite.planner import JointSpacePlanner, PlannerSettings
 from moveit_lite.planning_scene import PlanningScene
 from moveit_lite.time_parameterization import parameterize, parameterize_along
@@ -57,6 +58,7 @@ class MotionRequest:
     link: str = None
     position_tolerance: float = None       # m the goal pose may be off (None: the kinematics config's)
     orientation_tolerance: float = None    # rad
+    path_bounds: list = None               # path constraints every state keeps (moveit_lite.path_constraints)
 
 
 class PlanningPipeline:
@@ -126,9 +128,24 @@ class PlanningPipeline:
             out[name] = float(np.clip(state.get(name, 0.0), j.lower, j.upper))
         return out
 
-    def collision_fn(self, group, state):
-        """Collision function over the group's joints with the rest of the robot fixed at ``state``."""
-        return self.collision.make_collision_fn(self.model.group(group).joints, self.full_state(state))
+    def collision_fn(self, group, state, req=None, collisions=True):
+        """``fn(q) -> True`` for values of the group's joints (the rest of the robot fixed at ``state``) in
+        collision (unless ``collisions`` is false) or, with ``req.path_bounds``, outside the request's path
+        constraints. None when there is nothing to check."""
+        joints = self.model.group(group).joints
+        full = self.full_state(state)
+        in_collision = self.collision.make_collision_fn(joints, full) if collisions else (lambda q: False)
+        bounds = req.path_bounds if req is not None else None
+        if not bounds:
+            return in_collision if collisions else None
+
+        def invalid(q):
+            return in_collision(q) or self.path_violation(bounds, {**full, **dict(zip(joints, q))}) is not None
+        return invalid
+
+    def path_violation(self, bounds, state):
+        """Why the full ``state`` (dict) breaks the path constraints ``bounds``, or None."""
+        return violation(bounds, state, self.model.frame_transform)
 
     def state_collisions(self, state):
         """Colliding pairs ('A - B') of a full robot state (dict) in the current scene."""
@@ -139,8 +156,9 @@ class PlanningPipeline:
         """Pose (4x4, planning frame) of ``link`` in ``state``."""
         return self.model.frame_transform(link, self.full_state(state))
 
-    def _start(self, group, state, check_collision=True):
-        """(clamped start vector, None) or (None, failure Outcome) for ``state`` (dict)."""
+    def _start(self, group, state, check_collision=True, req=None):
+        """(clamped start vector, None) or (None, failure Outcome) for ``state`` (dict); with ``req.path_bounds``
+        the start must keep the path constraints too."""
         joints = self.model.group(group).joints
         missing = [j for j in joints if j not in state]
         if missing:
@@ -154,6 +172,10 @@ class PlanningPipeline:
         if pairs:
             return None, Outcome(ErrorCode.START_STATE_IN_COLLISION,
                                  "start state in collision: %s" % "; ".join(pairs))
+        broken = self.path_violation(req.path_bounds, self.full_state(state)) if req and req.path_bounds else None
+        if broken:
+            return None, Outcome(ErrorCode.START_STATE_VIOLATES_PATH_CONSTRAINTS,
+                                 "start state violates the path constraints: %s" % broken)
         lo, hi, _, _ = self.model.limits(joints)
         return np.clip(q, lo, hi), None
 
@@ -174,7 +196,7 @@ class PlanningPipeline:
         req = req or MotionRequest()
         t0 = time.perf_counter()
         joints = self.model.group(group).joints
-        q0, fail = self._start(group, start_state)
+        q0, fail = self._start(group, start_state, req=req)
         if fail:
             return fail
         unknown = [j for j in goal if j not in joints]
@@ -183,7 +205,12 @@ class PlanningPipeline:
         q_goal = np.array([goal.get(j, start_state[j]) for j in joints])
         if not self.model.within_limits(joints, q_goal, tol=1e-6):
             return Outcome(ErrorCode.INVALID_GOAL_CONSTRAINTS, "joint goal outside the joint limits")
-        fn = self.collision_fn(group, start_state)
+        if req.path_bounds:
+            broken = self.path_violation(req.path_bounds, {**self.full_state(start_state), **dict(zip(joints, q_goal))})
+            if broken:
+                return Outcome(ErrorCode.GOAL_VIOLATES_PATH_CONSTRAINTS,
+                               "joint goal violates the path constraints: %s" % broken)
+        fn = self.collision_fn(group, start_state, req)
         if fn(q_goal):
             self.collision.set_joint_positions(dict(zip(joints, q_goal)))
             return Outcome(ErrorCode.GOAL_IN_COLLISION, "goal state in collision: %s" % "; ".join(self.collision.collisions()))
@@ -215,7 +242,7 @@ class PlanningPipeline:
         kin = self.kinematics(group, req.link)
         full = self.full_state(seed_state)
         target = np.linalg.inv(kin.base_transform(full)) @ pose
-        fn = self.collision_fn(group, full) if avoid_collisions else None
+        fn = self.collision_fn(group, full, req, avoid_collisions)
         seed = [full[j] for j in kin.joint_names]
         found = kin.solve(target, seed, timeout or 10 * self.ik_timeout, req.position_only, req.approximate,
                           req.position_tolerance or self.position_tolerance,
@@ -233,7 +260,7 @@ class PlanningPipeline:
         """Plan ``group`` so that its end effector (or ``req.link``) reaches ``pose`` (4x4, planning frame)."""
         req = req or MotionRequest()
         t0 = time.perf_counter()
-        q0, fail = self._start(group, start_state)
+        q0, fail = self._start(group, start_state, req=req)
         if fail:
             return fail
         settings = self.settings(req)
@@ -246,7 +273,7 @@ class PlanningPipeline:
                 return first
             lo, hi, _, _ = self.model.limits(self.model.group(group).joints)
             settings.via_states = self.via_states(group)
-            planner = JointSpacePlanner(lo, hi, self.collision_fn(group, start_state))
+            planner = JointSpacePlanner(lo, hi, self.collision_fn(group, start_state, req))
             path = planner.roadmap_path(q0, list(first.path), settings)
             if path is not None:
                 path = planner.shortcut(path, settings)
@@ -261,7 +288,7 @@ class PlanningPipeline:
         # lazily for the same reason).
         round_time = max(0.5, settings.planning_time / 4.0)
         while True:
-            out = self._plan(group, q0, list(ik.path), self.collision_fn(group, start_state), req, t0, round_time)
+            out = self._plan(group, q0, list(ik.path), self.collision_fn(group, start_state, req), req, t0, round_time)
             remaining = settings.planning_time - (time.perf_counter() - t0)
             if out.success or out.error_code not in (ErrorCode.TIMED_OUT, ErrorCode.PLANNING_FAILED) \
                     or remaining < 0.1:
@@ -285,7 +312,7 @@ class PlanningPipeline:
         full = self.full_state(start_state)
         q0 = np.array([full[j] for j in kin.joint_names])
         base_inv = np.linalg.inv(kin.base_transform(full))
-        fn = self.collision_fn(group, full) if avoid_collisions else None
+        fn = self.collision_fn(group, full, req, avoid_collisions)
         path, fraction, reason = cartesian_path(kin, q0, [base_inv @ w for w in waypoints], eef_step, jump_threshold,
                                                 fn, self.defaults.check_resolution)
         traj = self.time_path(group, path, req, along=True) if len(path) > 1 else None
