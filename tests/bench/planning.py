@@ -158,7 +158,8 @@ def run(pipeline, queries, baseline):
     times, cpu, lengths, ok = [], [], [], 0
     original = pipeline.collision_fn
     if baseline:
-        pipeline.collision_fn = lambda group, state: plain_collision_fn(
+        # the bench's queries carry no path constraints: collisions are all there is to check
+        pipeline.collision_fn = lambda group, state, req=None, collisions=True: plain_collision_fn(
             pipeline.collision, pipeline.model.group(group).joints, pipeline.full_state(state))
     try:
         for label, start, kind, goal, held, removed in queries:
