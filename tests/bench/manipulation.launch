@@ -4,11 +4,11 @@
   <arg name="rtf" default="0.0"/>
   <arg name="grasp_slip_prob" default="0.0"/>
   <arg name="config" default="$(find node_c_manipulation)/config/manipulation.yaml"/>
-  <include file="$(dirname)/../../launch/sim.launch">
+  <include file="$(find tiago_pybullet)/launch/sim.launch">
     <arg name="rtf" value="$(arg rtf)"/>
     <arg name="grasp_slip_prob" value="$(arg grasp_slip_prob)"/>
   </include>
-  <include file="$(dirname)/../../launch/move_group.launch"/>
+  <include file="$(find tiago_moveit_config)/launch/move_group.launch"/>
   <node name="node_b" pkg="node_b_detection" type="node_b" output="screen">
     <rosparam command="load" file="$(find node_b_detection)/config/detection.yaml"/>
   </node>

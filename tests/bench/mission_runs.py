@@ -1,6 +1,6 @@
 """Shared by the mission benchmarks (mission.py, faults.py): run one mission headless and judge it, and the figures.
 
-:func:`run_mission` starts ``launch/mission.launch`` on its own master (free port; Node A not required, so the
+:func:`run_mission` starts node_a_mission's ``mission.launch`` on its own master (free port; Node A not required, so the
 world stays up after it), the ground-truth watcher (ground_truth.py) on that master, and samples the CPU time of
 every process of the run; once Node A has ended (or the wall-time budget is spent: a failure) it stops the launch.
 A run succeeds when Node A's report says so AND ground truth has all three objects on their cylinders.
@@ -20,7 +20,7 @@ from dataclasses import dataclass, field, fields
 from node_a_mission.recovery import Retries
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
-LAUNCH = ROOT / "launch" / "mission.launch"
+LAUNCH = ROOT / "src" / "node_a_mission" / "launch" / "mission.launch"
 WATCHER = pathlib.Path(__file__).resolve().parent / "ground_truth.py"
 PHASES = ("navigation", "detection", "perception", "planning", "execution")
 RETRY_KEYS = tuple(f.name for f in fields(Retries))   # the report's keys, in Node A's order

@@ -5,7 +5,7 @@
        overrides: a YAML file of moveit_lite settings ({planning: {key: value}}) loaded over moveit_lite.yaml, so that
        the benchmark's set-overrides reach move_group too; empty for none. -->
   <arg name="overrides" default=""/>
-  <param name="robot_description" textfile="$(dirname)/../../sim/tiago_sim/data/tiago.urdf"/>
+  <param name="robot_description" command="rosrun tiago_pybullet robot_description"/>
   <include file="$(find tiago_moveit_config)/launch/move_group.launch"/>
   <rosparam if="$(eval overrides != '')" command="load" file="$(arg overrides)" ns="move_group/moveit_lite"/>
 </launch>

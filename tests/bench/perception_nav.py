@@ -3,7 +3,7 @@
 viewpoints) and move_base_lite (time and path length spawn -> pick table against the straight-line bound).
 
 Run:  python tests/bench/perception_nav.py [--laser-noise 0.06] [--nav-runs 2] [--parts detector,nav]
-It starts its own roscore + launch/sim.launch on a free port (rtf 0, headless), prints the figures and stops
+It starts its own roscore + tiago_pybullet's sim.launch on a free port (rtf 0, headless), prints the figures and stops
 them. Ground truth comes from /sim/model_states (benchmark only; the nodes never read it).
 """
 import argparse
@@ -166,7 +166,7 @@ def wait_for_sim_time_param(master, timeout=120.0):
         except OSError:
             pass  # the master is not up yet
         time.sleep(0.2)
-    raise RuntimeError("/use_sim_time was never set: did launch/sim.launch start?")
+    raise RuntimeError("/use_sim_time was never set: did sim.launch start?")
 
 
 def main():
@@ -180,7 +180,7 @@ def main():
     env = dict(os.environ, ROS_MASTER_URI="http://localhost:%d" % port)
     os.environ["ROS_MASTER_URI"] = env["ROS_MASTER_URI"]
     log = open("/tmp/perception_nav_bench_launch.log", "w")
-    launch = subprocess.Popen(["roslaunch", "-p", str(port), str(ROOT / "launch/sim.launch"),
+    launch = subprocess.Popen(["roslaunch", "-p", str(port), str(ROOT / "src/tiago_pybullet/launch/sim.launch"),
                                "laser_noise:=%g" % args.laser_noise], env=env, stdout=log, stderr=subprocess.STDOUT)
     try:
         import rosgraph

@@ -11,7 +11,7 @@ import subprocess
 import numpy as np
 
 ROOT = pathlib.Path(__file__).resolve().parents[3]
-CONFIG = ROOT / "launch" / "mission.rviz"
+CONFIG = ROOT / "src" / "node_a_mission" / "rviz" / "mission.rviz"
 ARTIFACTS = ROOT / "artifacts"
 SCREEN = (1280, 800)
 # The 3D panel of mission.rviz starts right of the 345 px left dock; the robot sits around its centre.

@@ -4,7 +4,7 @@
 The test looks through the camera for a few sim seconds, as the mission does at a table, then lets rosbag record
 run to its end (a fixed sim-time duration) and reads the bag: every topic rviz replays is there, the camera
 previews are the rendered frames (one per frame, none while the camera was off) and decode to the picture the
-camera showed. Then it replays the bag with launch/playback.launch into rviz under Xvfb, on a master of its own,
+camera showed. Then it replays the bag with mission_report's playback.launch into rviz under Xvfb, on a master of its own,
 and checks the screenshot shows the robot (artifact: artifacts/rviz_playback.png).
 """
 import glob
@@ -137,7 +137,7 @@ class TestRecordPlayback(unittest.TestCase):
         xvfb, display = start_xvfb()
         env = dict(os.environ, ROS_MASTER_URI=f"http://localhost:{port}", DISPLAY=display, HOME=tmp,
                    ROS_LOG_DIR=tmp)
-        launch = subprocess.Popen(["roslaunch", "-p", str(port), str(ROOT / "launch" / "playback.launch"),
+        launch = subprocess.Popen(["roslaunch", "-p", str(port), str(ROOT / "src" / "mission_report" / "launch" / "playback.launch"),
                                    f"bag:={self.bag_path}", "rate:=0.5", "loop:=true"], env=env,
                                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
         shot, pixels, img = os.path.join(tmp, "shot.png"), 0, None

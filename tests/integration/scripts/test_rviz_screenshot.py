@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Integration: rviz, started with launch/mission.rviz under Xvfb beside the simulation, shows the robot model.
+"""Integration: rviz, started with node_a_mission's rviz/mission.rviz under Xvfb beside the simulation, shows the robot model.
 
 The screenshot is kept as a test artifact in artifacts/rviz_screenshot.png (see rviz_capture for the robot test).
 """

@@ -1,4 +1,4 @@
-"""The mission launcher: runs launch/mission.launch headless and exits with the mission's outcome.
+"""The mission launcher: runs node_a_mission's mission.launch headless and exits with the mission's outcome.
 
 roslaunch exits 0 even when the required Node A failed, so this wrapper reads the mission report Node A writes
 (``<report>.json``) and exits 0 when every object was placed, 1 when the mission failed (printing Node A's one-line
@@ -107,7 +107,7 @@ def free_port():
 def launch_file():
     import rospkg
     pkg = rospkg.RosPack().get_path("node_a_mission")
-    return os.path.abspath(os.path.join(pkg, "..", "..", "launch", "mission.launch"))
+    return os.path.join(pkg, "launch", "mission.launch")
 
 
 def run(argv=None):

@@ -24,7 +24,6 @@ class NodeParams:
     camera_rate: float
     world_file: str
     faults: FaultConfig
-    publish_map_odom: bool = True    # False when a localiser (move_base_lite/localizer) owns map -> odom
 
 
 def _number(get, name, default) -> float:
@@ -80,5 +79,4 @@ def read_params(get) -> NodeParams:
         faults = FaultConfig(laser_spurious=spurious, **values)
     except ValueError as exc:
         raise ParamError(f"~{exc}") from None
-    return NodeParams(rtf, _boolean(get, "gui", False), seed, camera_rate, world_file or str(WORLD_PATH), faults,
-                      _boolean(get, "publish_map_odom", True))
+    return NodeParams(rtf, _boolean(get, "gui", False), seed, camera_rate, world_file or str(WORLD_PATH), faults)

@@ -88,8 +88,7 @@ class SimNode:
     faults (default: none; ``laser_noise`` is a shorthand used when ``faults`` is None)."""
 
     def __init__(self, rtf: float = 0.0, gui: bool = False, seed: int = 0, laser_noise: float = 0.0,
-                 camera_rate: float = 6.0, world_file: str | None = None, faults: FaultConfig | None = None,
-                 publish_map_odom: bool = True):
+                 camera_rate: float = 6.0, world_file: str | None = None, faults: FaultConfig | None = None):
         if rtf < 0 or camera_rate <= 0:
             raise ValueError(f"rtf must be >= 0 and camera_rate > 0 (got {rtf}, {camera_rate})")
         self.rtf = rtf
@@ -119,7 +118,6 @@ class SimNode:
         # test interface: how many camera frames were rendered so far (1 Hz sim time)
         self._pub_frames = rospy.Publisher("/sim/camera_frames", UInt32, queue_size=1, latch=True)
         self._tf = tf2_ros.TransformBroadcaster()
-        self._tf_static = tf2_ros.StaticTransformBroadcaster()
         limits = {n: Limit(l.lower, l.upper, l.velocity) for n, l in self.sim.robot.limits.items()}
         self.controllers = []
         for name, joints in GROUPS.items():
@@ -137,8 +135,6 @@ class SimNode:
         rospy.Service("/sim/set_model_state", SetModelState, self._on_set_model_state)
         rospy.Service("/sim/reset", Reset, self._on_reset)
         self._pub_map.publish(messages.occupancy_grid(0.0, build_grid(self.sim.world)))
-        if publish_map_odom:        # else the localiser (amcl's stand-in) publishes it
-            self._tf_static.sendTransform(messages.transform(0.0, "map", "odom"))
         self.frames_rendered = 0
         self._own_time = False                    # spin() takes rospy's time over from /clock (own_clock)
         self.profile = LoopProfile(PROFILE_PERIOD)

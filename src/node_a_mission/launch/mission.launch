@@ -3,7 +3,7 @@
        Node A is required, so roslaunch ends when the mission does. roslaunch itself exits 0 even when Node A
        failed: use `rosrun node_a_mission run_mission` for an exit status that says how the mission ended. -->
   <arg name="gui" default="false"/>            <!-- PyBullet window -->
-  <arg name="rviz" default="false"/>           <!-- rviz with launch/mission.rviz -->
+  <arg name="rviz" default="false"/>           <!-- rviz with the mission view (rviz/mission.rviz) -->
   <arg name="seed" default="0"/>               <!-- 0 = course layout; N > 0 perturbs objects, fixes the human's order -->
   <arg name="place_mode" default="laser"/>     <!-- fixed: hard-coded cylinders; laser: cylinders found by laser -->
   <arg name="rtf" default="$(eval 1 if arg('gui') else 0)"/>   <!-- real-time factor cap, 0 = as fast as possible -->
@@ -25,7 +25,7 @@
        enough that the hexagon's descent at T0 failed three times (mission bench, seed 1, laser; passed with it off). -->
   <arg name="localization" default="false"/>
 
-  <include file="$(dirname)/sim.launch">
+  <include file="$(find tiago_pybullet)/launch/sim.launch">
     <arg name="gui" value="$(arg gui)"/>
     <arg name="seed" value="$(arg seed)"/>
     <arg name="rtf" value="$(arg rtf)"/>
@@ -38,7 +38,7 @@
     <arg name="localization" value="$(arg localization)"/>
     <arg name="world_file" value="$(arg world_file)"/>
   </include>
-  <include file="$(dirname)/move_group.launch"/>
+  <include file="$(find tiago_moveit_config)/launch/move_group.launch"/>
 
   <node name="navigation_server" pkg="navigation_server" type="navigation_server" output="screen"/>
 
@@ -61,7 +61,7 @@
   </node>
 
   <include if="$(arg rviz)" file="$(dirname)/rviz.launch"/>
-  <include if="$(arg record)" file="$(dirname)/record.launch">
+  <include if="$(arg record)" file="$(find mission_report)/launch/record.launch">
     <arg name="prefix" value="$(arg report)"/>
   </include>
 </launch>

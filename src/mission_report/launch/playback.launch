@@ -1,5 +1,5 @@
 <launch>
-  <!-- Replays a mission bag (record:=true) into rviz: roslaunch launch/playback.launch bag:=/path/to/run.bag
+  <!-- Replays a mission bag (record:=true) into rviz: roslaunch mission_report playback.launch bag:=/path/to/run.bag
        The bag's /clock drives sim time; TF, scan, map, markers and plans come from the bag; the camera preview is
        decoded back onto /xtion/rgb/image_raw (half size) for rviz's camera panel. -->
   <arg name="bag"/>
@@ -10,11 +10,11 @@
   <arg if="$(arg loop)" name="loop_flag" value="--loop"/>
   <arg unless="$(arg loop)" name="loop_flag" value=""/>
   <param name="use_sim_time" value="true"/>
-  <param name="robot_description" textfile="$(dirname)/../sim/tiago_sim/data/tiago.urdf"/>
+  <param name="robot_description" command="rosrun tiago_pybullet robot_description"/>
   <node name="playback" pkg="rosbag" type="play" required="true" output="screen"
         args="--clock -r $(arg rate) -s $(arg start) $(arg loop_flag) $(arg bag)"/>
   <node name="preview_decoder" pkg="tiago_pybullet" type="preview_decoder">
     <param name="output" value="/xtion/rgb/image_raw"/>
   </node>
-  <include if="$(arg rviz)" file="$(dirname)/rviz.launch"/>
+  <include if="$(arg rviz)" file="$(find node_a_mission)/launch/rviz.launch"/>
 </launch>

@@ -1,5 +1,5 @@
 <launch>
-  <!-- rosbag of a run: what rviz needs to replay it (launch/playback.launch): TF, joints, odometry, scan, map,
+  <!-- rosbag of a run: what rviz needs to replay it (this package's playback.launch): TF, joints, odometry, scan, map,
        the camera preview (half size JPEG, only the frames the mission rendered), tag detections, the planning
        scene and planned paths, the global plan, Node A's markers, the action feedback, contacts and the log.
        The raw camera and /tag_detections_image are left out on purpose: subscribing to them would keep the

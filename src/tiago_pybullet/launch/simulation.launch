@@ -1,8 +1,7 @@
 <launch>
-  <!-- The simulated world and robot: sim_node (PyBullet + TIAGo drivers), robot_state_publisher, the course's
-       human node, and the drivers that stand on them (drivers.launch: AprilTag detector, move_base_lite).
-       roslaunch launch/sim.launch gui:=true   then e.g.
-       rostopic pub -r 10 /mobile_base_controller/cmd_vel geometry_msgs/Twist '{linear: {x: 0.3}}' -->
+  <!-- The simulated world and robot alone: sim_node (PyBullet and TIAGo's drivers: controllers, camera, laser,
+       odometry, link attacher) and robot_state_publisher, with the URDF on robot_description. The navigation and
+       the detector that stand on it are in sim.launch, the course's entry points in tiago_iaslab_simulation. -->
   <arg name="gui" default="false"/>
   <!-- real-time factor cap: 0 = as fast as possible (headless default), 1 with the GUI -->
   <arg name="rtf" default="$(eval 1.0 if arg('gui') else 0.0)"/>
@@ -17,12 +16,9 @@
   <arg name="laser_spurious" default="0"/>       <!-- 0..2 extra r 0.05 m obstacles between the cylinders -->
   <arg name="grasp_slip_prob" default="0.0"/>    <!-- 0..1: an attachment releases 0.5-3 s after attach; each object slips once at most -->
   <arg name="odom_drift" default="0.0"/>         <!-- odometry scale error, fraction of distance and angle -->
-  <!-- laser localisation (move_base_lite/localizer, amcl's stand-in) owns map -> odom; false: sim_node publishes
-       it as the identity, i.e. the robot trusts its odometry -->
-  <arg name="localization" default="false"/>
 
   <param name="/use_sim_time" value="true"/>
-  <param name="robot_description" textfile="$(dirname)/../sim/tiago_sim/data/tiago.urdf"/>
+  <param name="robot_description" command="rosrun tiago_pybullet robot_description"/>
 
   <node name="sim_node" pkg="tiago_pybullet" type="sim_node" output="screen" required="true">
     <param name="gui" value="$(arg gui)"/>
@@ -36,22 +32,12 @@
     <param name="laser_spurious" value="$(arg laser_spurious)"/>
     <param name="grasp_slip_prob" value="$(arg grasp_slip_prob)"/>
     <param name="odom_drift" value="$(arg odom_drift)"/>
-    <param name="publish_map_odom" value="$(eval not arg('localization'))"/>
   </node>
-  <node if="$(arg localization)" name="localizer" pkg="move_base_lite" type="localizer" output="screen">
-    <rosparam command="load" file="$(find move_base_lite)/config/localizer.yaml"/>
-  </node>
-  <!-- publish_frequency (Hz of sim time) of the arm's, head's and torso's TF: Debian's robot_state_publisher asks
-       the master for tf_prefix (two XML-RPC calls, each a new connection) with every TF message it publishes, and six
-       nodes parse each message. At 60 (it managed ~37 from /joint_states' 60) that was ~300 calls a wall second at
-       the mission's speed, and the master's CPU rivalled move_base's. The TF users (Node B's camera -> base at an
-       image's stamp, with the head still) interpolate between messages; base -> odom comes from sim_node at 60 Hz. -->
+  <!-- publish_frequency (Hz of sim time) of the arm's, head's and torso's TF. Debian's robot_state_publisher asks
+       the master for tf_prefix with every TF message it publishes (two XML-RPC calls), and six nodes parse each
+       message: 20 Hz keeps the master's CPU small. The TF users (Node B's camera -> base at an image's stamp, with
+       the head still) interpolate between messages; base -> odom comes from sim_node at 60 Hz. -->
   <node name="robot_state_publisher" pkg="robot_state_publisher" type="robot_state_publisher">
     <param name="publish_frequency" value="20.0"/>
   </node>
-  <node name="human_node" pkg="tiago_iaslab_simulation" type="human_node" output="screen">
-    <param name="seed" value="$(arg seed)"/>
-  </node>
-
-  <include file="$(dirname)/drivers.launch"/>
 </launch>
