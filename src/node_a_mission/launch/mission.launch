@@ -19,10 +19,9 @@
   <arg name="grasp_slip_prob" default="0.0"/>
   <arg name="odom_drift" default="0.0"/>
   <arg name="world_file" default=""/>
-  <!-- laser localisation on the map (amcl's stand-in, move_base_lite/localizer): corrects odometry drift
-       (odom_drift). Off by default: the simulated odometry is exact without the fault, and the localiser's
-       pose-dependent bias of 1-3 cm (the map's 5 cm cells) moved the obstacles Node A remembers from earlier views
-       enough that the hexagon's descent at T0 failed three times (mission bench, seed 1, laser; passed with it off). -->
+  <!-- laser localisation on the map (amcl's stand-in, move_base_lite's localizer) corrects odometry drift
+       (odom_drift); false: the robot trusts its odometry, exact in the simulation without the fault
+       (docs/decisions.md says why that is the default) -->
   <arg name="localization" default="false"/>
 
   <include file="$(find tiago_pybullet)/launch/sim.launch">
@@ -49,16 +48,15 @@
   <node name="node_c" pkg="node_c_manipulation" type="node_c" output="screen" respawn="true" respawn_delay="1">
     <param name="config" value="$(find node_c_manipulation)/config/manipulation.yaml"/>
   </node>
-  <!-- Adds the objects' final positions (ground truth) to Node A's report, so Node A never reads /sim/*. -->
-  <node name="mission_report_truth" pkg="mission_report" type="mission_report_truth" output="log">
-    <param name="world" value="$(arg world_file)"/>
-  </node>
-  <node name="node_a" pkg="node_a_mission" type="node_a" output="screen" required="$(arg node_a_required)">
-    <param name="config" value="$(find node_a_mission)/config/mission.yaml"/>
-    <param name="place_mode" value="$(arg place_mode)"/>
-    <param name="report" value="$(arg report)"/>
-    <param name="seed" value="$(arg seed)"/>
-  </node>
+  <!-- Adds the objects' start and final positions (ground truth) and the world to Node A's report picture, so
+       Node A never reads /sim/* nor the world file. -->
+  <node name="mission_report_truth" pkg="mission_report" type="mission_report_truth" output="log"/>
+  <include file="$(find node_a_mission)/launch/node_a.launch">
+    <arg name="place_mode" value="$(arg place_mode)"/>
+    <arg name="report" value="$(arg report)"/>
+    <arg name="seed" value="$(arg seed)"/>
+    <arg name="required" value="$(arg node_a_required)"/>
+  </include>
 
   <include if="$(arg rviz)" file="$(dirname)/rviz.launch"/>
   <include if="$(arg record)" file="$(find mission_report)/launch/record.launch">

@@ -5,16 +5,13 @@ object to its cylinder, the held object's pose in the tool frame and the landing
 Frames: model poses from /sim/model_states are in the world frame; map = world + MAP_OFFSET; metres, radians.
 """
 import math
-import os
 import time
 
 import actionlib
 import numpy as np
-import rospkg
 import rospy
 import tf2_geometry_msgs  # noqa: F401  (PoseStamped transforms)
 import tf2_ros
-import yaml
 from control_msgs.msg import FollowJointTrajectoryAction, FollowJointTrajectoryGoal
 from gazebo_ros_link_attacher.srv import Attach, AttachRequest
 from geometry_msgs.msg import Pose, PoseStamped
@@ -25,10 +22,11 @@ from tiago_pybullet.srv import SetModelState
 from trajectory_msgs.msg import JointTrajectoryPoint
 
 from node_a_mission.place import docking_pose, place_point
+from node_a_mission.settings import package_defaults
 from perception_nav_truth import (OBJECT_OF_TAG, map_to_world, model_states, move_joints, place_robot_map,
                                   pose_matrix, world_to_map, world_to_map_matrix)
 
-MISSION = yaml.safe_load(open(os.path.join(rospkg.RosPack().get_path("node_a_mission"), "config", "mission.yaml")))
+MISSION = package_defaults()
 SIDE = {1: 0, 2: 2, 3: 3}                        # table waypoint index facing each object
 MODEL = {1: "Hexagon", 2: "Triangle", 3: "cube"}
 CYLINDER = {1: (12.587, -0.354), 2: (11.587, -0.354), 3: (10.587, -0.354)}   # blue, green, red (map)
@@ -98,9 +96,9 @@ def lay_on_side(tag_id, map_xy, axis_yaw):
 
 def go_to_table_side(tag_id):
     """Teleport the robot to the table waypoint facing object ``tag_id`` and look down at the table."""
-    x, y, yaw = MISSION["table_waypoints"][SIDE[tag_id]]
+    x, y, yaw = MISSION.table_waypoints[SIDE[tag_id]]
     place_robot_map(x, y, math.radians(yaw))
-    move_joints("head_controller", ["head_1_joint", "head_2_joint"], MISSION["head_table"], duration=1.5)
+    move_joints("head_controller", ["head_1_joint", "head_2_joint"], MISSION.head_table, duration=1.5)
     rospy.sleep(0.5)
 
 
@@ -194,9 +192,9 @@ def to_base(tf_buffer, x, y, z):
 def dock_and_place_goal(tf_buffer, tag_id):
     """Carry the held object to its cylinder's docking pose; returns the PLACE goal Node A sends there."""
     cx, cy = CYLINDER[tag_id]
-    carry_to(tag_id, *docking_pose((cx, cy), MISSION["docking_standoff"], math.radians(MISSION["docking_yaw"])))
+    carry_to(tag_id, *docking_pose((cx, cy), MISSION.docking_standoff, math.radians(MISSION.docking_yaw)))
     c = to_base(tf_buffer, cx, cy, CYL_H).pose.position
-    point = place_point((c.x, c.y), CYL_H, MISSION["object_half_heights"][tag_id], MISSION["place_clearance"])
+    point = place_point((c.x, c.y), CYL_H, MISSION.object_half_heights[tag_id], MISSION.place_clearance)
     goal = ManipulationGoal(mode=ManipulationGoal.PLACE, target_id=tag_id)
     goal.place_pose.header.frame_id = "base_footprint"
     goal.place_pose.pose.position.x, goal.place_pose.pose.position.y, goal.place_pose.pose.position.z = point

@@ -4,20 +4,17 @@ import os
 import tempfile
 import time
 
-import rospkg
 import rospy
-import yaml
 
 from node_a_mission.mission import Mission
 from node_a_mission.report import MissionReport
+from node_a_mission.settings import package_defaults
 
 
 def mission_for(object_id, servers):
     """A fixed-mode Mission working on ``object_id``, once ``servers`` (its clients' attribute names, e.g.
     ``["detection"]``) and the head controller are up."""
-    with open(os.path.join(rospkg.RosPack().get_path("node_a_mission"), "config", "mission.yaml")) as f:
-        cfg = yaml.safe_load(f)
-    m = Mission(cfg, "fixed", os.path.join(tempfile.mkdtemp(), "report"))
+    m = Mission(package_defaults(place_mode="fixed", report=os.path.join(tempfile.mkdtemp(), "report")))
     for name in servers:
         getattr(m, name).wait_for_server("test start")     # raises ServerLost when absent
     assert m.head.wait_for_server(rospy.Duration(60.0)), "no head controller"

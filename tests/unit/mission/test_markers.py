@@ -7,12 +7,12 @@ from visualization_msgs.msg import Marker
 
 from node_a_mission import markers, waypoints
 
-CFG = {"safe_waypoints": [[6.75, 0.0, -90], [8.95, -1.85, -90]],
-       "table_waypoints": [[8.10, -2.01, -90], [8.92, -2.98, 180]]}
+WAYPOINTS = waypoints.Waypoints(safe=[(6.75, 0.0, -math.pi / 2), (8.95, -1.85, -math.pi / 2)],
+                                table=[(8.10, -2.01, -math.pi / 2), (8.92, -2.98, math.pi)])
 
 
 def test_an_arrow_and_a_label_per_waypoint():
-    wp = waypoints.from_config(CFG)
+    wp = WAYPOINTS
     ms = markers.waypoint_markers(wp.safe, wp.table)
     arrows = [m for m in ms if m.type == Marker.ARROW]
     labels = [m for m in ms if m.type == Marker.TEXT_VIEW_FACING]

@@ -64,23 +64,10 @@ def test_untimed_path_points_have_no_kind():
     assert report_plots.path_segments(report) == [(None, [(0, 0), (1, 0)])]
 
 
-def test_start_positions_from_the_world_file_and_from_the_report():
-    starts = report_plots.start_positions(_report(), _world())
-    # IDs 2 and 1 only: Triangle world (1.186002, -1.968249) and Hexagon (1.518227, -1.282908) + (6.58, -1.37)
-    assert sorted(starts) == ["Hexagon", "Triangle"]
-    assert starts["Triangle"] == pytest.approx([7.766002, -3.338249])
-    assert starts["Hexagon"] == pytest.approx([8.098227, -2.652908])
-    seeded = report_plots.start_positions(dict(_report(), seed=3), _world())
-    assert seeded["Triangle"] != pytest.approx(starts["Triangle"])
-    assert abs(seeded["Triangle"][0] - starts["Triangle"][0]) <= 0.03
-    recorded = report_plots.start_positions(dict(_report(), start_positions_map={"cube": [1.0, 2.0]}), _world())
+def test_start_positions_are_the_recorded_ones():
+    assert report_plots.start_positions(_report()) == {}
+    recorded = report_plots.start_positions(dict(_report(), start_positions_map={"cube": [1.0, 2.0]}))
     assert recorded == {"cube": [1.0, 2.0]}
-
-
-def test_start_positions_of_a_malformed_world_are_left_out():
-    world = _world()
-    del world["walls"]
-    assert report_plots.start_positions(_report(), world) == {}
 
 
 def test_topdown_png_shows_the_path_by_phase_kind_and_the_objects(tmp_path):

@@ -1,13 +1,10 @@
 """Waypoint sequencing: the loop, the approach, the return-path rule, straight legs and the config file."""
 import math
-import os
 
 import pytest
-import yaml
 
-from node_a_mission.waypoints import Waypoints, approach, from_config, loop, return_path
-
-CONFIG = os.path.join(os.path.dirname(__file__), "..", "..", "..", "src", "node_a_mission", "config", "mission.yaml")
+from node_a_mission.settings import package_defaults
+from node_a_mission.waypoints import Waypoints, approach, from_settings, loop, return_path
 
 
 def test_loop_alternates_and_closes():
@@ -73,9 +70,7 @@ def test_bad_names_and_sizes_are_rejected():
 
 
 def test_config_file_builds_and_its_straight_legs_hug_the_wall():
-    with open(CONFIG) as f:
-        cfg = yaml.safe_load(f)
-    w = from_config(cfg)
+    w = from_settings(package_defaults())
     assert w.n_sides == 4
     assert w.pose("T0")[2] == pytest.approx(math.radians(-90))
     # every straight leg of the config stays in the lane west of the table top (x 7.369) and east of W7 (~6.45)
@@ -91,8 +86,7 @@ def test_config_waypoints_keep_clear_of_the_table_top():
 
     The top (0.735-0.775 m high) is above the 0.30 m base; at that height the robot is its torso, which reaches
     at most 0.24 m from the base centre (front 0.175 m, half width 0.165 m)."""
-    with open(CONFIG) as f:
-        w = from_config(yaml.safe_load(f))
+    w = from_settings(package_defaults())
     x0, x1, y0, y1 = 7.369, 8.281, -3.440, -2.527
     for name in ["S%d" % i for i in range(4)] + ["T%d" % i for i in range(4)]:
         x, y, _ = w.pose(name)

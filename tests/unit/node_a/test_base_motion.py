@@ -4,18 +4,16 @@ its tolerance, after the base has stopped: the lane by W7 leaves 0.15 m on the t
 import math
 
 import pytest
-import yaml
 
 from node_a_mission.base_motion import RATE_HZ, straight_command, turn_command, wrap
+from node_a_mission.settings import package_defaults
 from tiago_sim.base_drive import BaseDrive, integrate
 
-CONFIG = __import__("pathlib").Path(__file__).resolve().parents[3] / "src/node_a_mission/config/mission.yaml"
 STEP = 1.0 / 240.0
 
 
 def params():
-    with open(CONFIG) as f:
-        return yaml.safe_load(f)["base_motion"]
+    return package_defaults().base_motion
 
 
 def drive(law, lag, pose=(0.0, 0.0, 0.0)):
@@ -46,17 +44,17 @@ def drive(law, lag, pose=(0.0, 0.0, 0.0)):
 @pytest.mark.parametrize("length", [0.7, 2.3])         # the lane's legs: T3 -> its via point, S3 -> T3
 def test_a_straight_drive_ends_on_its_goal(lag, length):
     p = params()
-    (x, y, yaw), done = drive(lambda x, y, th: straight_command(length - x, -y, wrap(-th), p["linear_speed"],
-                                                               p["position_tolerance"]), lag, (0.0, 0.03, 0.05))
-    assert abs(x - length) <= p["position_tolerance"] and abs(y) < 0.03
-    assert done < length / p["linear_speed"] + 2.5          # cruise plus ~2 s of start and approach
+    (x, y, yaw), done = drive(lambda x, y, th: straight_command(length - x, -y, wrap(-th), p.linear_speed,
+                                                               p.position_tolerance), lag, (0.0, 0.03, 0.05))
+    assert abs(x - length) <= p.position_tolerance and abs(y) < 0.03
+    assert done < length / p.linear_speed + 2.5          # cruise plus ~2 s of start and approach
 
 
 @pytest.mark.parametrize("lag", [0.05, 0.15])
 @pytest.mark.parametrize("turn", [math.pi / 2, math.pi])
 def test_a_turn_ends_within_its_tolerance(lag, turn):
     p = params()
-    (_, _, yaw), done = drive(lambda x, y, th: turn_command(wrap(turn - th), p["angular_speed"], p["yaw_tolerance"]),
+    (_, _, yaw), done = drive(lambda x, y, th: turn_command(wrap(turn - th), p.angular_speed, p.yaw_tolerance),
                               lag)
-    assert abs(wrap(turn - yaw)) <= p["yaw_tolerance"]
-    assert done < turn / p["angular_speed"] + 2.0
+    assert abs(wrap(turn - yaw)) <= p.yaw_tolerance
+    assert done < turn / p.angular_speed + 2.0

@@ -58,8 +58,10 @@ def test_report_truth_annotates_the_json_and_redraws(tmp_path):
     from mission_report.report_truth import annotate
     r = MissionReport([1], "fixed")
     jp, pp, _ = r.write(str(tmp_path / "rep"))
-    annotate(jp, {"Hexagon": [12.58, -0.35]}, None)
-    assert json.load(open(jp))["final_positions_map"] == {"Hexagon": [12.58, -0.35]}
+    annotate(jp, {"Hexagon": [8.10, -2.65]}, {"Hexagon": [12.58, -0.35]}, None)
+    data = json.load(open(jp))
+    assert data["final_positions_map"] == {"Hexagon": [12.58, -0.35]}
+    assert data["start_positions_map"] == {"Hexagon": [8.10, -2.65]}
     assert (tmp_path / "rep.png").stat().st_size > 1000
 
 

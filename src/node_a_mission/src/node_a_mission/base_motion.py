@@ -35,7 +35,7 @@ class BaseMotion:
     """Drives the base through ``/mobile_base_controller/cmd_vel``.
 
     :param tf_buffer: tf2_ros.Buffer with map -> base_footprint.
-    :param params: dict with linear_speed, angular_speed, position_tolerance, yaw_tolerance, timeout (s sim).
+    :param params: :class:`node_a_mission.settings.BaseMotionSettings` (speeds, tolerances, timeout in s sim).
     """
 
     def __init__(self, tf_buffer, params, map_frame="map", base_frame="base_footprint"):
@@ -63,11 +63,11 @@ class BaseMotion:
 
     def _loop(self, step, what):
         rate = rospy.Rate(RATE_HZ)
-        deadline = rospy.Time.now() + rospy.Duration(float(self.p["timeout"]))
+        deadline = rospy.Time.now() + rospy.Duration(self.p.timeout)
         try:
             while not rospy.is_shutdown():
                 if rospy.Time.now() > deadline:
-                    raise MotionError("%s: not done after %.0f s (sim)" % (what, self.p["timeout"]))
+                    raise MotionError("%s: not done after %.0f s (sim)" % (what, self.p.timeout))
                 cmd = step(*self.pose())
                 if cmd is None:
                     return
@@ -78,7 +78,7 @@ class BaseMotion:
 
     def turn_to(self, yaw):
         """Rotate in place to ``yaw`` (rad, map)."""
-        wmax, tol = float(self.p["angular_speed"]), float(self.p["yaw_tolerance"])
+        wmax, tol = self.p.angular_speed, self.p.yaw_tolerance
 
         def step(x, y, th):
             return turn_command(wrap(yaw - th), wmax, tol)
@@ -88,10 +88,10 @@ class BaseMotion:
         """Turn towards (gx, gy) (map, m) and drive there along the straight line from the current position."""
         x0, y0, _ = self.pose()
         heading = math.atan2(gy - y0, gx - x0)
-        if math.hypot(gx - x0, gy - y0) <= float(self.p["position_tolerance"]):
+        if math.hypot(gx - x0, gy - y0) <= self.p.position_tolerance:
             return
         self.turn_to(heading)
-        vmax, tol = float(self.p["linear_speed"]), float(self.p["position_tolerance"])
+        vmax, tol = self.p.linear_speed, self.p.position_tolerance
         ux, uy = math.cos(heading), math.sin(heading)
 
         def step(x, y, th):

@@ -7,6 +7,7 @@ sectors (its position fixed or from the laser); dock in front of it and ask Node
 in one line and recorded in the mission report. Node A never reads /sim/* to decide anything.
 """
 import copy
+import os
 import math
 import threading
 import time
@@ -68,37 +69,31 @@ def map_pose(x, y, yaw, stamp=None):
 class Mission:
     """One run of the mission.
 
-    :param cfg: dict of config/mission.yaml.
-    :param place_mode: 'fixed' or 'laser'.
-    :param report_path: where the report goes (``.json`` and ``.png``).
-    :param world: the world description dict for the report's picture (or None).
+    :param settings: :class:`node_a_mission.settings.MissionSettings` (config/mission.yaml and the launch's
+        place_mode, report and seed).
     """
 
-    def __init__(self, cfg, place_mode, report_path, seed=0, world=None):
-        if place_mode not in ("fixed", "laser"):
-            raise MissionError("place_mode must be 'fixed' or 'laser', not %r" % place_mode)
-        self.cfg = cfg
-        self.place_mode = place_mode
-        self.report_path = report_path
-        self.seed = seed
-        self.world = world
-        self.wp = waypoints.from_config(cfg)
-        self.timeouts = cfg["timeouts"]
+    def __init__(self, settings):
+        self.cfg = settings
+        self.place_mode = settings.place_mode
+        self.report_path = os.path.expanduser(settings.report)
+        self.seed = settings.seed
+        self.wp = waypoints.from_settings(settings)
+        self.timeouts = settings.timeouts
         self.tf_buffer = tf2_ros.Buffer(rospy.Duration(30.0))
         self.tf_listener = tf2_ros.TransformListener(self.tf_buffer)
-        self.motion = BaseMotion(self.tf_buffer, cfg["base_motion"])
+        self.motion = BaseMotion(self.tf_buffer, settings.base_motion)
         self.bridge = CvBridge()
-        servers = cfg.get("servers", {})
-        wait_wall, resends = float(self.timeouts["server_wait_wall"]), int(servers.get("max_resends", 3))
+        wait_wall, resends = self.timeouts.server_wait_wall, settings.servers.max_resends
         self.move_detect = ResilientClient("/move_detect", MoveDetectAction, wait_wall, resends, self._on_resend)
         self.detection = ResilientClient("/detection", DetectionAction, wait_wall, resends, self._on_resend)
         self.manipulation = ResilientClient("/manipulation", ManipulationAction, wait_wall, resends,
                                             self._on_resend)
-        self.grip = cfg["grip"]
+        self.grip = settings.grip
         self._current = 0          # the object being worked on (its retries are counted)
         self.head = actionlib.SimpleActionClient("/head_controller/follow_joint_trajectory",
                                                  FollowJointTrajectoryAction)
-        self.report = MissionReport([], place_mode, seed)
+        self.report = MissionReport([], self.place_mode, self.seed)
         self._path_timer = None
         self._side = None          # table side index the robot stands at, None elsewhere
         self._seen_map = {}        # object ID -> (x, y) map where its tag was last seen
@@ -147,13 +142,13 @@ class Mission:
     # -- servers -------------------------------------------------------------------------------------------------
     def _wait_servers(self):
         """Wait for /clock, then /human_objects_srv (its own timeout, logged), then the action servers."""
-        deadline = time.time() + float(self.timeouts["server_wait_wall"])
+        deadline = time.time() + self.timeouts.server_wait_wall
         while rospy.get_time() == 0.0:
             if time.time() > deadline or rospy.is_shutdown():
                 raise MissionError("no /clock after %.0f s: is the simulation (sim_node) running?"
-                                   % self.timeouts["server_wait_wall"])
+                                   % self.timeouts.server_wait_wall)
             time.sleep(0.1)
-        self._wait_human(float(self.timeouts["human_wait_wall"]))
+        self._wait_human(self.timeouts.human_wait_wall)
         try:
             for client in (self.move_detect, self.detection, self.manipulation):
                 client.wait_for_server("mission start")
@@ -162,7 +157,7 @@ class Mission:
         while not self.head.wait_for_server(rospy.Duration(0.5)):
             if time.time() > deadline or rospy.is_shutdown():
                 raise MissionError("action server /head_controller/follow_joint_trajectory not available after "
-                                   "%.0f s" % self.timeouts["server_wait_wall"])
+                                   "%.0f s" % self.timeouts.server_wait_wall)
 
     def _wait_human(self, timeout):
         """Wait up to ``timeout`` wall seconds for /human_objects_srv, saying so every 10 s."""
@@ -218,13 +213,13 @@ class Mission:
     def _nav(self, pose, name, detect=False):
         goal = MoveDetectGoal(target_pose=map_pose(*pose), detect=detect)
         if detect:
-            half = math.radians(float(self.cfg["laser_half_window_deg"]))
+            half = math.radians(self.cfg.laser_half_window_deg)
             goal.angle_min, goal.angle_max = -half, half
-        attempts = int(self.cfg.get("max_navigation_attempts", 1))
+        attempts = self.cfg.max_navigation_attempts
         for attempt in range(1, attempts + 1):
             try:
                 ok, result, text = self._call(self.move_detect, goal, "navigation to %s" % name,
-                                              self.timeouts["move_detect"])
+                                              self.timeouts.move_detect)
             except GoalTimeout as err:
                 ok, result, text = False, None, str(err)
             if ok and result.success:
@@ -252,10 +247,10 @@ class Mission:
     def _head(self, pan, tilt):
         goal = FollowJointTrajectoryGoal()
         goal.trajectory.joint_names = ["head_1_joint", "head_2_joint"]
-        move_time = rospy.Duration(float(self.cfg["head_move_time"]))
+        move_time = rospy.Duration(self.cfg.head_move_time)
         goal.trajectory.points = [JointTrajectoryPoint(positions=[float(pan), float(tilt)], time_from_start=move_time)]
         self.head.send_goal(goal)
-        self._wait(self.head, "head to (%.2f, %.2f)" % (pan, tilt), self.timeouts["head"])
+        self._wait(self.head, "head to (%.2f, %.2f)" % (pan, tilt), self.timeouts.head)
 
     def _frame(self, timeout=10.0):
         """One camera frame taken after now (sim), as an RGB array."""
@@ -297,7 +292,7 @@ class Mission:
             def feedback(fb):
                 marks.append((fb.stage, time.time()))
             try:
-                ok, result, text = self._call(self.manipulation, goal, label, self.timeouts["manipulation"],
+                ok, result, text = self._call(self.manipulation, goal, label, self.timeouts.manipulation,
                                               feedback)
             finally:
                 end = time.time()
@@ -314,16 +309,16 @@ class Mission:
         """Mean finger position (m) from one /joint_states message (the robot's own sense of its gripper)."""
         try:
             msg = rospy.wait_for_message("/joint_states", JointState, timeout=5.0)
-            return recovery.finger_opening(msg.name, msg.position, self.grip["joints"])
+            return recovery.finger_opening(msg.name, msg.position, self.grip.joints)
         except (rospy.ROSException, ValueError) as err:
             raise MissionError("cannot read the gripper's fingers: %s" % err)
 
     def _check_holding(self, object_id, where):
         """Raise Slipped unless the fingers are held apart by the object."""
         opening = self._finger_opening()
-        if not recovery.is_holding(opening, float(self.grip["min_holding_opening"])):
+        if not recovery.is_holding(opening, self.grip.min_holding_opening):
             raise Slipped("ID %d not in the gripper %s: fingers at %.1f mm (< %.1f mm when holding)"
-                          % (object_id, where, opening * 1000, float(self.grip["min_holding_opening"]) * 1000))
+                          % (object_id, where, opening * 1000, self.grip.min_holding_opening * 1000))
         rospy.loginfo("node_a: [ID %d] still held %s (fingers at %.1f mm)", object_id, where, opening * 1000)
 
     # -- the mission ---------------------------------------------------------------------------------------------
@@ -338,9 +333,9 @@ class Mission:
 
     def _detect_once(self, object_id, where, label):
         """One Detection goal: (result or None, reachable)."""
-        reach = self.cfg["reach"]
+        reach = self.cfg.reach
         with self.phase(object_id, label, "detection") as ph:
-            ok, det, text = self._detection(object_id, self.timeouts["detection"])
+            ok, det, text = self._detection(object_id, self.timeouts.detection)
             if not ok:
                 ph.ok = False
                 ph.detail = "nothing seen (%s)" % text
@@ -349,7 +344,7 @@ class Mission:
             self._remember_tags(det)
             if det.found:
                 p = det.poses[det.target_index].pose.position
-                reachable = in_reach(p.x, p.y, reach["min_x"], reach["max_x"], reach["max_abs_y"])
+                reachable = in_reach(p.x, p.y, reach.min_x, reach.max_x, reach.max_abs_y)
             ph.detail = "tags %s; target %s" % (list(det.ids), "in reach" if reachable else (
                 "seen out of reach" if det.found else "not seen"))
             return det, reachable
@@ -359,7 +354,7 @@ class Mission:
 
         :returns: (detection result to use or None, target within reach).
         """
-        pan0, tilt0 = self.cfg["head_table"]
+        pan0, tilt0 = self.cfg.head_table
         if where not in self._glanced:
             self._glanced.add(where)
             self._glance(object_id, where)
@@ -378,7 +373,7 @@ class Mission:
         why = recovery.sweep_reason(first is not None, self._expected_here(object_id), last_side, emptied)
         if why is None:
             return first, False
-        sweep = self.cfg.get("detection_sweep", [])
+        sweep = self.cfg.detection_sweep
         for i, (dpan, dtilt) in enumerate(sweep, 1):
             self._retry("detection", "ID %d not seen at %s (%s): head sweep %d/%d, pan %+.2f tilt %+.2f rad",
                         object_id, where, why, i, len(sweep), dpan, dtilt)
@@ -395,11 +390,11 @@ class Mission:
         view) and remember the obstacles seen there: the table view misses obstacles at its right edge that the arm
         sweeps past, and Node C avoids only what it is told of (the tuck at T0 hit one 0.39 m right of the hexagon).
         Nothing seen is not a failure: the table view follows."""
-        pan0, tilt0 = self.cfg["head_table"]
+        pan0, tilt0 = self.cfg.head_table
         with self.phase(object_id, "glance at table %s" % where, "perception"):
-            self._head(pan0 + float(self.cfg["glance_pan"]), tilt0)
+            self._head(pan0 + self.cfg.glance_pan, tilt0)
         with self.phase(object_id, "detect obstacles at %s" % where, "detection") as ph:
-            ok, det, text = self._detection(object_id, self.timeouts["glance"])
+            ok, det, text = self._detection(object_id, self.timeouts.glance)
             if ok:
                 self._remember_tags(det)
             ph.detail = "tags %s" % list(det.ids) if ok else "no tag (%s)" % text
@@ -409,8 +404,8 @@ class Mission:
         if object_id not in self._seen_map:
             return False
         p = self._to_base(*self._seen_map[object_id]).pose.position
-        r = self.cfg["reach"]
-        return in_reach(p.x, p.y, r["min_x"], r["max_x"], r["max_abs_y"], SEEN_MARGIN)
+        r = self.cfg.reach
+        return in_reach(p.x, p.y, r.min_x, r.max_x, r.max_abs_y, SEEN_MARGIN)
 
     def _camera_point(self, frame, stamp):
         """The camera's origin at ``stamp`` as a PointStamped in ``frame``, or None when TF cannot say (logged)."""
@@ -429,7 +424,7 @@ class Mission:
         should be seen again and which sides its fetch may pass, whether or not it was this view's target; every
         tag's pose and size, and where the camera saw it from, for Node C's later plans (``TableMemory``). The
         poses of a view are all at its image's stamp, so the camera is looked up once."""
-        objects = set(int(i) for i in self.cfg["object_colours"])
+        objects = set(self.cfg.object_colours)
         seen_from = self._camera_point("map", det.poses[0].header.stamp) if det.poses else None
         for tag_id, size, pose in zip(det.ids, det.sizes, det.poses):
             try:
@@ -482,17 +477,17 @@ class Mission:
         except tf2_ros.TransformException as err:
             rospy.logwarn("node_a: [ID %d] cannot bring its remembered pose into base_footprint (%s)", object_id, err)
             return False
-        r = self.cfg["reach"]
-        return in_reach(p.x, p.y, r["min_x"], r["max_x"], r["max_abs_y"])
+        r = self.cfg.reach
+        return in_reach(p.x, p.y, r.min_x, r.max_x, r.max_abs_y)
 
     def _reaching_side_of_memory(self, object_id):
         """Index of the first table side whose reach box holds the target's last remembered pose, or None."""
         last = self._table_tags.last(object_id)
         if last is None:
             return None
-        r, p = self.cfg["reach"], last[0].pose.position
+        r, p = self.cfg.reach, last[0].pose.position
         return reaching_side((p.x, p.y), [self.wp.pose(waypoints.table_name(i)) for i in range(self.wp.n_sides)],
-                             r["min_x"], r["max_x"], r["max_abs_y"], margin=0.0)
+                             r.min_x, r.max_x, r.max_abs_y, margin=0.0)
 
     def _pick_goal(self, object_id, det):
         goal = ManipulationGoal(mode=ManipulationGoal.PICK, target_id=object_id)
@@ -507,7 +502,7 @@ class Mission:
         :returns: True when held; False when the target is no longer within reach here (try the next side).
         :raises ObjectFailed: out of attempts, or a failure a retry would not fix.
         """
-        max_attempts = int(self.cfg["max_pick_attempts"])
+        max_attempts = self.cfg.max_pick_attempts
         repositioned = False
         for attempt in range(1, max_attempts + 1):
             ok, result, text = self._manipulate(object_id, self._pick_goal(object_id, det),
@@ -526,7 +521,7 @@ class Mission:
                     self._retry("slip_recovered", "%s: re-detecting at %s to pick it again", err, where)
             else:
                 stage = recovery.base_stage(result.stage if result else "")
-                if not recovery.pick_retry_allowed(stage, attempt, max_attempts, self.cfg["pick_retry_stages"]):
+                if not recovery.pick_retry_allowed(stage, attempt, max_attempts, self.cfg.pick_retry_stages):
                     raise ObjectFailed("pick of ID %d at %s failed at stage %s after %d attempt(s): %s"
                                        % (object_id, where, stage or "?", attempt, text))
                 # verify_grasp: Node C saw the fingers close on nothing after the close or the lift (a slip)
@@ -534,7 +529,7 @@ class Mission:
                             "pick at %s failed at stage %s (%s): re-detecting, attempt %d/%d next",
                             where, stage, text, attempt + 1, max_attempts)
             det, reachable = self._look(object_id, where)
-            if reachable and not repositioned and stage in self.cfg["reposition"]["stages"]:
+            if reachable and not repositioned and stage in self.cfg.reposition.stages:
                 repositioned = self._reposition(object_id, where)
                 if repositioned:
                     det, reachable = self._look(object_id, where)
@@ -553,7 +548,7 @@ class Mission:
 
         :returns: True when the base was driven to the new pose.
         """
-        r = self.cfg["reposition"]
+        r = self.cfg.reposition
         if object_id not in self._seen_map:      # its map position was not kept (a TF failure, logged)
             return False
         try:
@@ -563,15 +558,15 @@ class Mission:
             return False
         t, q = tf.transform.translation, tf.transform.rotation
         base = (t.x, t.y, euler_from_quaternion([q.x, q.y, q.z, q.w])[2])
-        pose = reposition_pose(base, self._seen_map[object_id], r["spot"], float(r["min_shift"]),
-                               float(r["max_shift"]))
+        pose = reposition_pose(base, self._seen_map[object_id], r.spot, r.min_shift,
+                               r.max_shift)
         if pose is None:
             rospy.loginfo("node_a: [ID %d] no reposition at %s: the base is within %.2f m of where the target lies "
-                          "at the arm's pick spot, or more than %.2f m away", object_id, where, float(r["min_shift"]),
-                          float(r["max_shift"]))
+                          "at the arm's pick spot, or more than %.2f m away", object_id, where, r.min_shift,
+                          r.max_shift)
             return False
         self._retry("reposition", "the target at %s lies off the arm's pick spot %s: stepping the base %.2f m to "
-                    "(%.3f, %.3f)", where, list(r["spot"]), math.hypot(pose[0] - base[0], pose[1] - base[1]),
+                    "(%.3f, %.3f)", where, list(r.spot), math.hypot(pose[0] - base[0], pose[1] - base[1]),
                     pose[0], pose[1])
         with self.phase(object_id, "reposition at %s" % where, "navigation") as ph:
             try:
@@ -592,12 +587,12 @@ class Mission:
         reach it: a slipped hexagon lying on its side, seen only from across the table), the robot goes round once
         more (``from_memory``) and, where the pose it was last seen at is within reach and it is still not in view,
         picks it at that pose; the fingers say whether it was there."""
-        at, r = "S0", self.cfg["reach"]
+        at, r = "S0", self.cfg.reach
         first = None
-        if self.cfg["skip_known_sides"] and object_id in self._seen_map:
+        if self.cfg.skip_known_sides and object_id in self._seen_map:
             first = reaching_side(self._seen_map[object_id], [self.wp.pose(waypoints.table_name(i))
                                                               for i in range(self.wp.n_sides)],
-                                  r["min_x"], r["max_x"], r["max_abs_y"])
+                                  r.min_x, r.max_x, r.max_abs_y)
             if first:
                 rospy.loginfo("node_a: [ID %d] seen before within reach of %s: passing %s without a look", object_id,
                               waypoints.table_name(first), ", ".join(waypoints.table_name(i) for i in range(first)))
@@ -633,15 +628,15 @@ class Mission:
 
     def _place(self, object_id):
         cfg = self.cfg
-        landmark = cfg["cylinder_landmark"][:2] + [math.radians(cfg["cylinder_landmark"][2])]
+        landmark = list(cfg.cylinder_landmark[:2]) + [math.radians(cfg.cylinder_landmark[2])]
         with self.phase(object_id, "navigate cylinder landmark", "navigation"):
             res = self._nav(landmark, "cylinder landmark", detect=self.place_mode == "laser")
         with self.phase(object_id, "look at cylinders", "perception") as ph:
             if self.place_mode == "fixed":
-                ordered = cylinders.fixed_order(cfg["fixed_cylinders"])
+                ordered = cylinders.fixed_order(cfg.fixed_cylinders)
             else:
                 ordered = self._laser_cylinders(res)
-                rescans = int(cfg["cylinder_rescans"])
+                rescans = cfg.cylinder_rescans
                 for i in range(1, rescans + 1):
                     if len(ordered) == 3:
                         break
@@ -650,7 +645,7 @@ class Mission:
                     ordered = self._laser_cylinders(self._nav(landmark, "cylinder landmark", detect=True))
             # the frame after the scan that found the cylinders: the two times a first scan at the landmark did
             # not, the frame taken then did not show them as they stand either (and chose the wrong one once)
-            self._head(*cfg["head_cylinders"])
+            self._head(*cfg.head_cylinders)
             index, dist = self._colour_sector(object_id, landmark)
             try:
                 chosen = cylinders.pick_cylinder(ordered, index)
@@ -661,16 +656,16 @@ class Mission:
         outcome = self.report.outcomes[object_id]
         outcome.cylinder_index, outcome.cylinder_map = index, [round(chosen[0], 4), round(chosen[1], 4)]
         self._publish_markers(markers.chosen_cylinder_markers(
-            chosen[0], chosen[1], float(cfg["cylinder_radius"]), float(cfg["cylinder_height"]),
+            chosen[0], chosen[1], cfg.cylinder_radius, cfg.cylinder_height,
             "ID %d -> cylinder %d" % (object_id, index)))
-        dock = place.docking_pose(chosen, float(cfg["docking_standoff"]), math.radians(cfg["docking_yaw"]))
+        dock = place.docking_pose(chosen, cfg.docking_standoff, math.radians(cfg.docking_yaw))
         with self.phase(object_id, "navigate to cylinder %d" % index, "navigation"):
             self._nav(dock, "cylinder %d" % index)
         self._check_holding(object_id, "before placing")
-        h = float(cfg["cylinder_height"])
+        h = cfg.cylinder_height
         chosen_base = self._to_base(chosen[0], chosen[1], h).pose.position
-        point = place.place_point((chosen_base.x, chosen_base.y), h, float(cfg["object_half_heights"][object_id]),
-                                  float(cfg["place_clearance"]))
+        point = place.place_point((chosen_base.x, chosen_base.y), h, cfg.object_half_heights[object_id],
+                                  cfg.place_clearance)
         goal = ManipulationGoal(mode=ManipulationGoal.PLACE, target_id=object_id)
         goal.place_pose.header.frame_id = "base_footprint"
         goal.place_pose.pose.position.x, goal.place_pose.pose.position.y, goal.place_pose.pose.position.z = point
@@ -690,17 +685,17 @@ class Mission:
         machine, config/move_base_lite.yaml), and the base stops up to 0.2 rad past the goal. So the robot is sent to
         the ``landmark`` again (which turns it back) and looks again, up to ``sector_relooks`` times; then the last
         frame is used, and the log says so."""
-        colour = self.cfg["object_colours"][object_id]
-        relooks = int(self.cfg["sector_relooks"])
+        colour = self.cfg.object_colours[object_id]
+        relooks = self.cfg.sector_relooks
         for i in range(relooks + 1):
             index, dist = sectors.closest_sector(self._frame(), colour)
             spread = sectors.margin(dist)
-            if spread >= float(self.cfg["sector_min_margin"]):
+            if spread >= self.cfg.sector_min_margin:
                 break
             if i < relooks:
                 self._retry("cylinder_scan", "the colour sectors %s are within %.0f of each other (expected >= %.0f): "
                             "back to the landmark to look again (%d/%d)", [round(float(d)) for d in dist], spread,
-                            float(self.cfg["sector_min_margin"]), i + 1, relooks)
+                            self.cfg.sector_min_margin, i + 1, relooks)
                 self._nav(landmark, "cylinder landmark")
             else:
                 rospy.logwarn("node_a: [ID %d] the colour sectors %s stay within %.0f of each other after %d looks: "
@@ -713,8 +708,8 @@ class Mission:
         cands = [cylinder_fit.Candidate((a.x, a.y), (b.x, b.y), float(r))
                  for a, b, r in zip(res.obstacles_laser, res.obstacles_map, res.radii)]
         chosen, dropped, score = cylinder_fit.choose_three(
-            cands, float(self.cfg["cylinder_radius"]), float(self.cfg["cylinder_spacing"]),
-            float(self.cfg["laser_x_max"]))
+            cands, self.cfg.cylinder_radius, self.cfg.cylinder_spacing,
+            self.cfg.laser_x_max)
         for c, why in dropped:
             rospy.logwarn("node_a: laser circle at map (%.2f, %.2f) r %.3f dropped: %s", c.map[0], c.map[1],
                           c.radius, why)
@@ -731,7 +726,7 @@ class Mission:
                 self._nav(self.wp.pose("S0"), "S0")
             side = self._fetch(object_id)
             self._moves(object_id, [waypoints.table_name(side)] + waypoints.return_path(
-                side, self.wp.n_sides, int(self.cfg["reverse_sides"])))
+                side, self.wp.n_sides, self.cfg.reverse_sides))
             self._side = None
             try:
                 self._check_holding(object_id, "before driving to the cylinders")
@@ -739,10 +734,10 @@ class Mission:
                 return
             except Slipped as err:
                 slips += 1
-                if slips > int(self.cfg["max_slip_recoveries"]):
+                if slips > self.cfg.max_slip_recoveries:
                     raise ObjectFailed("%s; %d slip recoveries used" % (err, slips - 1))
                 self._retry("slip_recovered", "%s: going back to the table to find and pick it again (%d/%d)",
-                            err, slips, int(self.cfg["max_slip_recoveries"]))
+                            err, slips, self.cfg.max_slip_recoveries)
 
     def _leave_table(self, object_id):
         """After an object failed at a table side: back to S0 by the return-path rule (the legs known free)."""
@@ -750,7 +745,7 @@ class Mission:
             return
         side, self._side = self._side, None
         self._moves(object_id, [waypoints.table_name(side)] + waypoints.return_path(
-            side, self.wp.n_sides, int(self.cfg["reverse_sides"])))
+            side, self.wp.n_sides, self.cfg.reverse_sides))
 
     def run(self):
         """Run the whole mission; returns the report (its ``success`` and ``reason`` say how it ended)."""
@@ -771,7 +766,7 @@ class Mission:
             self.report.phases = early
             for object_id in ids:
                 self._current = object_id
-                if object_id not in self.cfg["object_colours"]:
+                if object_id not in self.cfg.object_colours:
                     raise MissionError("the human node asked for ID %d, which has no known colour" % object_id)
                 try:
                     self._object(object_id)
@@ -810,7 +805,7 @@ class Mission:
             return
         self._truth_done.clear()
         self._truth_pub.publish(String(data=json_path))
-        if self._truth_done.wait(float(self.timeouts.get("report_truth_wall", 10.0))):
+        if self._truth_done.wait(self.timeouts.report_truth_wall):
             rospy.loginfo("node_a: mission_report_truth added the final positions to %s", json_path)
         else:
             rospy.logwarn("node_a: mission_report_truth did not answer: the report may lack final positions")
@@ -820,7 +815,7 @@ class Mission:
 
     def _write_report(self):
         try:
-            jp, pp, tp = self.report.write(self.report_path, self.world)
+            jp, pp, tp = self.report.write(self.report_path)
             rospy.loginfo("node_a: report written to %s, %s and %s", jp, pp, tp)
             self._ask_for_final_positions(jp)
         except OSError as err:

@@ -1,7 +1,7 @@
 """The mission report's pictures, pure functions of the report dict (``MissionReport.to_dict``) and the world.
 
 * :func:`draw_topdown`: the course in map (walls, pick table, cylinders, cones), each pickable object's start
-  position (the report's ``start_positions_map`` if recorded, else the world file's layout for the report's seed)
+  position (the report's ``start_positions_map``, recorded by mission_report_truth)
   and end position (``final_positions_map``), the robot's path coloured by the phase kind it was driven in, a
   legend, and the outcome and mission times in the title.
 * :func:`draw_timeline`: one row per object, a bar per phase over sim time (s from the first phase's start),
@@ -9,7 +9,6 @@
 
 Positions in map (m) = world + ``map_offset``; times in seconds.
 """
-import logging
 import math
 
 import matplotlib
@@ -19,7 +18,6 @@ import matplotlib.pyplot as plt  # noqa: E402  (the backend must be chosen first
 from matplotlib.lines import Line2D  # noqa: E402
 from matplotlib.patches import Circle, Patch, Polygon  # noqa: E402
 
-LOG = logging.getLogger(__name__)
 
 # Phase kind -> colour (also used by the tests to find the bars and path segments in the PNG).
 KIND_COLOURS = {"navigation": "#1f77b4", "detection": "#d62728", "manipulation": "#2ca02c",
@@ -35,25 +33,10 @@ def title(report):
         report.get("ids"), report.get("place_mode"), int(report.get("seed", 0)), state, t["sim"], t["wall"])
 
 
-def start_positions(report, world):
-    """{object name: [x, y]} in map: the report's recorded starts, else the world file's for the report's seed.
-
-    Only the objects whose tag ID is one of the report's IDs (the pickable ones). ``world`` is the world file's
-    dict; it is parsed (and perturbed by the seed) with tiago_sim.world_model, the simulation's own loader.
-    """
-    if report.get("start_positions_map"):
-        return {k: list(v) for k, v in report["start_positions_map"].items()}
-    if not world:
-        return {}
-    from tiago_sim.world_model import WorldFileError, parse_world, perturbed
-    try:
-        w = perturbed(parse_world(world, "world"), int(report.get("seed", 0)))
-    except WorldFileError as err:
-        LOG.warning("report picture: object start positions left out: %s", err)
-        return {}
-    ox, oy = w.map_offset
-    ids = set(int(i) for i in report.get("ids", []))
-    return {o.name: [o.x + ox, o.y + oy] for o in w.objects if o.tag.id in ids}
+def start_positions(report):
+    """{object name: [x, y]} in map where the objects started, as mission_report_truth recorded them from ground
+    truth (none before it annotated the report)."""
+    return {k: list(v) for k, v in (report.get("start_positions_map") or {}).items()}
 
 
 def phase_kind_at(phases, t):
@@ -134,7 +117,7 @@ def draw_topdown(png_path, report, world):
         ax.plot(x0, y0, "o", color="k", ms=6)
         handles.append(Line2D([], [], marker="o", color="k", ls="", label="robot start"))
     colours = _object_colours(world)
-    starts = start_positions(report, world)
+    starts = start_positions(report)
     for name, (x, y) in sorted(starts.items()):
         ax.plot(x, y, "o", mfc="none", mec=colours.get(name, "k"), mew=1.5, ms=8)
     finals = report.get("final_positions_map", {})

@@ -122,21 +122,10 @@ class Waypoints:
         return out
 
 
-def from_config(cfg):
-    """Build :class:`Waypoints` from the node's config dict (yaw in degrees there, radians here).
-
-    Expected keys: ``safe_waypoints`` and ``table_waypoints`` (lists of [x, y, yaw_deg]) and optionally
-    ``straight_legs`` (list of {from, to, via: [[x, y], ...]}).
-    """
-    def poses(key):
-        try:
-            return [(float(x), float(y), math.radians(float(yaw))) for x, y, yaw in cfg[key]]
-        except (KeyError, TypeError, ValueError) as err:
-            raise ValueError("config %s must be a list of [x, y, yaw_deg]: %s" % (key, err)) from None
-    legs = {}
-    for leg in cfg.get("straight_legs", []) or []:
-        try:
-            legs[(str(leg["from"]), str(leg["to"]))] = [(float(x), float(y)) for x, y in leg.get("via", [])]
-        except (KeyError, TypeError, ValueError) as err:
-            raise ValueError("bad straight_legs entry %r: %s" % (leg, err)) from None
-    return Waypoints(poses("safe_waypoints"), poses("table_waypoints"), legs)
+def from_settings(settings):
+    """:class:`Waypoints` from Node A's settings (:class:`node_a_mission.settings.MissionSettings`; yaws in degrees
+    there, radians here)."""
+    def poses(items):
+        return [(x, y, math.radians(yaw)) for x, y, yaw in items]
+    legs = {(leg.start, leg.end): [tuple(v) for v in leg.via] for leg in settings.straight_legs}
+    return Waypoints(poses(settings.safe_waypoints), poses(settings.table_waypoints), legs)
