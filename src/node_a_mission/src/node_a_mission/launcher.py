@@ -1,19 +1,19 @@
 """The mission launcher: runs node_a_mission's mission.launch headless and exits with the mission's outcome.
 
-roslaunch exits 0 even when the required Node A failed, so this wrapper reads the mission report Node A writes
-(``<report>.json``) and exits 0 when every object was placed, 1 when the mission failed (printing Node A's one-line
-reason, or the FATAL line of the node that ended the run, e.g. sim_node refusing a world file), 2 for bad arguments
-or a run that ended without a report or a reason, 3 on timeout. Each run gets its own ROS master on a free port, so
-runs never share one. roslaunch's output is passed through (to the terminal or ``--log``) and read on the way for
-FATAL lines.
+It runs the launch in its own process through roslaunch's API (ROSLaunchParent, with a ROS master of its own on a
+free port, so runs never share one) and ends it when Node A's process ends, so a finished mission is a clean
+shutdown and not a "required process has died". What a person sees: one line per mission phase (Node A's
+``/mission/progress``), then the summary table, the report's path and the outcome. roslaunch's own output and that of
+the nodes go to a log file (``--log``, default under ~/.ros/log), or also to the terminal with ``--verbose``; it
+is read on the way for FATAL lines, so a node that ended the run (e.g. sim_node refusing a world file) is named.
+Exit 0 when every object was placed, 1 when the mission failed (Node A's one-line reason, or the FATAL line of
+the node that ended the run), 2 for bad arguments or a run that ended without a report or a reason, 3 on timeout.
 """
 import argparse
 import json
 import os
 import re
-import signal
 import socket
-import subprocess
 import sys
 import threading
 import time
@@ -110,17 +110,27 @@ def launch_file():
     return os.path.join(pkg, "launch", "mission.launch")
 
 
+def default_log_path(port):
+    """``~/.ros/log/run_mission_<date-time>_<port>.log`` (ROS_LOG_DIR when set)."""
+    log_dir = os.environ.get("ROS_LOG_DIR") or os.path.join(os.environ.get("ROS_HOME") or os.path.expanduser(
+        "~/.ros"), "log")
+    os.makedirs(log_dir, exist_ok=True)
+    return os.path.join(log_dir, "run_mission_%s_%d.log" % (time.strftime("%Y%m%d-%H%M%S"), port))
+
+
 def run(argv=None):
     parser = argparse.ArgumentParser(
         prog="run_mission", description="Run the TIAGo pick-and-place mission headless; exit 0 when every object "
         "is placed, non-zero with a one-line reason otherwise.",
         epilog="launch arguments (name:=value): gui, rviz, seed, place_mode (fixed|laser), rtf, record, report, "
-        "world_file, localization (true|false), and the faults laser_noise, camera_drop_rate, tag_jitter, laser_spurious, grasp_slip_prob, "
-        "odom_drift")
+        "world_file, localization (true|false), and the faults laser_noise, camera_drop_rate, tag_jitter, "
+        "laser_spurious, grasp_slip_prob, odom_drift")
     parser.add_argument("args", nargs="*", help="mission.launch arguments as name:=value")
     parser.add_argument("--timeout", type=float, default=1800.0, help="wall seconds before giving up (1800)")
     parser.add_argument("--port", type=int, default=0, help="ROS master port (default: a free one)")
-    parser.add_argument("--log", default="", help="write roslaunch's output to this file instead of the terminal")
+    parser.add_argument("--log", default="", help="file for roslaunch's and the nodes' output "
+                        "(default ~/.ros/log/run_mission_<time>_<port>.log)")
+    parser.add_argument("--verbose", action="store_true", help="show roslaunch's and the nodes' output too")
     opts = parser.parse_args(argv)
     try:
         args = parse_launch_args(opts.args)
@@ -132,52 +142,136 @@ def run(argv=None):
     if os.path.exists(report_json):
         os.remove(report_json)
     port = opts.port or free_port()
-    env = dict(os.environ, ROS_MASTER_URI="http://localhost:%d" % port)
-    cmd = ["roslaunch", "-p", str(port), launch_file()] + ["%s:=%s" % kv for kv in sorted(args.items())]
-    out = open(opts.log, "w") if opts.log else sys.stdout
-    proc = subprocess.Popen(cmd, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, start_new_session=True,
-                            text=True, errors="replace", bufsize=1)
-    fatals = []
-    reader = threading.Thread(target=_pass_through, args=(proc.stdout, out, fatals), daemon=True)
-    reader.start()
-    deadline = time.time() + opts.timeout
+    log_path = os.path.abspath(opts.log) if opts.log else default_log_path(port)
+    os.environ["ROS_MASTER_URI"] = "http://localhost:%d" % port
+    console = os.fdopen(os.dup(1), "w", buffering=1)
+    capture = OutputCapture(log_path, console if opts.verbose else None)
     try:
-        while proc.poll() is None:
-            if time.time() > deadline:
-                _stop(proc)
-                print("run_mission: mission timed out after %.0f s (wall)" % opts.timeout, file=sys.stderr)
-                return EXIT_TIMEOUT
-            time.sleep(0.5)
-    except KeyboardInterrupt:
-        _stop(proc)
-        print("run_mission: interrupted", file=sys.stderr)
-        return EXIT_FAILED
+        ended = _run_launch(args, port, opts.timeout, console if not opts.verbose else None)
     finally:
-        reader.join(5.0)
-        if out is not sys.stdout:
-            out.close()
-    code, message = outcome(report_json, proc.returncode, fatals)
-    print("run_mission: %s" % message, file=sys.stdout if code == EXIT_OK else sys.stderr)
+        capture.close()
+    if ended == "timeout":
+        print("run_mission: mission timed out after %.0f s (wall); log: %s" % (opts.timeout, log_path),
+              file=console)
+        return EXIT_TIMEOUT
+    code, message = outcome(report_json, 0, capture.fatals)
+    _print_summary(report_json, log_path, console)
+    print("run_mission: %s" % message, file=console if code == EXIT_OK else sys.stderr)
+    console.close()
     return code
 
 
-def _pass_through(stream, out, fatals):
-    """Copy roslaunch's output line by line to ``out``, collecting the FATAL messages into ``fatals``."""
-    for line in stream:
-        out.write(line)
-        out.flush()
-        msg = fatal_line(line)
-        if msg:
-            fatals.append(msg)
+class OutputCapture:
+    """Sends this process's stdout and stderr (where roslaunch and its screen nodes write) through a pipe into
+    ``log_path`` and, when given, ``echo``; collects the FATAL messages on the way. :meth:`close` restores them."""
+
+    def __init__(self, log_path, echo=None):
+        self.fatals, self.echo = [], echo
+        self.log = open(log_path, "w", buffering=1)
+        sys.stdout.flush()
+        sys.stderr.flush()
+        self._saved = os.dup(1), os.dup(2)
+        read_fd, write_fd = os.pipe()
+        os.dup2(write_fd, 1)
+        os.dup2(write_fd, 2)
+        os.close(write_fd)
+        self._reader = threading.Thread(target=self._copy, args=(os.fdopen(read_fd, errors="replace"),),
+                                        daemon=True)
+        self._reader.start()
+
+    def _copy(self, stream):
+        for line in stream:
+            self.log.write(line)
+            if self.echo is not None:
+                self.echo.write(line)
+            msg = fatal_line(line)
+            if msg:
+                self.fatals.append(msg)
+
+    def close(self):
+        sys.stdout.flush()
+        sys.stderr.flush()
+        os.dup2(self._saved[0], 1)
+        os.dup2(self._saved[1], 2)
+        for fd in self._saved:
+            os.close(fd)
+        self._reader.join(5.0)     # ends at EOF: the launched processes have closed their copies of the pipe
+        self.log.close()
 
 
-def _stop(proc):
-    """SIGINT roslaunch's process group (a clean shutdown), then SIGKILL what is left after 30 s."""
+def _run_launch(args, port, timeout, progress_out):
+    """Run mission.launch until Node A's process ends (``"ended"``), roslaunch shuts down by itself (a required
+    node died, or SIGINT: ``"shutdown"``) or ``timeout`` wall seconds pass (``"timeout"``); then shut it down.
+    Node A's progress lines go to ``progress_out`` (None: not printed)."""
+    import roslaunch
+    import roslaunch.parent
+    import roslaunch.rlutil
+
+    watch = _NodeAWatch()
+    launch_args = ["%s:=%s" % kv for kv in sorted(dict(args, node_a_required="false").items())]
+    run_id = roslaunch.rlutil.get_or_generate_uuid(None, False)   # no master yet: a new run id
+    roslaunch.configure_logging(run_id)
+    parent = roslaunch.parent.ROSLaunchParent(run_id, [(launch_file(), launch_args)], port=port,
+                                              process_listeners=[watch])
+    parent.start()
+    listener = _ProgressListener(progress_out) if progress_out is not None else None
+    deadline, ended = time.time() + timeout, "ended"
     try:
-        os.killpg(proc.pid, signal.SIGINT)
-        proc.wait(30)
-    except subprocess.TimeoutExpired:
-        os.killpg(proc.pid, signal.SIGKILL)
-        proc.wait()
-    except ProcessLookupError:
-        pass
+        while not watch.ended.is_set():
+            parent.spin_once()
+            if parent.pm.is_shutdown:
+                ended = "shutdown"
+                break
+            if time.time() > deadline:
+                ended = "timeout"
+                break
+            time.sleep(0.1)
+    finally:
+        if listener is not None:
+            listener.close()
+        parent.shutdown()
+    return ended
+
+
+class _NodeAWatch:
+    """A roslaunch process listener that notes when Node A's process (named ``node_a-N``) ends."""
+
+    def __init__(self):
+        self.ended = threading.Event()
+
+    def process_died(self, name, exit_code):
+        if name.split("-")[0] == "node_a":
+            self.ended.set()
+
+
+class _ProgressListener:
+    """Prints Node A's ``/mission/progress`` lines as they come, from a ROS node in this process."""
+
+    def __init__(self, out):
+        import rospy
+        from std_msgs.msg import String
+
+        from node_a_mission.progress import TOPIC
+        self.out = out
+        rospy.init_node("run_mission", anonymous=True, disable_signals=True, disable_rosout=True)
+        self.sub = rospy.Subscriber(TOPIC, String, self._on_line, queue_size=50)
+
+    def _on_line(self, msg):
+        self.out.write(msg.data + "\n")
+
+    def close(self):
+        self.sub.unregister()
+
+
+def _print_summary(report_json, log_path, out):
+    """The report's summary table and where the report and the log are."""
+    from node_a_mission.report_summary import summary_table
+    try:
+        with open(report_json) as f:
+            report = json.load(f)
+    except (OSError, ValueError):
+        print("run_mission: no report at %s; log: %s" % (report_json, log_path), file=out)
+        return
+    print(summary_table(report), file=out)
+    json_path, png_path, timeline_path = report_paths(report_json)
+    print("report: %s (%s, %s)\nlog: %s" % (json_path, png_path, timeline_path, log_path), file=out)

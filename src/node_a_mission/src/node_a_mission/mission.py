@@ -34,6 +34,8 @@ from visualization_msgs.msg import MarkerArray
 from node_a_mission import cylinder_fit, cylinders, markers, place, recovery, sectors, waypoints
 from node_a_mission.base_motion import BaseMotion, MotionError
 from node_a_mission.reach import SEEN_MARGIN, in_reach, reaching_side, reposition_pose
+from node_a_mission.progress import TOPIC as PROGRESS_TOPIC
+from node_a_mission.progress import progress_line
 from node_a_mission.report import ANNOTATED, WRITTEN, MissionReport, Phase
 from node_a_mission.report_summary import summary_table
 from node_a_mission.servers import STATE_NAMES, GoalTimeout, ResilientClient, ServerLost
@@ -105,6 +107,7 @@ class Mission:
         self._truth_done = threading.Event()
         rospy.Subscriber(ANNOTATED, String, self._on_truth_answer, queue_size=1)
         self.marker_pub = rospy.Publisher("/mission/markers", MarkerArray, queue_size=1, latch=True)
+        self._progress_pub = rospy.Publisher(PROGRESS_TOPIC, String, queue_size=50)
         self._waypoint_markers = markers.waypoint_markers(self.wp.safe, self.wp.table)
 
     def _publish_markers(self, extra=()):
@@ -131,6 +134,9 @@ class Mission:
                           object_id or "-", stage, "ok" if ph.ok else "FAIL", ph.sim_end - self._sim0,
                           ph.sim_duration, ph.wall_end - self._wall0, ph.wall_duration,
                           "  " + ph.detail if ph.detail else "")
+            self._progress_pub.publish(String(data=progress_line(
+                self.report.ids, object_id, stage, ph.ok, ph.sim_end - self._sim0, ph.wall_end - self._wall0,
+                ph.detail)))
 
     def _record_path(self, _event):
         try:
