@@ -228,6 +228,12 @@ class Simulation:
         self._clearance = clearance
         return None
 
+    def base_obstruction(self) -> str:
+        """The name of the static model or wall the base or torso overlaps where it stands ("" when clear), e.g.
+        to refuse a spawn pose inside a wall: such a base could never move (every step into it is refused)."""
+        hit = self._base_collision(*self.base_pose[:2])
+        return "" if hit is None else self.bodies.name_of(hit[0])
+
     # ------------------------------------------------------------------ commands
     def command_base(self, v: float, w: float) -> tuple[float, float]:
         """Velocity command (m/s, rad/s, base frame) at the current sim time; returns it clipped to the limits."""

@@ -15,4 +15,8 @@
   <exec_depend>tf2_ros</exec_depend>
   <exec_depend>tf</exec_depend>
   <exec_depend>cv_bridge</exec_depend>
+  <exec_depend>python3-apriltag</exec_depend>
+  <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>python3-opencv</exec_depend>
+  <exec_depend>python3-yaml</exec_depend>
 </package>

@@ -11,4 +11,5 @@
   <exec_depend>std_msgs</exec_depend>
   <exec_depend>node_a_mission</exec_depend>
   <exec_depend>tiago_pybullet</exec_depend>
+  <exec_depend>python3-yaml</exec_depend>
 </package>

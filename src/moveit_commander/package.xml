@@ -22,4 +22,6 @@
   <exec_depend>tf2_ros</exec_depend>
   <exec_depend>srdfdom</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>genpy</exec_depend>
+  <exec_depend>rosgraph</exec_depend>
 </package>

@@ -17,8 +17,16 @@
   <depend>moveit_msgs</depend>
   <depend>shape_msgs</depend>
   <exec_depend>rospy</exec_depend>
+  <exec_depend>ros_support</exec_depend>
   <exec_depend>actionlib</exec_depend>
   <exec_depend>tf2_ros</exec_depend>
   <exec_depend>control_msgs</exec_depend>
   <exec_depend>srdfdom</exec_depend>
+  <exec_depend>tf</exec_depend>
+  <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>python3-ompl-pip</exec_depend>
+  <exec_depend>python3-pybullet-pip</exec_depend>
+  <exec_depend>python3-pykdl</exec_depend>
+  <exec_depend>python3-rospkg</exec_depend>
+  <exec_depend>python3-yaml</exec_depend>
 </package>

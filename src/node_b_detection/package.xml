@@ -7,10 +7,12 @@
   <license>BSD</license>
   <buildtool_depend>catkin</buildtool_depend>
   <exec_depend>rospy</exec_depend>
+  <exec_depend>ros_support</exec_depend>
   <exec_depend>actionlib</exec_depend>
   <exec_depend>tf2_ros</exec_depend>
   <exec_depend>tf2_geometry_msgs</exec_depend>
   <exec_depend>geometry_msgs</exec_depend>
   <exec_depend>apriltag_ros</exec_depend>
   <exec_depend>pick_place_msgs</exec_depend>
+  <exec_depend>python3-yaml</exec_depend>
 </package>

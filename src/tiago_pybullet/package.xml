@@ -11,6 +11,7 @@
   <depend>std_msgs</depend>
   <depend>geometry_msgs</depend>
   <exec_depend>rospy</exec_depend>
+  <exec_depend>ros_support</exec_depend>
   <exec_depend>actionlib</exec_depend>
   <exec_depend>control_msgs</exec_depend>
   <exec_depend>trajectory_msgs</exec_depend>
@@ -18,6 +19,14 @@
   <exec_depend>nav_msgs</exec_depend>
   <exec_depend>rosgraph_msgs</exec_depend>
   <exec_depend>tf2_ros</exec_depend>
+  <exec_depend>tf</exec_depend>
   <exec_depend>gazebo_ros_link_attacher</exec_depend>
   <exec_depend>robot_state_publisher</exec_depend>
+  <!-- tiago_sim (sim/: the simulator, a plain Python package that catkin_ws_setup.sh installs into the venv) has
+       no key: the keys below include those of what the imported tiago_sim modules import -->
+  <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>python3-opencv</exec_depend>
+  <exec_depend>python3-pybullet-pip</exec_depend>
+  <exec_depend>python3-scipy</exec_depend>
+  <exec_depend>python3-yaml</exec_depend>
 </package>

@@ -9,10 +9,11 @@
     <arg name="grasp_slip_prob" value="$(arg grasp_slip_prob)"/>
   </include>
   <include file="$(find tiago_moveit_config)/launch/move_group.launch"/>
-  <node name="node_b" pkg="node_b_detection" type="node_b" output="screen">
-    <rosparam command="load" file="$(find node_b_detection)/config/detection.yaml"/>
-  </node>
-  <node name="node_c" pkg="node_c_manipulation" type="node_c" output="screen">
-    <param name="config" value="$(arg config)"/>
-  </node>
+  <include file="$(find node_b_detection)/launch/node_b.launch">
+    <arg name="respawn" value="false"/>
+  </include>
+  <include file="$(find node_c_manipulation)/launch/node_c.launch">
+    <arg name="config" value="$(arg config)"/>
+    <arg name="respawn" value="false"/>
+  </include>
 </launch>

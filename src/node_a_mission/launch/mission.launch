@@ -39,15 +39,11 @@
   </include>
   <include file="$(find tiago_moveit_config)/launch/move_group.launch"/>
 
-  <node name="navigation_server" pkg="navigation_server" type="navigation_server" output="screen"/>
+  <include file="$(find navigation_server)/launch/navigation_server.launch"/>
 
   <!-- Nodes B and C come back when they die: Node A waits for the server and resends its goal. -->
-  <node name="node_b" pkg="node_b_detection" type="node_b" output="screen" respawn="true" respawn_delay="1">
-    <rosparam command="load" file="$(find node_b_detection)/config/detection.yaml"/>
-  </node>
-  <node name="node_c" pkg="node_c_manipulation" type="node_c" output="screen" respawn="true" respawn_delay="1">
-    <param name="config" value="$(find node_c_manipulation)/config/manipulation.yaml"/>
-  </node>
+  <include file="$(find node_b_detection)/launch/node_b.launch"/>
+  <include file="$(find node_c_manipulation)/launch/node_c.launch"/>
   <!-- Adds the objects' start and final positions (ground truth) and the world to Node A's report picture, so
        Node A never reads /sim/* nor the world file. -->
   <node name="mission_report_truth" pkg="mission_report" type="mission_report_truth" output="log"/>

@@ -8,8 +8,13 @@
   <arg name="seed" default="0"/>
   <arg name="laser_noise" default="0.0"/>
   <arg name="camera_rate" default="6.0"/>
-  <!-- the world description; empty = tiago_sim's data/world.yaml -->
+  <!-- the world by name (tiago_sim.worlds; an unknown name ends sim_node with the list of known ones) -->
+  <arg name="world_name" default="ias_lab_room_full_tables"/>
+  <!-- a world description file; when given it overrides world_name -->
   <arg name="world_file" default=""/>
+  <!-- the robot's spawn pose in the world frame, Gazebo spawn_model's flags (-x -y -z -R -P -Y, m and rad); empty =
+       the world file's robot_spawn. Odometry starts there. -->
+  <arg name="gzpose" default=""/>
   <!-- fault injection (sim/README.md), all off by default, each reproducible from the seed -->
   <arg name="camera_drop_rate" default="0.0"/>   <!-- 0..1: probability a due camera frame is not published -->
   <arg name="tag_jitter" default="0.0"/>         <!-- m / rad σ of the tag quads' pose error per frame -->
@@ -26,7 +31,9 @@
     <param name="seed" value="$(arg seed)"/>
     <param name="laser_noise" value="$(arg laser_noise)"/>
     <param name="camera_rate" value="$(arg camera_rate)"/>
+    <param name="world_name" type="str" value="$(arg world_name)"/>
     <param name="world_file" type="str" value="$(arg world_file)"/>
+    <param name="gzpose" type="str" value="$(arg gzpose)"/>
     <param name="camera_drop_rate" value="$(arg camera_drop_rate)"/>
     <param name="tag_jitter" value="$(arg tag_jitter)"/>
     <param name="laser_spurious" value="$(arg laser_spurious)"/>

@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""Integration: malformed goals to /detection and /move_detect end in a terminal state with a reason, quickly."""
+"""Integration: malformed goals to /detection, /move_detect and /move_base end in a terminal state with a reason,
+quickly (a non-finite number named by its field), and each server serves a good goal after them."""
 import math
 import time
 import unittest
@@ -10,6 +11,7 @@ import rostest
 import tf2_ros
 from actionlib_msgs.msg import GoalStatus
 from geometry_msgs.msg import PoseStamped
+from move_base_msgs.msg import MoveBaseAction, MoveBaseGoal
 from pick_place_msgs.msg import DetectionAction, DetectionGoal, MoveDetectAction, MoveDetectGoal
 
 from perception_nav_truth import move_joints, place_robot_map
@@ -34,8 +36,10 @@ class TestBadGoals(unittest.TestCase):
         cls.listener = tf2_ros.TransformListener(cls.tf)
         cls.detection = actionlib.SimpleActionClient("/detection", DetectionAction)
         cls.move_detect = actionlib.SimpleActionClient("/move_detect", MoveDetectAction)
+        cls.move_base = actionlib.SimpleActionClient("/move_base", MoveBaseAction)
         assert cls.detection.wait_for_server(rospy.Duration(120.0)), "/detection not available"
         assert cls.move_detect.wait_for_server(rospy.Duration(120.0)), "/move_detect not available"
+        assert cls.move_base.wait_for_server(rospy.Duration(120.0)), "/move_base not available"
         place_robot_map(*T0)
         move_joints("head_controller", ["head_1_joint", "head_2_joint"], (0.0, -0.55), duration=1.5)
         rospy.sleep(1.0)
@@ -61,12 +65,15 @@ class TestBadGoals(unittest.TestCase):
     def test_1_detection_unknown_id(self):
         self.assert_refused(self.detection, DetectionGoal(target_id=42, timeout=5.0), "ID 42 is not a known tag")
 
-    def test_2_detection_negative_timeout(self):
+    def test_2_detection_negative_or_nan_timeout(self):
         self.assert_refused(self.detection, DetectionGoal(target_id=1, timeout=-3.0), "timeout")
+        self.assert_refused(self.detection, DetectionGoal(target_id=1, timeout=math.nan), "timeout must be a finite")
 
     def test_3_move_detect_nan_and_inf_poses(self):
-        self.assert_refused(self.move_detect, MoveDetectGoal(target_pose=pose(math.nan, 0.0)), "NaN or infinite")
-        self.assert_refused(self.move_detect, MoveDetectGoal(target_pose=pose(1.0, math.inf)), "NaN or infinite")
+        self.assert_refused(self.move_detect, MoveDetectGoal(target_pose=pose(math.nan, 0.0)),
+                            "goal field target_pose.pose.position.x is nan")
+        self.assert_refused(self.move_detect, MoveDetectGoal(target_pose=pose(1.0, math.inf)),
+                            "goal field target_pose.pose.position.y is inf")
         self.assert_refused(self.move_detect, MoveDetectGoal(target_pose=pose(1.0, 1.0, (0, 0, 0, 0))),
                             "unit quaternion")
 
@@ -79,9 +86,15 @@ class TestBadGoals(unittest.TestCase):
         self.assert_refused(self.move_detect, MoveDetectGoal(target_pose=here, detect=True, angle_min=0.5,
                                                              angle_max=-0.5), "angle_min < angle_max")
         self.assert_refused(self.move_detect, MoveDetectGoal(target_pose=here, detect=True, angle_min=math.nan,
-                                                             angle_max=0.5), "NaN or infinite")
+                                                             angle_max=0.5), "goal field angle_min is nan")
 
-    def test_6_servers_still_serve_good_goals(self):
+    def test_6_move_base_nan_and_inf_poses(self):
+        self.assert_refused(self.move_base, MoveBaseGoal(target_pose=pose(math.nan, 0.0)),
+                            "goal field target_pose.pose.position.x is nan; every number must be finite")
+        self.assert_refused(self.move_base, MoveBaseGoal(target_pose=pose(1.0, 1.0, (0.0, 0.0, -math.inf, 1.0))),
+                            "goal field target_pose.pose.orientation.z is -inf")
+
+    def test_7_servers_still_serve_good_goals(self):
         state, text, _ = self.run_goal(self.detection, DetectionGoal(target_id=1, timeout=10.0))
         self.assertEqual(state, GoalStatus.SUCCEEDED, text)
         self.assertTrue(self.detection.get_result().found, text)
@@ -90,6 +103,9 @@ class TestBadGoals(unittest.TestCase):
         self.move_detect.send_goal(MoveDetectGoal(target_pose=here))
         self.assertTrue(self.move_detect.wait_for_result(rospy.Duration(120.0)), "no /move_detect result")
         self.assertEqual(self.move_detect.get_state(), GoalStatus.SUCCEEDED, self.move_detect.get_goal_status_text())
+        self.move_base.send_goal(MoveBaseGoal(target_pose=here))
+        self.assertTrue(self.move_base.wait_for_result(rospy.Duration(120.0)), "no /move_base result")
+        self.assertEqual(self.move_base.get_state(), GoalStatus.SUCCEEDED, self.move_base.get_goal_status_text())
 
 
 if __name__ == "__main__":

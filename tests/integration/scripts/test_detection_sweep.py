@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
 """Integration: Node A's head sweep (Mission._look) against the simulation, the real detector and Node B."""
+import dataclasses
 import math
 import unittest
 
@@ -26,14 +27,14 @@ class TestDetectionSweep(unittest.TestCase):
         self.assertEqual(self.mission.report.outcomes[1].retries["detection"], 0)
 
     def test_2_head_too_high_is_swept_back_to_the_target(self):
-        cfg = self.mission.cfg
-        normal = list(cfg["head_table"])
-        cfg["head_table"] = [0.0, 0.15]                       # looking over the table: ID 1 is out of the frame
-        cfg["detection_sweep"] = [[0.0, 0.0], [0.0, -0.35], [0.0, -0.70]]   # back to -0.20, then -0.55
+        normal = self.mission.cfg
+        # looking over the table (ID 1 out of the frame), then swept back to tilt -0.20, then -0.55
+        self.mission.cfg = dataclasses.replace(normal, head_table=(0.0, 0.15),
+                                               detection_sweep=[(0.0, 0.0), (0.0, -0.35), (0.0, -0.70)])
         try:
             det, reachable = self.mission._look(1, "T0")
         finally:
-            cfg["head_table"] = normal
+            self.mission.cfg = normal
         used = self.mission.report.outcomes[1].retries["detection"]
         self.assertTrue(det is not None and det.found, "not found after %d sweep steps" % used)
         self.assertTrue(reachable)

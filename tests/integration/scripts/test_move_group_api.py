@@ -14,10 +14,11 @@ import yaml
 from actionlib_msgs.msg import GoalStatus
 from geometry_msgs.msg import Pose, PoseStamped
 from moveit_msgs.msg import (CollisionObject, Constraints, ExecuteTrajectoryAction, ExecuteTrajectoryGoal,
-                             JointConstraint, MoveGroupAction, MoveGroupGoal, MoveItErrorCodes, PlanningScene,
-                             PlanningSceneComponents, PlanningSceneWorld, RobotTrajectory)
-from moveit_msgs.srv import (ApplyPlanningScene, GetPlanningScene, GetPositionIK, GetPositionIKRequest,
-                             GetStateValidity, GetStateValidityRequest, QueryPlannerInterfaces)
+                             JointConstraint, MoveGroupAction, MoveGroupGoal, MoveItErrorCodes, OrientationConstraint,
+                             PlanningScene, PlanningSceneComponents, PlanningSceneWorld, RobotTrajectory)
+from moveit_msgs.srv import (ApplyPlanningScene, GetCartesianPath, GetCartesianPathRequest, GetMotionPlan,
+                             GetPlanningScene, GetPositionIK, GetPositionIKRequest, GetStateValidity,
+                             GetStateValidityRequest, QueryPlannerInterfaces)
 from shape_msgs.msg import SolidPrimitive
 from trajectory_msgs.msg import JointTrajectoryPoint
 
@@ -158,7 +159,8 @@ class TestMoveGroupApi(unittest.TestCase):
         goal = joint_goal([float("nan")] + HOME[1:])
         self.move.send_goal_and_wait(goal, rospy.Duration(30))
         self.assertEqual(self.move.get_result().error_code.val, MoveItErrorCodes.INVALID_GOAL_CONSTRAINTS)
-        self.assertIn("not finite", self.move.get_goal_status_text())
+        self.assertEqual(self.move.get_goal_status_text(), "goal field request.goal_constraints[0].joint_constraints[0]"
+                                                           ".position is nan; every number must be finite")
         ik = rospy.ServiceProxy("/compute_ik", GetPositionIK)
         req = GetPositionIKRequest()
         req.ik_request.group_name = "arm_torso"
@@ -172,6 +174,62 @@ class TestMoveGroupApi(unittest.TestCase):
         req.ik_request.ik_link_name = "no_such_link"
         self.assertEqual(ik(req).error_code.val, MoveItErrorCodes.INVALID_LINK_NAME)
         state, _, text = self.go(UNFOLD)       # and it serves the next request
+        self.assertEqual(state, GoalStatus.SUCCEEDED, text)
+
+    def test_nan_anywhere_is_refused_by_field_and_the_next_request_served(self):
+        """A non-finite number in any part of a goal or request (path constraint, planning options, start state,
+        waypoint, trajectory point, collision object) is refused with the field named, and nothing moves."""
+        goal = joint_goal(UNFOLD)
+        goal.request.path_constraints.orientation_constraints = [OrientationConstraint(
+            link_name="arm_tool_link", absolute_x_axis_tolerance=float("inf"), weight=1.0)]
+        goal.request.path_constraints.orientation_constraints[0].orientation.w = 1.0
+        self.move.send_goal_and_wait(goal, rospy.Duration(30))
+        self.assertEqual(self.move.get_state(), GoalStatus.ABORTED)
+        self.assertEqual(self.move.get_result().error_code.val, MoveItErrorCodes.INVALID_GOAL_CONSTRAINTS)
+        self.assertIn("goal field request.path_constraints.orientation_constraints[0].absolute_x_axis_tolerance is "
+                      "inf", self.move.get_goal_status_text())
+        goal = joint_goal(UNFOLD)
+        goal.planning_options.replan_delay = float("nan")
+        self.move.send_goal_and_wait(goal, rospy.Duration(30))
+        self.assertEqual(self.move.get_state(), GoalStatus.ABORTED)
+        self.assertIn("goal field planning_options.replan_delay is nan", self.move.get_goal_status_text())
+        plan = rospy.ServiceProxy("/plan_kinematic_path", GetMotionPlan)
+        request = joint_goal(UNFOLD).request
+        request.start_state.joint_state.name, request.start_state.joint_state.position = ["arm_1_joint"], [math.nan]
+        self.assertEqual(plan(motion_plan_request=request).motion_plan_response.error_code.val,
+                         MoveItErrorCodes.INVALID_ROBOT_STATE)
+        cartesian = GetCartesianPathRequest(group_name="arm_torso", max_step=0.01)
+        cartesian.header.frame_id = "base_footprint"
+        cartesian.waypoints = [Pose(), Pose()]
+        cartesian.waypoints[1].position.z = float("inf")
+        self.assertEqual(rospy.ServiceProxy("/compute_cartesian_path", GetCartesianPath)(cartesian).error_code.val,
+                         MoveItErrorCodes.INVALID_GOAL_CONSTRAINTS)
+        here = self.q(ARM_TORSO)
+        traj = RobotTrajectory()
+        traj.joint_trajectory.joint_names = ARM_TORSO
+        traj.joint_trajectory.points = [JointTrajectoryPoint(positions=here, time_from_start=rospy.Duration(0)),
+                                        JointTrajectoryPoint(positions=here, velocities=[0.0] * 7 + [math.nan],
+                                                             time_from_start=rospy.Duration(0.5))]
+        self.execute.send_goal_and_wait(ExecuteTrajectoryGoal(trajectory=traj), rospy.Duration(30))
+        self.assertEqual(self.execute.get_state(), GoalStatus.ABORTED)
+        self.assertEqual(self.execute.get_result().error_code.val, MoveItErrorCodes.INVALID_MOTION_PLAN)
+        self.assertEqual(self.execute.get_goal_status_text(), "goal field trajectory.joint_trajectory.points[1]"
+                                                              ".velocities[7] is nan; every number must be finite")
+        box = CollisionObject(id="nan_box", operation=CollisionObject.ADD)
+        box.header.frame_id = "base_footprint"
+        box.pose.position.x, box.pose.orientation.w = 2.0, 1.0
+        box.primitives = [SolidPrimitive(type=SolidPrimitive.BOX, dimensions=[0.2, float("nan"), 0.2])]
+        box.primitive_poses = [Pose()]
+        apply = rospy.ServiceProxy("/apply_planning_scene", ApplyPlanningScene)
+        self.assertFalse(apply(PlanningScene(is_diff=True, world=PlanningSceneWorld(collision_objects=[box]))).success)
+        scene = rospy.ServiceProxy("/get_planning_scene", GetPlanningScene)(components=PlanningSceneComponents(
+            components=PlanningSceneComponents.WORLD_OBJECT_NAMES)).scene
+        self.assertNotIn("nan_box", [o.id for o in scene.world.collision_objects])
+        self.assertLess(max(abs(a - b) for a, b in zip(self.q(ARM_TORSO), here)), 0.01, "the arm moved")
+        traj.joint_trajectory.points[1].velocities = []
+        self.execute.send_goal_and_wait(ExecuteTrajectoryGoal(trajectory=traj), rospy.Duration(30))
+        self.assertEqual(self.execute.get_state(), GoalStatus.SUCCEEDED, self.execute.get_goal_status_text())
+        state, _, text = self.go(UNFOLD)
         self.assertEqual(state, GoalStatus.SUCCEEDED, text)
 
     def test_path_constraints_reach_the_planner(self):

@@ -2,21 +2,18 @@
 """Integration: Node C refuses bad goals at once with a text and loses nothing; a cancel stops the arm; the tag
 yaw offset of its config is what the ground truth says.
 
-Bad goals (unknown mode, unknown ID, target not in view, NaN/inf poses, arrays of different lengths, a frame TF
-cannot transform, PLACE with nothing / another object held) are each aborted at stage ``goal`` within seconds,
-with the planning scene unchanged; while an object is held it stays held (ground truth: it moves with the
-gripper, above the table) and stays attached in the scene; a cancel of a place keeps it held too.
+Bad goals (unknown mode, unknown ID, target not in view, NaN/inf poses and sizes named by their field, arrays of
+different lengths, a frame TF cannot transform, PLACE with nothing / another object held) are each aborted at stage
+``goal`` within seconds, with the planning scene unchanged; while an object is held it stays held (ground truth: it
+moves with the gripper, above the table) and stays attached in the scene; a cancel of a place keeps it held too.
 """
 import math
-import os
 import time
 import unittest
 
 import numpy as np
-import rospkg
 import rospy
 import rostest
-import yaml
 from actionlib_msgs.msg import GoalStatus
 from geometry_msgs.msg import PoseStamped
 from moveit_commander import PlanningSceneInterface
@@ -25,8 +22,6 @@ from sensor_msgs.msg import JointState
 
 import manipulation_truth as mt
 
-CFG = yaml.safe_load(open(os.path.join(rospkg.RosPack().get_path("node_c_manipulation"), "config",
-                                       "manipulation.yaml")))
 ARM = ["torso_lift_joint"] + ["arm_%d_joint" % i for i in range(1, 8)]
 
 
@@ -73,12 +68,15 @@ class TestNodeCGoals(unittest.TestCase):
         nan = PoseStamped()
         nan.header.frame_id = "base_footprint"
         nan.pose.position.x, nan.pose.orientation.w = math.nan, 1.0
-        self.refused(self.view_goal(poses=list(self.view.poses[:-1]) + [nan]), "is not finite")
+        self.refused(self.view_goal(poses=list(self.view.poses[:-1]) + [nan]),
+                     "goal field poses[%d].pose.position.x is nan; every number must be finite"
+                     % (len(self.view.poses) - 1))
         inf = PoseStamped()
         inf.header.frame_id = "base_footprint"
         inf.pose.position.z, inf.pose.orientation.w = math.inf, 1.0
         self.refused(self.view_goal(mode=ManipulationGoal.COLLISIONS_ONLY, poses=[inf] + list(self.view.poses[1:])),
-                     "is not finite")
+                     "goal field poses[0].pose.position.z is inf")
+        self.refused(self.view_goal(sizes=[math.nan] + list(self.view.sizes[1:])), "goal field sizes[0] is nan")
         self.refused(self.view_goal(sizes=list(self.view.sizes) + [0.026]), "differ in length")
         self.refused(self.view_goal(ids=list(self.view.ids)[:-1]), "differ in length")
         lost = PoseStamped()
@@ -107,14 +105,15 @@ class TestNodeCGoals(unittest.TestCase):
                         % (tag_id, self.held_at, held))
 
     def test_1_tag_yaw_offset_matches_the_ground_truth(self):
+        offset = rospy.get_param("/node_c/tag_yaw_offset_deg")      # the value Node C runs with
         for tag_id in (1, 2, 3):
             mt.go_to_table_side(tag_id)
             d = mt.detect(self.det, tag_id)
-            errors = mt.tag_yaw_errors(d, self.tf, CFG["tag_yaw_offset_deg"])
+            errors = mt.tag_yaw_errors(d, self.tf, offset)
             self.assertIn(tag_id, errors)
             for k, err in errors.items():
                 self.assertLess(abs(err), 5.0, "tag %d: detected yaw - %.0f deg is %.1f deg off the object's yaw"
-                                % (k, CFG["tag_yaw_offset_deg"], err))
+                                % (k, offset, err))
 
     def test_2_bad_goals_with_nothing_held(self):
         self.bad_goals(None)

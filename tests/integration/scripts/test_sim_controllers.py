@@ -9,7 +9,7 @@ import rostest
 import tf2_ros
 from actionlib_msgs.msg import GoalStatus
 from control_msgs.msg import (FollowJointTrajectoryAction, FollowJointTrajectoryGoal, FollowJointTrajectoryResult,
-                              PointHeadAction, PointHeadGoal)
+                              JointTolerance, PointHeadAction, PointHeadGoal)
 from geometry_msgs.msg import PointStamped, Vector3
 from sensor_msgs.msg import JointState
 from tf import transformations as tft
@@ -146,6 +146,49 @@ class TestSimControllers(unittest.TestCase):
         self.assertTrue(client.wait_for_result(rospy.Duration(30)))
         self.assertEqual(client.get_state(), GoalStatus.ABORTED)
         self.assertIn("unknown frame 'nowhere'", client.get_goal_status_text())
+
+
+    def test_5_nan_goals_name_the_field_and_each_controller_serves_the_next_goal(self):
+        """A NaN or infinity anywhere in a goal (positions, velocities, accelerations, tolerances) ends it ABORTED
+        with INVALID_GOAL and the field's path, nothing moves, and a goal to where the joints are succeeds next."""
+        def nan_velocity(g):
+            g.trajectory.points[1].velocities[1] = float("nan")
+
+        def inf_position(g):
+            g.trajectory.points[0].positions[0] = float("inf")
+
+        def nan_tolerance(g):
+            g.goal_tolerance = [JointTolerance(name="head_1_joint", position=float("nan"))]
+
+        def inf_acceleration(g):
+            g.trajectory.points[1].accelerations = [float("-inf"), 0.0]
+
+        cases = [("arm", ARM[:2], nan_velocity, "trajectory.points[1].velocities[1] is nan"),
+                 ("torso", ["torso_lift_joint"], inf_position, "trajectory.points[0].positions[0] is inf"),
+                 ("head", ["head_1_joint", "head_2_joint"], nan_tolerance, "goal_tolerance[0].position is nan"),
+                 ("gripper", ["gripper_left_finger_joint", "gripper_right_finger_joint"], inf_acceleration,
+                  "trajectory.points[1].accelerations[0] is -inf")]
+        for name, names, spoil, field in cases:
+            q0 = self.sim.q()
+            here = [q0[n] for n in names]
+            g = FollowJointTrajectoryGoal()
+            g.trajectory.joint_names = list(names)
+            g.trajectory.points = [JointTrajectoryPoint(positions=list(here), velocities=[0.0] * len(names),
+                                                        time_from_start=rospy.Duration(t)) for t in (0.2, 0.4)]
+            spoil(g)
+            state, result, text = self.run_goal(name, g, timeout=10.0)
+            self.assertEqual(state, GoalStatus.ABORTED, f"{name}: {text}")
+            self.assertEqual(result.error_code, FollowJointTrajectoryResult.INVALID_GOAL, name)
+            self.assertEqual(text, f"{name}_controller: goal field {field}; every number must be finite")
+            self.assertEqual(result.error_string, text)
+            good = FollowJointTrajectoryGoal()
+            good.trajectory.joint_names = list(names)
+            good.trajectory.points = [JointTrajectoryPoint(positions=list(here), time_from_start=rospy.Duration(0.3))]
+            state, _, text = self.run_goal(name, good, timeout=10.0)
+            self.assertEqual(state, GoalStatus.SUCCEEDED, f"{name}: the goal after the NaN one: {text}")
+            q = self.sim.q()
+            for n, v in zip(names, here):
+                self.assertAlmostEqual(q[n], v, delta=0.01, msg=f"{n} moved")
 
 
 if __name__ == "__main__":

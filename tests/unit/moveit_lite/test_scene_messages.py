@@ -84,7 +84,13 @@ def test_append_adds_shapes_and_remove_removes_the_object(p):
                              primitive_poses=[_pose(0, 0, 0)]), "2 primitives but 1 primitive_poses"),
     (lambda: CollisionObject(id="bad", operation=CollisionObject.ADD, meshes=[Mesh()], mesh_poses=[Pose()]),
      "meshes and planes are not supported"),
-    (lambda: _box_object("bad", _pose(float("nan"), 0, 1), [((0.1,) * 3, _pose(0, 0, 0))]), "not finite"),
+    (lambda: _box_object("bad", _pose(float("nan"), 0, 1), [((0.1,) * 3, _pose(0, 0, 0))]),
+     r"^collision object 'bad' field pose\.position\.x is nan; every number must be finite$"),
+    (lambda: _box_object("bad", _pose(1, 0, 1), [((0.1,) * 3, _pose(0, 0, 0)),
+                                                  ((0.1, float("inf"), 0.1), _pose(0, 0, 0))]),
+     r"field primitives\[1\]\.dimensions\[1\] is inf"),
+    (lambda: _box_object("bad", _pose(1, 0, 1), [((0.1,) * 3, _pose(0, float("-inf"), 0))]),
+     r"field primitive_poses\[0\]\.position\.y is -inf"),
     (lambda: _box_object("bad", _pose(1, 0, 1), [((0.1, -1, 0.1), _pose(0, 0, 0))]), "positive dimensions"),
     (lambda: CollisionObject(id="ghost", operation=CollisionObject.MOVE, pose=_pose(1, 0, 1)), "no such world object"),
 ])
@@ -127,6 +133,27 @@ def test_full_scene_replaces_the_world_and_components_select_what_is_returned(p)
     assert not names_only.world.collision_objects[0].primitives
     geometry = scene_messages.scene_msg(p.scene, "base_footprint", None, PlanningSceneComponents.WORLD_OBJECT_GEOMETRY)
     assert list(geometry.world.collision_objects[0].primitives[0].dimensions) == [0.1] * 3
+
+
+def test_non_finite_attached_objects_and_scenes_are_refused_by_field_and_change_nothing(p):
+    state = named_state(p.model, "home")
+    frames = _frames(p, state)
+    link_pose = lambda link: p.link_pose(link, state)          # noqa: E731
+    kept = _box_object("kept", _pose(2, 0, 0.5), [((0.1,) * 3, _pose(0, 0, 0))])
+    scene_messages.apply_collision_object(p.scene, kept, frames)
+    held = _box_object("held", _pose(0.05, 0, 0), [((0.04,) * 3, _pose(0, 0, 0))])
+    held.header.frame_id = GRIP
+    held.pose.orientation.z = float("nan")
+    aco = AttachedCollisionObject(link_name=GRIP, object=held)
+    with pytest.raises(SceneError, match=r"^attached collision object 'held' field object\.pose\.orientation\.z "
+                                         r"is nan"):
+        scene_messages.apply_attached_object(p.scene, aco, link_pose, frames)
+    full = PlanningScene(is_diff=False)
+    full.world.collision_objects = [_box_object("new", _pose(2, 1, float("nan")), [((0.1,) * 3, _pose(0, 0, 0))])]
+    with pytest.raises(SceneError, match=r"^planning scene field world\.collision_objects\[0\]\.pose\.position\.z "
+                                         r"is nan"):
+        scene_messages.apply_scene(p.scene, full, link_pose, frames)
+    assert "kept" in p.scene.world and "new" not in p.scene.world and not p.scene.attached
 
 
 def test_error_codes_match_moveit_msgs():

@@ -1,14 +1,7 @@
 """Node B's goal checks: an ID not in tags.yaml or a bad timeout is refused with a reason."""
 import math
-import pathlib
 
-from node_b_detection.detection_server import goal_problem, known_tag_ids
-
-TAGS = pathlib.Path(__file__).resolve().parents[3] / "src" / "apriltag_ros" / "config" / "tags.yaml"
-
-
-def test_the_course_tags_are_1_to_7():
-    assert known_tag_ids(TAGS.read_text()) == [1, 2, 3, 4, 5, 6, 7]
+from node_b_detection.detection_server import goal_problem
 
 
 def test_unknown_id_is_refused_with_the_known_list():

@@ -75,18 +75,34 @@ def test_viewpoints_are_one_per_pose_or_none():
     goal.viewpoints = [viewpoint()]
     refused(goal, match=r"viewpoints \(1\) and poses \(2\) differ in length")
     goal.viewpoints = [viewpoint(), viewpoint(z=math.nan)]
-    refused(goal, match=r"viewpoints\[1\] is not finite")
+    refused(goal, match=r"^goal field viewpoints\[1\]\.point\.z is nan; every number must be finite$")
 
 
-@pytest.mark.parametrize("bad", [dict(x=math.nan), dict(z=math.inf), dict(q=(0.0, 0.0, math.nan, 1.0)),
-                                 dict(q=(0.0, 0.0, 0.0, 0.0))])
-def test_nan_inf_and_zero_quaternion_poses(bad):
-    refused(view(ids=(1, 7), poses=[pose(), pose(**bad)]), match="pose of tag 7")
+@pytest.mark.parametrize("bad, field", [(dict(x=math.nan), r"position\.x is nan"),
+                                        (dict(z=math.inf), r"position\.z is inf"),
+                                        (dict(q=(0.0, 0.0, math.nan, 1.0)), r"orientation\.z is nan")])
+def test_nan_and_inf_poses_name_the_field(bad, field):
+    refused(view(ids=(1, 7), poses=[pose(), pose(**bad)]), match=r"^goal field poses\[1\]\.pose\.%s; " % field)
 
 
-@pytest.mark.parametrize("size", [0.0, -0.026, math.nan, math.inf])
+def test_a_nan_in_any_mode_names_the_field():
+    goal = view(mode=ManipulationGoal.COLLISIONS_ONLY)
+    goal.place_pose.pose.position.x = math.nan          # unused by this mode, and still not a number
+    refused(goal, match=r"goal field place_pose\.pose\.position\.x is nan")
+
+
+def test_zero_quaternion_pose():
+    refused(view(ids=(1, 7), poses=[pose(), pose(q=(0.0, 0.0, 0.0, 0.0))]), match="pose of tag 7 has a zero-length")
+
+
+@pytest.mark.parametrize("size", [0.0, -0.026])
 def test_bad_tag_sizes(size):
     refused(view(ids=(1,), sizes=[size]), match="tag 1: size")
+
+
+@pytest.mark.parametrize("size, text", [(math.nan, "nan"), (math.inf, "inf")])
+def test_non_finite_tag_sizes_name_the_field(size, text):
+    refused(view(ids=(1,), sizes=[size]), match=r"goal field sizes\[0\] is %s" % text)
 
 
 def test_place_needs_that_object_held_and_finite_poses():
@@ -94,7 +110,7 @@ def test_place_needs_that_object_held_and_finite_poses():
     refused(place(1), held=2, match="asked to place ID 1 but holding ID 2")
     g = place(1)
     g.place_pose.pose.position.y = math.nan
-    refused(g, held=1, match="place_pose is not finite")
+    refused(g, held=1, match=r"goal field place_pose\.pose\.position\.y is nan")
     g = place(1)
     g.cylinders[0].pose.position.x = -math.inf
-    refused(g, held=1, match=r"cylinders\[0\] is not finite")
+    refused(g, held=1, match=r"goal field cylinders\[0\]\.pose\.position\.x is -inf")

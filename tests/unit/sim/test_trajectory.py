@@ -35,7 +35,11 @@ def test_cubic_hits_waypoints_with_given_velocities():
     (["a"], [Point(0.5, (0.9,))], INVALID_GOAL, "a would move at 1.800, above its velocity limit 1.000"),
     (["b"], [Point(1.0, (0.3,))], INVALID_GOAL, "b would move at 0.200"),
     (["a"], [Point(0.0, (0.5,))], INVALID_GOAL, "the point at t = 0 puts a 0.500 away"),
-    (["a"], [Point(1.0, (float("nan"),))], INVALID_GOAL, "non-finite"),
+    (["a"], [Point(1.0, (float("nan"),))], INVALID_GOAL,
+     "trajectory.points[0].positions[0] (a) is nan; every number must be finite"),
+    (["a", "b"], [Point(1.0, (0.1, 0.1), (0.0, 0.0)), Point(2.0, (0.2, 0.1), (0.0, float("-inf")))], INVALID_GOAL,
+     "trajectory.points[1].velocities[1] (b) is -inf"),
+    (["a"], [Point(float("inf"), (0.1,))], INVALID_GOAL, "trajectory.points[0].time_from_start is inf"),
 ])
 def test_invalid_trajectories_are_rejected_with_a_reason(names, points, code, text):
     with pytest.raises(TrajectoryError) as err:

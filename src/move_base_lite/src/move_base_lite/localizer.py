@@ -17,7 +17,7 @@ from nav_msgs.msg import OccupancyGrid
 from sensor_msgs.msg import LaserScan
 from tf.transformations import euler_from_quaternion, quaternion_from_euler
 
-from move_base_lite.scan_matcher import LikelihoodField, MatchParams, compose, end_points, match
+from move_base_lite.scan_matcher import LikelihoodField, compose, end_points, match
 
 OCCUPIED = 65           # map_server's occupied_thresh 0.65, in OccupancyGrid units
 LOG_CORRECTION = 0.03   # m: corrections of the base's map pose larger than this are logged
@@ -41,10 +41,12 @@ def inverse(a):
 
 
 class Localizer:
-    def __init__(self, params, settings):
-        self.params, self.s = params, settings
-        self.map_frame, self.odom_frame = settings["map_frame"], settings["odom_frame"]
-        self.pose = tuple(float(v) for v in settings["initial_map_odom"])   # map -> odom (x, y, yaw)
+    """The localisation node. ``settings``: its :class:`~move_base_lite.settings.LocalizerSettings`."""
+
+    def __init__(self, settings):
+        self.params, self.s = settings.match.params(), settings
+        self.map_frame, self.odom_frame = settings.map_frame, settings.odom_frame
+        self.pose = settings.initial_map_odom   # map -> odom (x, y, yaw)
         self.field = None
         self.lock = threading.Lock()
         self.last_match = self.last_tf = rospy.Time(0)
@@ -56,7 +58,7 @@ class Localizer:
         rospy.Subscriber("/map", OccupancyGrid, self._on_map, queue_size=1)
         rospy.Subscriber("/scan", LaserScan, self._on_scan, queue_size=1, buff_size=2 ** 20)
         rospy.Subscriber("/initialpose", PoseWithCovarianceStamped, self._on_initial_pose, queue_size=1)
-        rospy.Timer(rospy.Duration(1.0 / settings["tf_rate"]), self._publish_tf)
+        rospy.Timer(rospy.Duration(1.0 / settings.tf_rate), self._publish_tf)
 
     def _on_map(self, msg):
         info = msg.info
@@ -72,14 +74,14 @@ class Localizer:
     def _odom_pose(self, frame, stamp):
         """(x, y, yaw) of ``frame`` in odom at ``stamp``, or None."""
         try:
-            t = self.tf_buffer.lookup_transform(self.odom_frame, frame, stamp, rospy.Duration(self.s["tf_timeout"]))
+            t = self.tf_buffer.lookup_transform(self.odom_frame, frame, stamp, rospy.Duration(self.s.tf_timeout))
         except (tf2_ros.LookupException, tf2_ros.ExtrapolationException, tf2_ros.ConnectivityException) as err:
             rospy.logwarn_throttle(10.0, "localizer: no %s -> %s at the scan's stamp: %s", self.odom_frame, frame, err)
             return None
         return planar(t.transform)
 
     def _on_scan(self, scan):
-        if self.field is None or scan.header.stamp - self.last_match < rospy.Duration(1.0 / self.s["match_rate"]):
+        if self.field is None or scan.header.stamp - self.last_match < rospy.Duration(1.0 / self.s.match_rate):
             return
         laser = self._odom_pose(scan.header.frame_id, scan.header.stamp)
         if laser is None:
@@ -98,7 +100,7 @@ class Localizer:
         self.matches += 1
         with self.lock:
             self.pose = result.pose
-        base = self._odom_pose(self.s["base_frame"], scan.header.stamp)
+        base = self._odom_pose(self.s.base_frame, scan.header.stamp)
         if base is None:
             return
         before, after = chain(prior, base), chain(result.pose, base)
@@ -127,7 +129,7 @@ class Localizer:
             rospy.logwarn("localizer: /initialpose in frame %r ignored (expected %s)", msg.header.frame_id,
                           self.map_frame)
             return
-        base = self._odom_pose(self.s["base_frame"], rospy.Time(0))
+        base = self._odom_pose(self.s.base_frame, rospy.Time(0))
         if base is None:
             return
         p, q = msg.pose.pose.position, msg.pose.pose.orientation
@@ -137,7 +139,7 @@ class Localizer:
         rospy.loginfo("localizer: initial pose (%.2f, %.2f, %.2f rad) set", *given)
 
     def _publish_tf(self, _event):
-        stamp = rospy.Time.now() + rospy.Duration(self.s["transform_tolerance"])
+        stamp = rospy.Time.now() + rospy.Duration(self.s.transform_tolerance)
         if stamp <= self.last_tf:       # the timer can fire twice within one /clock tick
             return
         self.last_tf = stamp
@@ -151,20 +153,3 @@ class Localizer:
         r = t.transform.rotation
         r.x, r.y, r.z, r.w = q
         self.broadcaster.sendTransform(t)
-
-
-def settings_from_params():
-    """(MatchParams, settings) from the node's private parameters (unknown ~match keys refused)."""
-    values = rospy.get_param("~match", {})
-    unknown = set(values) - set(MatchParams.__dataclass_fields__)
-    if unknown:
-        raise rospy.ROSException("localizer: unknown ~match parameters %s" % sorted(unknown))
-    settings = {key: rospy.get_param("~" + key, default) for key, default in (
-        ("map_frame", "map"), ("odom_frame", "odom"), ("base_frame", "base_footprint"), ("match_rate", 2.0),
-        ("tf_rate", 20.0), ("transform_tolerance", 0.2), ("tf_timeout", 0.3), ("initial_map_odom", [0.0, 0.0, 0.0]))}
-    for key in ("match_rate", "tf_rate"):
-        if not settings[key] > 0.0:
-            raise rospy.ROSException("localizer: ~%s must be > 0, got %r" % (key, settings[key]))
-    if len(settings["initial_map_odom"]) != 3:
-        raise rospy.ROSException("localizer: ~initial_map_odom must be [x, y, yaw]")
-    return MatchParams(**values), settings

@@ -20,6 +20,7 @@ from tf.transformations import euler_from_quaternion, quaternion_from_euler, qua
 
 from move_base_lite.controller import PathFollower, at_rest, obstacle_ahead, wrap_angle
 from move_base_lite.costmap import Costmap, obstacle_mask
+from move_base_lite.goal_check import goal_problem
 from move_base_lite.grid import GridFrame, crop_to_obstacles
 from move_base_lite.laser_marks import LaserMarks, scan_points
 from move_base_lite.planner import NoPathError, path_length, plan_cells, smooth_path
@@ -45,10 +46,11 @@ class MoveBaseLite:
     """``/move_base`` (move_base_msgs/MoveBaseAction).
 
     :param costmap_params: / :param mark_params: / :param controller_params: the pure modules' parameters.
-    :param settings: dict with ``global_frame``, ``robot_frame``, ``controller_frequency`` (Hz sim),
-        ``stall_timeout`` (s sim without progress), ``blocked_timeout`` (s sim stopped for an obstacle),
-        ``replan_deviation`` (m), ``tf_timeout`` (s), ``rest_timeout`` (s sim: the longest wait for the base at
-        rest once a goal's pose is within the tolerances; a goal is reached at rest).
+    :param settings: the node's :class:`~move_base_lite.settings.MoveBaseSettings`: ``global_frame``,
+        ``robot_frame``, ``controller_frequency`` (Hz sim), ``stall_timeout`` (s sim without progress),
+        ``blocked_timeout`` (s sim stopped for an obstacle), ``replan_deviation`` (m), ``tf_timeout`` (s),
+        ``rest_timeout`` (s sim: the longest wait for the base at rest once a goal's pose is within the
+        tolerances; a goal is reached at rest).
     """
 
     def __init__(self, costmap_params, mark_params, controller_params, settings):
@@ -75,11 +77,11 @@ class MoveBaseLite:
     def _wait_until_ready(self):
         """Block until /map and the TF global_frame -> robot_frame exist, so that no goal meets a half-ready node."""
         while not rospy.is_shutdown():
-            if self._static is not None and self.tf.can_transform(self.s["global_frame"], self.s["robot_frame"],
+            if self._static is not None and self.tf.can_transform(self.s.global_frame, self.s.robot_frame,
                                                                    rospy.Time(0)):
                 return
             rospy.loginfo_throttle(10.0, "move_base_lite: waiting for /map and TF %s -> %s"
-                                   % (self.s["global_frame"], self.s["robot_frame"]))
+                                   % (self.s.global_frame, self.s.robot_frame))
             time.sleep(0.05)  # wall time: sim time may not run yet
 
     # ---------------------------------------------------------------- inputs
@@ -107,8 +109,8 @@ class MoveBaseLite:
     # ---------------------------------------------------------------- helpers
     def robot_pose(self):
         """``(x, y, yaw, stamp)`` of the robot in the global frame from the latest TF."""
-        tf_msg = self.tf.lookup_transform(self.s["global_frame"], self.s["robot_frame"], rospy.Time(0),
-                                          rospy.Duration(self.s["tf_timeout"]))
+        tf_msg = self.tf.lookup_transform(self.s.global_frame, self.s.robot_frame, rospy.Time(0),
+                                          rospy.Duration(self.s.tf_timeout))
         t, q = tf_msg.transform.translation, tf_msg.transform.rotation
         yaw = euler_from_quaternion([q.x, q.y, q.z, q.w])[2]
         return t.x, t.y, yaw, tf_msg.header.stamp
@@ -120,7 +122,7 @@ class MoveBaseLite:
         """Stop the base and wait, a control period at a time, until TF shows it at rest (``at_rest``); returns
         that pose (x, y, yaw, stamp), or the last one after ``rest_timeout`` s (sim)."""
         self.stop()
-        deadline = rospy.Time.now() + rospy.Duration(self.s["rest_timeout"])
+        deadline = rospy.Time.now() + rospy.Duration(self.s.rest_timeout)
         before = pose
         while not rospy.is_shutdown():
             rate.sleep()
@@ -131,7 +133,7 @@ class MoveBaseLite:
             if dt > 0 and at_rest(before[:3], now[:3], dt, self.ctl):
                 return now
             if rospy.Time.now() > deadline:
-                rospy.logwarn("move_base_lite: the base is not at rest %.1f s after the stop", self.s["rest_timeout"])
+                rospy.logwarn("move_base_lite: the base is not at rest %.1f s after the stop", self.s.rest_timeout)
                 return now
             if dt > 0:
                 before = now
@@ -161,7 +163,7 @@ class MoveBaseLite:
             return False
         self._scan_used = scan
         try:
-            pts = self._scan_in(self.s["global_frame"], scan)
+            pts = self._scan_in(self.s.global_frame, scan)
         except tf2_ros.TransformException:
             return False
         with self._lock:
@@ -172,7 +174,7 @@ class MoveBaseLite:
         if scan is None:
             return False
         try:
-            pts = self._scan_in(self.s["robot_frame"], scan)
+            pts = self._scan_in(self.s.robot_frame, scan)
         except tf2_ros.TransformException:
             return False
         return obstacle_ahead(pts, v, self.cp.robot_radius, acc_lim_x=self.ctl.acc_lim_x)
@@ -211,7 +213,7 @@ class MoveBaseLite:
 
     def _publish_plan(self, path, goal_yaw):
         msg = Path()
-        msg.header.frame_id = self.s["global_frame"]
+        msg.header.frame_id = self.s.global_frame
         msg.header.stamp = rospy.Time.now()
         headings = np.append(np.arctan2(np.diff(path[:, 1]), np.diff(path[:, 0])), goal_yaw)
         for (x, y), yaw in zip(path, headings):
@@ -224,17 +226,15 @@ class MoveBaseLite:
         self.plan_pub.publish(msg)
 
     def _goal_in_global(self, goal):
+        """((x, y), yaw) of a well-formed goal (see :func:`goal_problem`) in the global frame; GoalFailed when TF
+        cannot transform it."""
         target = goal.target_pose
-        q = target.pose.orientation
-        norm = np.linalg.norm([q.x, q.y, q.z, q.w])
-        if not np.isfinite(norm) or abs(norm - 1.0) > 1e-2:
-            raise GoalFailed("goal orientation is not a unit quaternion (norm %.3f)" % norm)
-        if target.header.frame_id.strip("/") not in ("", self.s["global_frame"]):
+        if target.header.frame_id.strip("/") not in ("", self.s.global_frame):
             try:
-                target = self.tf.transform(target, self.s["global_frame"], rospy.Duration(self.s["tf_timeout"]))
+                target = self.tf.transform(target, self.s.global_frame, rospy.Duration(self.s.tf_timeout))
             except tf2_ros.TransformException as err:
                 raise GoalFailed("cannot transform the goal from '%s' to '%s': %s"
-                                 % (target.header.frame_id, self.s["global_frame"], err))
+                                 % (target.header.frame_id, self.s.global_frame, err))
         q = target.pose.orientation
         return (target.pose.position.x, target.pose.position.y), euler_from_quaternion([q.x, q.y, q.z, q.w])[2]
 
@@ -261,6 +261,9 @@ class MoveBaseLite:
         self.server.set_succeeded(MoveBaseResult(), result_text)
 
     def _run(self, goal):
+        problem = goal_problem(goal)
+        if problem:
+            raise GoalFailed(problem)
         if self._static is None:
             raise GoalFailed("no map received on /map yet")
         goal_xy, goal_yaw = self._goal_in_global(goal)
@@ -273,7 +276,7 @@ class MoveBaseLite:
         follower = PathFollower(path, goal_yaw, self.ctl)
         rospy.loginfo("move_base_lite: goal (%.2f, %.2f, %.2f rad), path %.2f m", goal_xy[0], goal_xy[1], goal_yaw,
                       path_length(path))
-        rate = rospy.Rate(self.s["controller_frequency"])
+        rate = rospy.Rate(self.s.controller_frequency)
         last_stamp = stamp
         progress = (stamp, follower.remaining_length(x, y), abs(wrap_angle(goal_yaw - yaw)))
         blocked_since = None
@@ -296,7 +299,7 @@ class MoveBaseLite:
             dt = (stamp - last_stamp).to_sec()
             last_stamp = stamp
             path_blocked = self._update_marks() and np.any(self._costmap().is_lethal(follower.remaining_path()))
-            if path_blocked or follower.lateral_error(x, y) > self.s["replan_deviation"]:
+            if path_blocked or follower.lateral_error(x, y) > self.s.replan_deviation:
                 path = self._plan((x, y), goal_xy)
                 self._publish_plan(path, goal_yaw)
                 follower = PathFollower(path, goal_yaw, self.ctl)
@@ -305,16 +308,16 @@ class MoveBaseLite:
                 v, w = 0.0, 0.0
                 follower.reset_speed()
                 blocked_since = blocked_since or stamp
-                if (stamp - blocked_since).to_sec() > self.s["blocked_timeout"]:
+                if (stamp - blocked_since).to_sec() > self.s.blocked_timeout:
                     raise GoalFailed("blocked by an obstacle in front for %.0f s at (%.2f, %.2f)"
-                                     % (self.s["blocked_timeout"], x, y))
+                                     % (self.s.blocked_timeout, x, y))
             else:
                 blocked_since = None
             cmd = Twist()
             cmd.linear.x, cmd.angular.z = v, w
             self.cmd_pub.publish(cmd)
             progress = self._check_progress(progress, follower, x, y, yaw, goal_yaw, stamp)
-            feedback.base_position.header.frame_id = self.s["global_frame"]
+            feedback.base_position.header.frame_id = self.s.global_frame
             feedback.base_position.header.stamp = stamp
             feedback.base_position.pose.position.x, feedback.base_position.pose.position.y = x, y
             q = quaternion_from_euler(0.0, 0.0, yaw)
@@ -333,7 +336,7 @@ class MoveBaseLite:
         remaining, yaw_err = follower.remaining_length(x, y), abs(wrap_angle(goal_yaw - yaw))
         if remaining < remaining0 - 0.1 or yaw_err < yaw_err0 - 0.1 or stamp < t0:
             return stamp, remaining, yaw_err
-        if (stamp - t0).to_sec() > self.s["stall_timeout"]:
+        if (stamp - t0).to_sec() > self.s.stall_timeout:
             raise GoalFailed("no progress for %.0f s: stuck at (%.2f, %.2f), %.2f m of path left"
-                             % (self.s["stall_timeout"], x, y, remaining))
+                             % (self.s.stall_timeout, x, y, remaining))
         return progress

@@ -6,16 +6,16 @@ A trajectory is validated before anything moves (not empty, finite, joints known
 its end. A cancelled goal stops the arm (the controllers hold where they are) and ends preempted. Every goal ends
 in a terminal state whose text says why.
 """
-import math
 import threading
 
 import rospy
 from moveit_msgs.msg import (ExecuteTrajectoryAction, ExecuteTrajectoryFeedback, ExecuteTrajectoryResult,
                              MoveGroupAction, MoveGroupFeedback, MoveGroupResult, MoveItErrorCodes)
+from ros_support.message_checks import nonfinite_message
 from std_msgs.msg import String
 
 from moveit_lite.action_server import PromptActionServer
-from moveit_lite.errors import ErrorCode
+from moveit_lite.errors import ErrorCode, nonfinite_error
 from moveit_lite.execution import TrajectoryExecutor
 
 
@@ -53,10 +53,12 @@ class ExecutionServices:
         unknown = [j for j in traj.joint_names if j not in self.node.model.joints]
         if unknown:
             return "the trajectory has joints the robot does not: %s" % unknown
+        problem = nonfinite_message(traj, "trajectory")
+        if problem:
+            return problem
         for i, p in enumerate(traj.points):
-            if len(p.positions) != len(traj.joint_names) or not all(math.isfinite(v) for v in p.positions):
-                return "point %d has %d positions for %d joints, or values that are not finite" % (
-                    i, len(p.positions), len(traj.joint_names))
+            if len(p.positions) != len(traj.joint_names):
+                return "point %d has %d positions for %d joints" % (i, len(p.positions), len(traj.joint_names))
         with self.node.lock:
             current = dict(self.node.joint_state)
         devs = [(abs(p - current.get(n, p)), n) for n, p in zip(traj.joint_names, traj.points[0].positions)]
@@ -112,9 +114,12 @@ class ExecutionServices:
         server = self.execute_server
         server.publish_feedback(ExecuteTrajectoryFeedback(state="VALIDATING"))
         traj = goal.trajectory.joint_trajectory
-        reason = self.check(traj)
-        if reason:
-            code, text = ErrorCode.INVALID_MOTION_PLAN, reason
+        refusal = nonfinite_error(goal, "goal")      # anywhere in the goal, the multi-DOF part included
+        if refusal is None:
+            reason = self.check(traj)
+            refusal = (ErrorCode.INVALID_MOTION_PLAN, reason) if reason else None
+        if refusal:
+            code, text = refusal
         else:
             server.publish_feedback(ExecuteTrajectoryFeedback(state="MONITOR"))
             code, text = self.run(traj, server.is_preempt_requested)
@@ -126,6 +131,12 @@ class ExecutionServices:
         planned again from where the robot stopped, up to ``replan_attempts`` times."""
         server, opts = self.move_server, goal.planning_options
         result = MoveGroupResult()
+        refusal = nonfinite_error(goal, "goal")
+        if refusal:
+            result.error_code.val, text = refusal
+            rospy.logwarn("move_group: goal refused (%s): %s", ErrorCode.name(result.error_code.val), text)
+            server.set_aborted(result, text)
+            return
         diff = opts.planning_scene_diff
         if diff.world.collision_objects or diff.robot_state.attached_collision_objects:
             if not self.node.scene.apply(self.node.scene.scene_change(diff)):

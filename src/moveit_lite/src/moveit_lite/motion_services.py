@@ -19,7 +19,7 @@ from visualization_msgs.msg import Marker, MarkerArray
 
 from moveit_lite import conversions as cv
 from moveit_lite import path_constraints
-from moveit_lite.errors import ErrorCode, FrameError, ModelError, StateError
+from moveit_lite.errors import ErrorCode, FrameError, ModelError, StateError, nonfinite_error
 from moveit_lite.goal_constraints import GoalError, JointGoal, goals_of
 from moveit_lite.planner import PLANNERS, planner_name
 from moveit_lite.planning_pipeline import MotionRequest
@@ -31,6 +31,14 @@ class RequestError(Exception):
     def __init__(self, code, reason):
         super().__init__(reason)
         self.code = code
+
+
+def refuse_nonfinite(msg, what):
+    """Raise RequestError for the first non-finite number of a request ``msg``: the text names the field, the code
+    is the one of its part (:func:`~moveit_lite.errors.nonfinite_error`)."""
+    refusal = nonfinite_error(msg, what)
+    if refusal:
+        raise RequestError(*refusal)
 
 
 def _finite_pose(pose, what):
@@ -143,6 +151,7 @@ class MotionServices:
         return res, outcome.message
 
     def _plan(self, r):
+        refuse_nonfinite(r, "motion plan request")
         group = self._group(r.group_name)
         state = self._state(r.start_state)
         options = self._options(r)
@@ -175,6 +184,7 @@ class MotionServices:
         res = GetPositionIKResponse()
         try:
             with self.node.lock:
+                refuse_nonfinite(req, "compute_ik request")
                 group = self._group(r.group_name)
                 state = self._state(r.robot_state)
                 link = r.ik_link_name or (r.ik_link_names[0] if r.ik_link_names else group.end_effector_link)
@@ -201,6 +211,7 @@ class MotionServices:
         res = GetPositionFKResponse()
         try:
             with self.node.lock:
+                refuse_nonfinite(req, "compute_fk request")
                 state = self._state(req.robot_state)
                 try:
                     frame = self.node.frame_pose(req.header.frame_id, state)
@@ -228,6 +239,7 @@ class MotionServices:
         res = GetCartesianPathResponse()
         try:
             with self.node.lock:
+                refuse_nonfinite(req, "compute_cartesian_path request")
                 group = self._group(req.group_name)
                 state = self._state(req.start_state)
                 res.start_state = self.node.robot_state_msg(state)
@@ -257,6 +269,7 @@ class MotionServices:
         res = GetStateValidityResponse(valid=False)
         try:
             with self.node.lock:
+                refuse_nonfinite(req, "check_state_validity request")
                 if req.group_name:
                     self._group(req.group_name)
                 state = self._state(req.robot_state)

@@ -10,6 +10,7 @@ import numpy as np
 from geometry_msgs.msg import Pose, PoseStamped
 from moveit_msgs.msg import (AttachedCollisionObject, CollisionObject, PlanningScene, PlanningSceneComponents,
                              PlanningSceneWorld)
+from ros_support.message_checks import nonfinite_message
 from shape_msgs.msg import SolidPrimitive
 
 from moveit_lite import conversions as cv
@@ -23,6 +24,13 @@ def _is_zero_pose(pose):
     """An all-zero Pose (quaternion 0 0 0 0) is what a message leaves unset: MoveIt reads it as the identity."""
     o = pose.orientation
     return (o.x, o.y, o.z, o.w) == (0.0, 0.0, 0.0, 0.0)
+
+
+def _refuse_nonfinite(msg, what):
+    """SceneError naming the first non-finite number of ``msg`` (``what`` names the message in the text)."""
+    problem = nonfinite_message(msg, what)
+    if problem:
+        raise SceneError(problem)
 
 
 def _matrix(pose, what):
@@ -60,6 +68,7 @@ def object_pose(msg, to_planning_frame):
 
 def apply_collision_object(scene, msg, to_planning_frame):
     """Apply one world CollisionObject; returns a short text of what was done."""
+    _refuse_nonfinite(msg, "collision object '%s'" % msg.id)
     op = msg.operation
     if op not in OPERATIONS:
         raise SceneError("object '%s': unknown operation %d (ADD 0, REMOVE 1, APPEND 2, MOVE 3)" % (msg.id, op))
@@ -85,6 +94,7 @@ def apply_attached_object(scene, msg, link_pose, to_planning_frame, default_touc
     pose. REMOVE detaches (an empty id: every object on ``link_name``, or all) back into the world where the link
     holds it. Touch links: the message's, else ``default_touch_links``, and always the link itself.
     """
+    _refuse_nonfinite(msg, "attached collision object '%s'" % msg.object.id)
     obj = msg.object
     if obj.operation == CollisionObject.REMOVE:
         return "detached %s" % scene.detach(obj.id, link_pose, msg.link_name or None)
@@ -109,6 +119,7 @@ def apply_attached_object(scene, msg, link_pose, to_planning_frame, default_touc
 def apply_scene(scene, msg, link_pose, to_planning_frame, default_touch_links=()):
     """Apply a PlanningScene message: a diff changes the objects it names, a full scene (``is_diff`` false)
     replaces the world and attached objects. Returns the texts of the changes."""
+    _refuse_nonfinite(msg, "planning scene")
     done = []
     if not msg.is_diff:
         scene.clear()

@@ -1,10 +1,22 @@
-"""Is a MoveDetect goal well formed? (pure: numbers in, a one-line reason or None out).
+"""Is a MoveDetect goal well formed? (pure: a goal message or its numbers in, a one-line reason or None out).
 
 A goal that cannot mean anything (a NaN or infinite coordinate, a zero quaternion, an angular window that is empty,
 reversed or beyond a full turn) is refused before anything moves, so the caller gets an aborted goal with the
 reason instead of a robot driving towards nonsense. Position in m, angles in rad (base_laser_link).
 """
 import math
+
+from ros_support.message_checks import nonfinite_message
+
+
+def goal_message_problem(goal):
+    """Why a pick_place_msgs/MoveDetectGoal is malformed, or None: first a non-finite field, named by its path
+    (e.g. ``target_pose.pose.position.x``), then what :func:`goal_problem` checks."""
+    problem = nonfinite_message(goal)
+    if problem:
+        return problem
+    p, q = goal.target_pose.pose.position, goal.target_pose.pose.orientation
+    return goal_problem((p.x, p.y, p.z), (q.x, q.y, q.z, q.w), goal.angle_min, goal.angle_max)
 
 
 def goal_problem(position, orientation, angle_min, angle_max):

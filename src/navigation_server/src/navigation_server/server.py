@@ -19,7 +19,7 @@ from sensor_msgs.msg import LaserScan
 from tf.transformations import quaternion_matrix
 
 from navigation_server.circles import CircleParams, average_scans, find_circles, window_points
-from navigation_server.goal_check import goal_problem
+from navigation_server.goal_check import goal_message_problem
 
 _STATUS = {v: k for k, v in vars(GoalStatus).items() if isinstance(v, int) and k.isupper()}
 
@@ -52,8 +52,7 @@ class MoveDetectServer:
 
     def _execute(self, goal):
         target = goal.target_pose
-        p, q = target.pose.position, target.pose.orientation
-        problem = goal_problem((p.x, p.y, p.z), (q.x, q.y, q.z, q.w), goal.angle_min, goal.angle_max)
+        problem = goal_message_problem(goal)
         if problem:
             return self._abort("bad goal: " + problem)
         if not target.header.frame_id:

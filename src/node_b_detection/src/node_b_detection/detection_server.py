@@ -11,7 +11,6 @@ import time
 
 import actionlib
 import rospy
-import yaml
 import tf2_geometry_msgs  # noqa: F401  (registers PoseStamped with tf2's transform)
 import tf2_ros
 from apriltag_ros.msg import AprilTagDetectionArray
@@ -21,12 +20,6 @@ from pick_place_msgs.msg import DetectionAction, DetectionFeedback, DetectionRes
 TOPIC = "/tag_detections"
 # s of wall time the first /tag_detections message gets however fast sim time runs (see _wait_for_tags)
 FIRST_MESSAGE_WALL_S = 5.0
-
-
-def known_tag_ids(tags_yaml):
-    """The IDs of apriltag_ros's ``standalone_tags`` in a tags.yaml text (the tags the detector reports)."""
-    data = yaml.safe_load(tags_yaml) or {}
-    return sorted(int(t["id"]) for t in data.get("standalone_tags", []) or [])
 
 
 def goal_problem(target_id, timeout, known_ids):
@@ -53,23 +46,22 @@ def target_index(ids, target_id):
 class DetectionServer:
     """Serves ``/detection``.
 
-    :param target_frame: frame of the returned poses (base_footprint).
-    :param default_timeout: s (sim time) to wait for a message with a tag when the goal gives 0.
-    :param transform_timeout: s tf2 may wait for the transform at the image's stamp.
-    :param known_ids: tag IDs of apriltag_ros's tags.yaml; a goal for another ID is aborted at once.
+    :param config: the node's :class:`~node_b_detection.settings.DetectionSettings`: the frame of the returned
+        poses, the wait (s, sim) for a message with a tag when a goal gives 0, tf2's wait at the image's stamp (s)
+        and the tags the detector reports (a goal for another ID is aborted at once).
     """
 
-    def __init__(self, target_frame="base_footprint", default_timeout=5.0, transform_timeout=1.0, known_ids=()):
-        self.known_ids = sorted(int(i) for i in known_ids)
-        self.target_frame = target_frame
-        self.default_timeout = float(default_timeout)
-        self.transform_timeout = rospy.Duration(float(transform_timeout))
+    def __init__(self, config):
+        self.known_ids = config.known_ids
+        self.target_frame = config.target_frame
+        self.default_timeout = config.default_timeout
+        self.transform_timeout = rospy.Duration(config.transform_timeout)
         self.tf_buffer = tf2_ros.Buffer(rospy.Duration(30.0))
         self.tf_listener = tf2_ros.TransformListener(self.tf_buffer)
         self.server = actionlib.SimpleActionServer("/detection", DetectionAction, execute_cb=self.execute,
                                                    auto_start=False)
         self.server.start()
-        rospy.loginfo("node_b: /detection ready (poses in %s)", target_frame)
+        rospy.loginfo("node_b: /detection ready (poses in %s)", self.target_frame)
 
     def _wait_for_tags(self, since, timeout):
         """First /tag_detections message stamped at or after ``since`` with a tag: (msg, n_received) or (None, n)."""

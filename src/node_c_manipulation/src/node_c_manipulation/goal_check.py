@@ -5,6 +5,8 @@ stays as it was. Poses are geometry_msgs/PoseStamped; frames are checked by the 
 """
 import math
 
+from ros_support.message_checks import nonfinite_message
+
 MODES = {0: "COLLISIONS_ONLY", 1: "PICK", 2: "PLACE"}
 KNOWN_IDS = range(1, 8)          # the course's tags: 1-3 the objects to pick, 4-7 the gold obstacles
 
@@ -33,6 +35,9 @@ def check_goal(goal, held_id, pickable_ids):
     :param held_id: the tag ID the gripper holds, or None.
     :param pickable_ids: IDs the node knows an object model for (the others are obstacles).
     """
+    problem = nonfinite_message(goal)          # any float of any mode: names the field, e.g. poses[1].pose.position.x
+    if problem:
+        raise GoalError(problem)
     mode, target = int(goal.mode), int(goal.target_id)
     if mode not in MODES:
         raise GoalError("unknown mode %d (0 collisions only, 1 pick, 2 place)" % mode)

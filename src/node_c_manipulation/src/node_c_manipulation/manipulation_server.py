@@ -25,6 +25,7 @@ import copy
 import math
 import time
 from collections import OrderedDict
+from dataclasses import asdict
 
 import actionlib
 import moveit_commander
@@ -86,18 +87,19 @@ class Preempted(Exception):
 
 
 class ManipulationServer:
-    """Serves ``/manipulation``. ``config`` is the dict of config/manipulation.yaml."""
+    """Serves ``/manipulation``. ``config`` is the node's
+    :class:`~node_c_manipulation.settings.ManipulationSettings`."""
 
-    def __init__(self, config, connect_timeout=120.0):
+    def __init__(self, config):
         self.cfg = config
-        self.top = grasp.Offsets(**config["top_offsets"])
-        self.side = grasp.Offsets(**config["side_offsets"])
-        self.table_z = float(config["table"]["surface_z"])
+        self.top = grasp.Offsets(**asdict(config.top_offsets))
+        self.side = grasp.Offsets(**asdict(config.side_offsets))
+        self.table_z = config.table.surface_z
         self.held = None
         self.tf_buffer = tf2_ros.Buffer(rospy.Duration(30.0))
         self.tf_listener = tf2_ros.TransformListener(self.tf_buffer)
         self.fingers = FingerGauge()
-        self._connect(connect_timeout)
+        self._connect(config.connect_timeout)
         self.scene = Scene(self.scene_interface, self.tf_buffer, FRAME)
         self._add_table()
         self.attach_srv = rospy.ServiceProxy("/link_attacher_node/attach", Attach)
@@ -133,22 +135,21 @@ class ManipulationServer:
         for client in (self.exec_client, self.gripper_client):
             if not client.wait_for_server(rospy.Duration(30.0)):
                 raise RuntimeError("node_c: %s not available" % client.action_client.ns)
-        plan = self.cfg["planning"]
+        plan = self.cfg.planning
         self.speeds = joint_speeds(rospy.get_param("robot_description"),
                                    rospy.get_param("robot_description_planning/joint_limits", {}))
         self.planner = self.arm.get_planner_id()
-        self.arm.set_num_planning_attempts(int(plan["attempts"]))
-        self.arm.set_max_velocity_scaling_factor(float(plan["velocity_scaling"]))
-        self.arm.set_max_acceleration_scaling_factor(float(plan["acceleration_scaling"]))
+        self.arm.set_num_planning_attempts(plan.attempts)
+        self.arm.set_max_velocity_scaling_factor(plan.velocity_scaling)
+        self.arm.set_max_acceleration_scaling_factor(plan.acceleration_scaling)
 
     def _add_table(self):
         """The known static geometry: the table and the walls of the config, from map into the planning frame."""
-        t = self.cfg["table"]
-        known = [table_box(t["centre_map"], t["size"], t["surface_z"], t["margin_xy"], t["margin_z"], "map")]
-        for w in self.cfg.get("walls", []):
-            known.append(CollisionObject(w["name"], "box", tuple(w["size"]),
-                                         (w["centre_map"][0], w["centre_map"][1], w["size"][2] / 2.0),
-                                         math.radians(w["yaw_deg"]), "map"))
+        t = self.cfg.table
+        known = [table_box(t.centre_map, t.size, t.surface_z, t.margin_xy, t.margin_z, "map")]
+        for w in self.cfg.walls:
+            known.append(CollisionObject(w.name, "box", w.size, (w.centre_map[0], w.centre_map[1], w.size[2] / 2.0),
+                                         math.radians(w.yaw_deg), "map"))
         deadline = time.time() + 60.0
         while True:
             try:
@@ -191,8 +192,8 @@ class ManipulationServer:
             (e.g. the torque-limited wrist could not hold the posture IK chose) counts as a failed attempt too: the
             next one plans from where the arm stopped. Returns the index of the target reached.
         """
-        plan = self.cfg["planning"]
-        attempts = planning_attempts(self.planner, plan["times"], len(targets), plan.get("fallback_planners", []))
+        plan = self.cfg.planning
+        attempts = planning_attempts(self.planner, plan.times, len(targets), plan.fallback_planners)
         labels = [label for label, _ in targets]
         tried = []
         try:
@@ -238,7 +239,7 @@ class ManipulationServer:
         names = traj.joint_trajectory.joint_names
         current = self._current(names)
         errors = [abs(c - v) for c, v in zip(current, end)] if current else []
-        tolerance = float(self.cfg["planning"]["execution_tolerance"])
+        tolerance = self.cfg.planning.execution_tolerance
         if errors and max(errors) <= tolerance:
             rospy.logwarn("node_c: %s: controller reported '%s' but the arm is %.4f rad from the end: accepted",
                           stage, reason, max(errors))
@@ -307,12 +308,12 @@ class ManipulationServer:
         """A whole-arm move to a configuration (extended, tucked) at ``swing_velocity_scaling``: these sweep the
         arm past the table, the walls and the cylinders, so they have a speed of their own in the config; tool
         moves near the object keep ``velocity_scaling``."""
-        plan = self.cfg["planning"]
-        self.arm.set_max_velocity_scaling_factor(float(plan["swing_velocity_scaling"]))
+        plan = self.cfg.planning
+        self.arm.set_max_velocity_scaling_factor(plan.swing_velocity_scaling)
         try:
             self._go_target(stage, targets)
         finally:
-            self.arm.set_max_velocity_scaling_factor(float(plan["velocity_scaling"]))
+            self.arm.set_max_velocity_scaling_factor(plan.velocity_scaling)
 
     def _go_linear(self, stage, poses, detour=None):
         """Straight-line tool motion through ``poses`` (Cartesian path). When it cannot be followed to the end:
@@ -320,12 +321,11 @@ class ManipulationServer:
         came), then planning to each pose."""
         self._check_preempt()
         self._feedback("%s: planning" % stage)
-        plan = self.cfg["planning"]
+        plan = self.cfg.planning
         for n, path in enumerate([poses] + ([detour] if detour else [])):
             waypoints = [pose_stamped(FRAME, p.position, p.orientation).pose for p in path]
-            traj, fraction = self.arm.compute_cartesian_path(waypoints, float(plan["eef_step"]),
-                                                             avoid_collisions=True)
-            if fraction >= float(plan["min_cartesian_fraction"]):
+            traj, fraction = self.arm.compute_cartesian_path(waypoints, plan.eef_step, avoid_collisions=True)
+            if fraction >= plan.min_cartesian_fraction:
                 self._execute(stage, traj, "the Cartesian path")
                 return
             rospy.logwarn("node_c: %s: %s Cartesian path reached only %.0f %%", stage,
@@ -343,13 +343,13 @@ class ManipulationServer:
         hexagon off its cylinder: mission_fixed, seed 3)."""
         self._check_preempt()
         self._feedback("retreat: planning")
-        plan = self.cfg["planning"]
+        plan = self.cfg.planning
         waypoints = [pose_stamped(FRAME, p.position, p.orientation).pose for p in poses]
-        traj, fraction = self.arm.compute_cartesian_path(waypoints, float(plan["eef_step"]), avoid_collisions=True)
+        traj, fraction = self.arm.compute_cartesian_path(waypoints, plan.eef_step, avoid_collisions=True)
         if len(traj.joint_trajectory.points) > 1:
             self._execute("retreat", traj, "the straight retreat")
         self.scene.add(placed)
-        if fraction < float(plan["min_cartesian_fraction"]):
+        if fraction < plan.min_cartesian_fraction:
             rospy.logwarn("node_c: retreat: the straight line reached only %.0f %%: planning the rest with the placed "
                           "object in the scene", 100 * fraction)
             self._go_pose("retreat", poses[-1])
@@ -360,9 +360,8 @@ class ManipulationServer:
         self._check_preempt()
         self._feedback("%s: planning" % stage)
         waypoints = [pose_stamped(FRAME, p.position, p.orientation).pose for p in poses]
-        traj, fraction = self.arm.compute_cartesian_path(waypoints, float(self.cfg["planning"]["eef_step"]),
-                                                         avoid_collisions=True)
-        if fraction < float(self.cfg["planning"]["min_cartesian_fraction"]):
+        traj, fraction = self.arm.compute_cartesian_path(waypoints, self.cfg.planning.eef_step, avoid_collisions=True)
+        if fraction < self.cfg.planning.min_cartesian_fraction:
             rospy.logwarn("node_c: %s: the Cartesian path reached only %.0f %%: skipped", stage, 100 * fraction)
             return False
         self._execute(stage, traj, "the Cartesian path")
@@ -400,9 +399,10 @@ class ManipulationServer:
             raise StageError(stage, str(err))
 
     def _attach_service(self, service, stage, tag_id):
-        model, link = self.cfg["attach"]["objects"][int(tag_id)]
-        req = AttachRequest(model_name_1=self.cfg["attach"]["robot_model"],
-                            link_name_1=self.cfg["attach"]["robot_link"], model_name_2=model, link_name_2=link)
+        attach = self.cfg.attach
+        model, link = attach.objects[int(tag_id)]
+        req = AttachRequest(model_name_1=attach.robot_model, link_name_1=attach.robot_link, model_name_2=model,
+                            link_name_2=link)
         try:
             service.wait_for_service(10.0)
             if not service(req).ok:
@@ -430,25 +430,25 @@ class ManipulationServer:
         orientation (:func:`~node_c_manipulation.collision_objects.lying_normal`)."""
         p, q = pose.pose.position, pose.pose.orientation
         quat = (q.x, q.y, q.z, q.w)
-        lying = self.cfg["lying"]
-        shape = lying["objects"].get(int(tag_id))
+        lying = self.cfg.lying
+        shape = lying.objects.get(int(tag_id))
         if shape:
             normal, why = lying_normal((p.x, p.y, p.z), tag_normal(quat), viewpoint, self.table_z,
-                                       lying["max_tag_height"], lying["max_normal_z"])
+                                       lying.max_tag_height, lying.max_normal_z)
             if normal is not None:
-                centre, height, yaw = lying_estimate((p.x, p.y, p.z), normal, shape["tag_to_centre"],
-                                                     shape["half_height"], self.table_z)
-                obj = lying_object(tag_id, size, centre, height, yaw, shape["length"], self.cfg["scale_factor"],
-                                   self.table_z, self.cfg["bottom_clearance"])
+                centre, height, yaw = lying_estimate((p.x, p.y, p.z), normal, shape.tag_to_centre,
+                                                     shape.half_height, self.table_z)
+                obj = lying_object(tag_id, size, centre, height, yaw, shape.length, self.cfg.scale_factor,
+                                   self.table_z, self.cfg.bottom_clearance)
                 rospy.loginfo("node_c: ID %d lies on its side (%s): centre (%.3f, %.3f, %.3f), axis yaw %.2f rad",
                               tag_id, why, centre[0], centre[1], centre[2], yaw)
                 return centre, height, yaw, True, obj
-        yaw = grasp.yaw_of(quat) - math.radians(self.cfg.get("tag_yaw_offset_deg", 0.0))
-        height = estimated_height(p.z, self.table_z, self.cfg["min_height"])
-        offset = self.cfg.get("tag_offsets", {}).get(int(tag_id), (0.0, 0.0))
+        yaw = grasp.yaw_of(quat) - math.radians(self.cfg.tag_yaw_offset_deg)
+        height = estimated_height(p.z, self.table_z, self.cfg.min_height)
+        offset = self.cfg.tag_offsets.get(int(tag_id), (0.0, 0.0))
         centre = object_centre((p.x, p.y, p.z), yaw, offset, height, self.table_z)
-        obj = detected_object(tag_id, size, centre, height, yaw, self.cfg["scale_factor"], self.table_z,
-                              self.cfg["bottom_clearance"])
+        obj = detected_object(tag_id, size, centre, height, yaw, self.cfg.scale_factor, self.table_z,
+                              self.cfg.bottom_clearance)
         return centre, height, yaw, False, obj
 
     def _camera_origin(self):
@@ -493,10 +493,10 @@ class ManipulationServer:
     def _slip(self, when):
         """Why the held object has slipped out (finger gap, /joint_states), or None while it is held."""
         gap = self._gap("verify_grasp")
-        g = self.cfg["grasp_check"]
+        g = self.cfg.grasp_check
         rospy.loginfo("node_c: verify_grasp %s: finger gap %.1f mm (%.1f mm at the grasp)", when, gap * 1e3,
                       self.held["gap"] * 1e3)
-        return grasp_check.while_held(gap, self.held["gap"], g["min_gap"], g["max_closing"])
+        return grasp_check.while_held(gap, self.held["gap"], g.min_gap, g.max_closing)
 
     def _verify_held(self, when):
         """Raise StageError('verify_grasp') when the held object has slipped out."""
@@ -537,7 +537,7 @@ class ManipulationServer:
         """Leave nothing held: open the fingers, and if ``attached`` undo both attachments. Returns problems."""
         problems = []
         try:
-            self._gripper("release", self.cfg["gripper_open"])
+            self._gripper("release", self.cfg.gripper_open)
         except StageError as err:
             problems.append("open: %s" % err)
         if attached:
@@ -586,7 +586,7 @@ class ManipulationServer:
         the closing axis turned by pi (the same grasp for two alike fingers)."""
         offsets = self.top if top else self.side
         out = []
-        for dz in self.cfg["approach_raises"]:
+        for dz in self.cfg.approach_raises:
             for flip in ([0.0, math.pi] if top else [0.0]):
                 poses = grasp.pick_poses(top, centre, height, yaw + flip, offsets, axis, symmetric)
                 a = poses["approach"]
@@ -604,7 +604,7 @@ class ManipulationServer:
         min_cartesian_fraction are kept, per alternative the one the joints reach soonest from the current state
         (the slowest joint's move at its speed limit: the torso's 0.07 m/s weighs); an empty list leaves the pose
         targets to the planner."""
-        plan = self.cfg["planning"]
+        plan = self.cfg.planning
         joints = self.arm.get_active_joints()
         seeds = [None] + [self.arm.get_named_target_values(name) for name in APPROACH_SEEDS]
         speeds = [self.speeds[n] for n in joints]
@@ -629,9 +629,9 @@ class ManipulationServer:
                         continue
                     q = self.arm.get_joint_value_target()
                     self.arm.set_start_state(robot_state(joints, q))
-                    _, fraction = self.arm.compute_cartesian_path([grasp_pose], float(plan["eef_step"]),
+                    _, fraction = self.arm.compute_cartesian_path([grasp_pose], plan.eef_step,
                                                                   avoid_collisions=True)
-                    if fraction >= float(plan["min_cartesian_fraction"]):
+                    if fraction >= plan.min_cartesian_fraction:
                         feasible.append(q)
                 if feasible:
                     ready.append((k, min(feasible, key=travel)))
@@ -646,22 +646,22 @@ class ManipulationServer:
         if lying:       # the fingers close across the lying prism's axis
             axis, symmetric = math.pi / 2, False
         else:
-            axis = math.radians(self.cfg.get("closing_axis_deg", {}).get(tag_id, 0.0))
-            symmetric = tag_id in self.cfg.get("symmetric_ids", [])
+            axis = math.radians(self.cfg.closing_axis_deg.get(tag_id, 0.0))
+            symmetric = tag_id in self.cfg.symmetric_ids
         if top:
             try:
                 self._go_named("extend", "unfold_arm")
             except StageError as err:   # tucked again, out of the camera's view, for a retry
                 raise self._abandon_pick(err, tag_id, False)
-        gap = self._gripper("open_gripper", self.cfg["gripper_open"])
-        if gap < 2 * self.cfg["gripper_open"] - 0.01:
+        gap = self._gripper("open_gripper", self.cfg.gripper_open)
+        if gap < 2 * self.cfg.gripper_open - 0.01:
             raise StageError("open_gripper", "the fingers opened only to a %.1f mm gap" % (gap * 1e3))
         alternatives = self._pick_alternatives(top, centre, height, yaw, axis, symmetric)
         poses = None
         try:
             self._feedback("approach: planning")
             ready = self._descent_ready(alternatives)
-            for tries_left in range(int(self.cfg["descend_reapproaches"]), -1, -1):
+            for tries_left in range(self.cfg.descend_reapproaches, -1, -1):
                 if ready:                   # postures from which the descent is known to be feasible
                     chosen = ready[self._go_target("approach", [
                         (alternatives[k][0], lambda arm, q=q: arm.set_joint_value_target(q)) for k, q in ready])][0]
@@ -679,12 +679,11 @@ class ManipulationServer:
                     self._go_named("extend", "unfold_arm")
             else:
                 self._go_linear("descend", [poses["grasp"]])
-            gap = self._gripper("grasp", self.cfg["gripper_closed"])
+            gap = self._gripper("grasp", self.cfg.gripper_closed)
         except StageError as err:       # leave the arm tucked, clear of the table, for a retry
             raise self._abandon_pick(err, tag_id, False, [poses["approach"]] if poses else None)
         self._feedback("verify_grasp")
-        g = self.cfg["grasp_check"]
-        reason = grasp_check.after_close(gap, g["min_gap"], 2 * self.cfg["gripper_open"])
+        reason = grasp_check.after_close(gap, self.cfg.grasp_check.min_gap, 2 * self.cfg.gripper_open)
         rospy.loginfo("node_c: verify_grasp after closing on ID %d: finger gap %.1f mm", tag_id, gap * 1e3)
         if reason:
             raise self._abandon_pick(StageError("verify_grasp", "after closing: " + reason), tag_id, False,
@@ -696,7 +695,7 @@ class ManipulationServer:
         size = obj.dims if obj.shape == "box" else (2 * obj.dims[1], 2 * obj.dims[1], obj.dims[0])
         object_pose = pose_stamped(FRAME, obj.centre, quaternion_from_euler(0.0, 0.0, obj.yaw))
         self.scene_interface.attach_box(EEF, obj.name, object_pose, size=tuple(size),
-                                        touch_links=self.cfg["touch_links"])
+                                        touch_links=self.cfg.touch_links)
         self.held = {"id": tag_id, "height": height, "closing": grasp.closing_yaw_for(yaw, axis, symmetric),
                      "gap": gap, "size": tuple(size), "top": top, "lying": lying}
         try:
@@ -729,16 +728,16 @@ class ManipulationServer:
         try:
             self.scene.clear_world()
             self._add_table()
-            c = self.cfg["cylinder"]
+            c = self.cfg.cylinder
             for i, top in enumerate(cylinders):
                 p = top.pose.position
-                self.scene.add(place_cylinder(i, (p.x, p.y, p.z), c["radius"], c["height"], c["margin"]))
+                self.scene.add(place_cylinder(i, (p.x, p.y, p.z), c.radius, c.height, c.margin))
         except (ValueError, tf2_ros.TransformException) as err:
             raise StageError("collision_objects", str(err))
         tp = place_pose.pose.position
         top = self.held["top"]
         offsets = self.top if top else self.side
-        if tag_id in self.cfg["place_extend_first_ids"] or self.held["lying"]:
+        if tag_id in self.cfg.place_extend_first_ids or self.held["lying"]:
             self._go_named("extend", "unfold_arm")
         # Alternatives when IK or planning fails: other finger yaws for a top grasp (any is fine on a cylinder), a
         # slightly higher release for a side grasp (a low horizontal tool close to the body is hard to reach); none
@@ -747,7 +746,7 @@ class ManipulationServer:
         if top:
             candidates = [(turn, lift) for turn in (0.0, math.pi / 2, math.pi, -math.pi / 2)]
         else:
-            candidates = [(0.0, dz) for dz in sorted({max(dz, lift) for dz in self.cfg["side_place_raises"]})]
+            candidates = [(0.0, dz) for dz in sorted({max(dz, lift) for dz in self.cfg.side_place_raises})]
         alternatives = [("fingers %+.0f deg, %+.1f cm" % (math.degrees(turn), dz * 100),
                          grasp.place_pose(top, (tp.x, tp.y, tp.z + dz), self.held["height"], offsets,
                                           self.held["closing"] + turn)) for turn, dz in candidates]
@@ -762,20 +761,20 @@ class ManipulationServer:
                                    self.held["closing"])
             if self._linear_if_possible("lower", [low]):
                 pose, dz = low, lift
-        self._gripper("release", self.cfg["gripper_open"])
+        self._gripper("release", self.cfg.gripper_open)
         self._feedback("detach")
         self._attach_service(self.detach_srv, "detach", tag_id)
         self.scene_interface.remove_attached_object(EEF, object_name(tag_id))
         self.scene_interface.remove_world_object(object_name(tag_id))
         size, self.held = self.held["size"], None
         if top:
-            retreat = [grasp.retreat_pose(top, pose, self.cfg["retreat"])]
+            retreat = [grasp.retreat_pose(top, pose, self.cfg.retreat)]
         else:
-            r = self.cfg["side_retreat"]
-            retreat = grasp.side_retreat_poses(pose, r["up"], r["back"])
+            r = self.cfg.side_retreat
+            retreat = grasp.side_retreat_poses(pose, r.up, r.back)
         self._retreat(retreat, CollisionObject(object_name(tag_id), "box", size, (tp.x, tp.y, tp.z + dz)))
         if tag_id == 1:
-            self._go_joints("extend", self.cfg["place_extended_id1"])
+            self._go_joints("extend", self.cfg.place_extended_id1)
         self._go_named("tuck", "home")
         return "placed ID %d" % tag_id
 
@@ -786,9 +785,9 @@ class ManipulationServer:
         i = nearest_index((target.x, target.y), [(c.pose.position.x, c.pose.position.y) for c in cylinders])
         if i is None:
             return 0.0
-        c = self.cfg["cylinder"]
-        lift = release_raise(target.z, self.held["height"], self.cfg["bottom_clearance"],
-                             cylinders[i].pose.position.z, c["margin"], c["release_gap"])
+        c = self.cfg.cylinder
+        lift = release_raise(target.z, self.held["height"], self.cfg.bottom_clearance,
+                             cylinders[i].pose.position.z, c.margin, c.release_gap)
         if lift >= 0.0005:
             rospy.loginfo("node_c: approach_place: releasing %.1f cm higher, where the held box (%.3f m tall, as "
                           "estimated at the pick) clears cylinder %d's collision object", lift * 100,
@@ -804,7 +803,7 @@ class ManipulationServer:
             self._feedback("goal")
             if goal.mode == ManipulationGoal.PICK and self.held is not None:
                 self._forget_if_slipped()
-            check_goal(goal, None if self.held is None else self.held["id"], set(self.cfg["attach"]["objects"]))
+            check_goal(goal, None if self.held is None else self.held["id"], set(self.cfg.attach.objects))
             if goal.mode == ManipulationGoal.PLACE:
                 place_pose = self._in_frame(goal.place_pose, "place_pose")
                 cylinders = [self._in_frame(c, "cylinders[%d]" % i) for i, c in enumerate(goal.cylinders)]

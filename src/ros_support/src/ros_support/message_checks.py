@@ -37,7 +37,10 @@ def nonfinite_message(msg, what="goal"):
 
 
 def _value_at(msg, path):
+    """The value at ``path`` (as :func:`nonfinite_field` names it) in ``msg``."""
+    if not hasattr(msg, "__slots__") and not isinstance(msg, (list, tuple)):
+        return msg                    # ``msg`` is the number itself (path "value")
     value = msg
-    for part in path.replace("]", "").replace("[", ".").split("."):
+    for part in filter(None, path.replace("]", "").replace("[", ".").split(".")):   # "[1].x" starts empty
         value = value[int(part)] if part.isdigit() else getattr(value, part)
     return value

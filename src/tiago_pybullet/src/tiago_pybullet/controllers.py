@@ -19,9 +19,11 @@ from control_msgs.msg import (FollowJointTrajectoryAction, FollowJointTrajectory
                               FollowJointTrajectoryResult, PointHeadAction, PointHeadFeedback, PointHeadResult)
 from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
 
+from ros_support.message_checks import nonfinite_message
+
 from . import point_head
-from .trajectory import (GOAL_TOLERANCE_VIOLATED, PATH_TOLERANCE_VIOLATED, Point, TrajectoryError, build,
-                         tolerance_violations)
+from .trajectory import (GOAL_TOLERANCE_VIOLATED, INVALID_GOAL, PATH_TOLERANCE_VIOLATED, Point, TrajectoryError,
+                         build, tolerance_violations)
 
 DEFAULT_GOAL_TOLERANCE = 0.01     # rad (m for prismatic groups: see ``tolerance``), when the goal gives none
 DEFAULT_GOAL_TIME = 1.0           # s of sim time allowed after the trajectory's end to settle
@@ -43,6 +45,14 @@ class _Execution:
     last_feedback: float = -1.0
 
 
+def check_finite_goal(goal, controller: str) -> None:
+    """Raise TrajectoryError (INVALID_GOAL) naming the first non-finite number anywhere in a FollowJointTrajectory
+    goal: accelerations, efforts and tolerances too, which :func:`~.trajectory.build` does not read."""
+    problem = nonfinite_message(goal)
+    if problem:
+        raise TrajectoryError(INVALID_GOAL, f"{controller}: {problem}")
+
+
 def points_from_msg(msg: JointTrajectory) -> list:
     return [Point(p.time_from_start.to_sec(), tuple(p.positions), tuple(p.velocities)) for p in msg.points]
 
@@ -52,8 +62,10 @@ class JointGroupController:
 
     :param stall: for the gripper, a callable returning the name of the object the fingers are stopped on
         ("" if none): a close command that ends on an object succeeds.
-    :param head: for the head, ``(resolve, kinematics)``: ``resolve(frame, point)`` gives the target in
-        base_footprint; enables the point-head action.
+    :param head: for the head, ``(in_base, lookup, kinematics)``; enables the point-head action.
+        ``in_base(frame, point, q)`` gives the target in base_footprint for a frame the sim owns and None for one
+        only TF knows; ``lookup(frame, point, done)`` then brings the point into odom off the loop and calls
+        ``done(point_in_odom, "")`` or ``done(None, reason)`` from another thread.
     :param tolerance: goal tolerance (rad or m) for joints the goal gives none for.
     """
 
@@ -63,6 +75,7 @@ class JointGroupController:
         self.tolerance = tolerance
         self._requests, self._stall, self._head = requests, stall, head
         self._exec: _Execution | None = None
+        self._resolving = None        # the PointHead goal whose target TF is looking up (a token), or None
         self._fjt_flag = threading.Event()
         self._ph_flag = threading.Event()
         self._fjt = actionlib.SimpleActionServer(f"/{name}/follow_joint_trajectory", FollowJointTrajectoryAction,
@@ -103,6 +116,10 @@ class JointGroupController:
 
     def _replace(self, new: _Execution | None, why: str) -> None:
         """End the active execution's goal as preempted (``why``) and make ``new`` active."""
+        if self._resolving is not None:         # a PointHead goal still waiting for TF is replaced too
+            self._resolving = None
+            if self._ph.is_active():
+                self._ph.set_preempted(PointHeadResult(), why)
         old = self._exec
         if old is not None:
             if old.source == "action" and self._fjt.is_active():
@@ -128,6 +145,7 @@ class JointGroupController:
         if goal is None:
             return
         try:
+            check_finite_goal(goal, self.name)
             traj = build(goal.trajectory.joint_names, points_from_msg(goal.trajectory), self.limits, self._q,
                          self.name)
         except TrajectoryError as exc:
@@ -143,12 +161,44 @@ class JointGroupController:
     def _accept_point_head(self) -> None:
         if self._exec is not None and self._exec.source == "point_head":
             self._exec = None
+        self._resolving = None        # a goal still waiting for TF is preempted by accept_new_goal itself
         goal = self._ph.accept_new_goal()
         if goal is None:
             return
-        resolve, kin = self._head
+        problem = nonfinite_message(goal)
+        if problem:
+            self._point_head_failed(problem)
+            return
+        in_base, lookup, _ = self._head
+        frame, point = goal.target.header.frame_id, goal.target.point
         try:
-            target = resolve(goal.target.header.frame_id, goal.target.point)
+            target = in_base(frame, point, self._q)
+        except (ValueError, KeyError) as exc:
+            self._point_head_failed(str(exc))
+            return
+        if target is not None:
+            self._start_point_head(goal, target)
+            return
+        token = self._resolving = object()
+        requests = self._requests
+        lookup(frame, (point.x, point.y, point.z),
+               lambda p, error: requests.post(lambda: self._looked_up(token, goal, p, error)))
+
+    def _looked_up(self, token, goal, point_in_odom, error: str) -> None:
+        """TF's answer for the goal waiting on it (sim loop thread); a goal preempted or replaced since is gone."""
+        if self._resolving is not token:
+            return
+        self._resolving = None
+        if error:
+            self._point_head_failed(error)
+            return
+        in_base, _, _ = self._head
+        self._start_point_head(goal, in_base("odom", point_in_odom, self._q))
+
+    def _start_point_head(self, goal, target) -> None:
+        """Aim the head at ``target`` (m, base_footprint) as ``goal`` asks: pointing frame and axis, speed."""
+        _, _, kin = self._head
+        try:
             axis = (goal.pointing_axis.x, goal.pointing_axis.y, goal.pointing_axis.z)
             if np.linalg.norm(axis) < 1e-9:
                 axis = (0.0, 0.0, 1.0)
@@ -160,12 +210,15 @@ class JointGroupController:
             duration = max(goal.min_duration.to_sec(), dist / vmax, 0.05)
             traj = build(list(sol), [Point(duration, tuple(sol.values()))], self.limits, self._q, self.name)
         except (ValueError, KeyError) as exc:
-            text = f"point_head: cannot point at the target: {exc}"
-            rospy.logwarn("%s", text)
-            self._ph.set_aborted(PointHeadResult(), text)
+            self._point_head_failed(str(exc))
             return
         self._replace(_Execution(traj, self._now, "point_head", pointing_error=err),
                       "replaced by a point_head goal")
+
+    def _point_head_failed(self, why: str) -> None:
+        text = f"point_head: cannot point at the target: {why}"
+        rospy.logwarn("%s", text)
+        self._ph.set_aborted(PointHeadResult(), text)
 
     # ----------------------------------------------------------------- stepping (sim loop thread)
     def update(self, now: float, q: dict, qd: dict) -> tuple[dict, dict] | None:
@@ -180,6 +233,9 @@ class JointGroupController:
         if self._ph_flag.is_set():
             self._ph_flag.clear()
             self._accept_point_head()
+        if self._resolving is not None and self._ph.is_preempt_requested():
+            self._resolving = None
+            self._ph.set_preempted(PointHeadResult(), "canceled by the client")
         ex = self._exec
         if ex is None:
             return None

@@ -1,5 +1,9 @@
 """sim_node's parameters: read, typed and validated before anything is started.
 
+The world comes from ``~world_name`` (a name of :mod:`tiago_sim.worlds`, default the course's
+``ias_lab_room_full_tables``) unless ``~world_file`` names a file, and the robot spawns at ``~gzpose`` (the course's
+spawn flags, :mod:`tiago_sim.spawn`) when it is given, else where the world file says.
+
 A bad value raises :class:`ParamError` with a one-line reason naming the parameter, which the script logs
 with rospy.logfatal before exiting with a non-zero code (no traceback, no half-started node).
 """
@@ -9,7 +13,8 @@ import math
 from dataclasses import dataclass
 
 from tiago_sim.faults import FaultConfig
-from tiago_sim.paths import WORLD_PATH
+from tiago_sim.spawn import SpawnPose, SpawnPoseError, parse_gzpose
+from tiago_sim.worlds import DEFAULT_WORLD, UnknownWorldError, world_path
 
 
 class ParamError(ValueError):
@@ -22,8 +27,9 @@ class NodeParams:
     gui: bool
     seed: int
     camera_rate: float
-    world_file: str
+    world_file: str                  # the world description loaded: ~world_file, else the file of ~world_name
     faults: FaultConfig
+    spawn: SpawnPose | None = None   # ~gzpose; None: the world file's robot_spawn
 
 
 def _number(get, name, default) -> float:
@@ -70,13 +76,39 @@ def read_params(get) -> NodeParams:
         spurious = int(spurious)
     elif isinstance(spurious, str) and spurious.lower() in ("true", "false"):
         spurious = int(spurious.lower() == "true")
-    world_file = get("world_file", "")
-    if not isinstance(world_file, str):
-        raise ParamError(f"~world_file must be a path, got {world_file!r}")
+    world_file = _world_file(get)
+    spawn = _spawn(get)
     values = {n: _number(get, n, 0.0) for n in ("camera_drop_rate", "tag_jitter", "laser_noise", "grasp_slip_prob",
                                                  "odom_drift")}
     try:
         faults = FaultConfig(laser_spurious=spurious, **values)
     except ValueError as exc:
         raise ParamError(f"~{exc}") from None
-    return NodeParams(rtf, _boolean(get, "gui", False), seed, camera_rate, world_file or str(WORLD_PATH), faults)
+    return NodeParams(rtf, _boolean(get, "gui", False), seed, camera_rate, world_file, faults, spawn)
+
+
+def _world_file(get) -> str:
+    """~world_file when given (it overrides the name), else the file registered for ~world_name."""
+    world_file = get("world_file", "")
+    if not isinstance(world_file, str):
+        raise ParamError(f"~world_file must be a path, got {world_file!r}")
+    if world_file:
+        return world_file
+    name = get("world_name", "") or DEFAULT_WORLD
+    try:
+        return str(world_path(name))
+    except UnknownWorldError as exc:
+        raise ParamError(f"~world_name: {exc}") from None
+
+
+def _spawn(get) -> SpawnPose | None:
+    """~gzpose (the course's spawn_model flags, world frame) as a pose the base can stand at; "" = none given."""
+    text = get("gzpose", "")
+    if text == "":
+        return None
+    try:
+        pose = parse_gzpose(text)
+        pose.planar()
+    except SpawnPoseError as exc:
+        raise ParamError(f"~{exc}") from None
+    return pose

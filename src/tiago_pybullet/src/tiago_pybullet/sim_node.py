@@ -6,10 +6,19 @@ Everything that must be tight (trajectory following, base limits and the cmd_vel
 runs in that loop on sim time. Stamps are sim time (s since start; /clock is published before the messages
 of each step). Publication rates, in sim time, are chosen so that the cost of ROS messaging stays small at
 a high real-time factor: /clock, /joint_states, odometry and odom TF at 60 Hz; /scan 10 Hz and model states
-20 Hz while they have subscribers; the camera at ``camera_rate`` only while /xtion/rgb/image_raw has
-subscribers (the count of rendered frames is on /sim/camera_frames, 1 Hz, for tests). Each rendered frame also
-goes, half size and JPEG-compressed, to /xtion/rgb/image_raw/compressed while that has subscribers (rosbag):
-a subscriber there does not switch the camera on, so a bag holds the frames the mission looked at.
+20 Hz while they have subscribers; the camera at ``camera_rate`` only while one of its image topics has
+subscribers (the count of rendered frames is on /sim/camera_frames, 1 Hz, for tests). The image topics are
+/xtion/rgb/image_raw and the two that image_proc adds in the course's bring-up, image_color and image_rect_color:
+the simulated camera is already colour and has no distortion, so all three carry the same frames, one message
+built per frame and published on each topic that has subscribers. Each rendered frame also goes, half size and
+JPEG-compressed, to /xtion/rgb/image_raw/compressed while that has subscribers (rosbag): a subscriber there does
+not switch the camera on, so a bag holds the frames the mission looked at.
+
+The world is the file ``world_file`` (sim_node's ``~world_name`` picks it by name) and its path is on the parameter
+``/sim/world_file`` (ground truth, for the report); the robot spawns at ``spawn`` (the course's ``gzpose``) or where
+the world file says, and its odometry starts there. PointHead targets in the frames the sim owns are resolved from
+its own state (:mod:`~tiago_pybullet.head_frames`); any other frame is looked up in TF off the loop, by a buffer that
+exists only around such goals (:mod:`~tiago_pybullet.tf_points`).
 
 Faults (:mod:`tiago_sim.faults`) are applied by the simulation; a dropped camera frame is neither
 rendered nor published, and fault events (grasp slips) go to this node's log only.
@@ -23,12 +32,11 @@ for a base controller that is late (:data:`CMD_LAG`) and paces idle phases at :d
 """
 from __future__ import annotations
 
-import math
 import threading
 import time
+from pathlib import Path
 
 import numpy as np
-import pybullet as pb
 import rospy
 import tf2_ros
 from gazebo_ros_link_attacher.srv import Attach, AttachResponse
@@ -40,16 +48,20 @@ from sensor_msgs.msg import CameraInfo, CompressedImage, Image, JointState, Lase
 from tiago_sim.kinematics import UrdfKinematics
 from tiago_sim.occupancy import build_grid
 from tiago_sim.faults import SPURIOUS_RADIUS, FaultConfig
+from tiago_sim.paths import WORLD_PATH
 from tiago_sim.simulation import TIMESTEP, Simulation, steps_at
+from tiago_sim.spawn import SpawnPose, SpawnPoseError, format_gzpose, with_spawn
 from tiago_sim.world_model import load_world
 
+from ros_support.message_checks import nonfinite_message
 from tiago_pybullet.msg import Contact, ModelStates
 from tiago_pybullet.srv import Reset, ResetResponse, SetModelState, SetModelStateResponse
 
-from . import messages, own_clock, preview, publish_yield
+from . import head_frames, messages, own_clock, preview, publish_yield
 from .controllers import JointGroupController
 from .loop_profile import LoopProfile
 from .requests import RequestQueue, RequestTimeout
+from .tf_points import TfPoints
 from .trajectory import Limit
 
 STEPS_PER_STATE = steps_at(60.0)         # /clock, /joint_states, odometry, odom TF
@@ -57,6 +69,9 @@ STEPS_PER_SCAN = steps_at(10.0)
 STEPS_PER_MODEL_STATES = steps_at(20.0)
 STEPS_PER_FRAME_COUNT = steps_at(1.0)
 STEPS_PER_OWN_TIME = steps_at(own_clock.RATE)   # rospy's time in this process (own_clock)
+# The camera's image topics: the raw image, and the two image_proc makes of it in the course's bring-up (debayered,
+# rectified), which are the same frames here: the simulated camera gives colour and has no distortion.
+IMAGE_TOPICS = ("/xtion/rgb/image_raw", "/xtion/rgb/image_color", "/xtion/rgb/image_rect_color")
 
 PROFILE_PERIOD = 100.0       # s of sim time between two loop profile lines in the log (a mission: ~6)
 # The base's closed loops run in other processes (move_base_lite at 20 Hz, Node A's manoeuvres at 25 Hz, sim time).
@@ -85,17 +100,30 @@ FINGER_STALL_SPEED = 0.005   # m/s: fingers slower than this while touching an o
 class SimNode:
     """The simulation node. ``rtf``: real-time factor cap (0 = as fast as possible); ``world_file``: the world
     description (default: tiago_sim's world.yaml; raises WorldFileError if malformed); ``faults``: injected
-    faults (default: none; ``laser_noise`` is a shorthand used when ``faults`` is None)."""
+    faults (default: none; ``laser_noise`` is a shorthand used when ``faults`` is None); ``spawn``: the robot's
+    spawn pose (default: the world file's; raises SpawnPoseError for one the base cannot stand at)."""
 
     def __init__(self, rtf: float = 0.0, gui: bool = False, seed: int = 0, laser_noise: float = 0.0,
-                 camera_rate: float = 6.0, world_file: str | None = None, faults: FaultConfig | None = None):
+                 camera_rate: float = 6.0, world_file: str | None = None, faults: FaultConfig | None = None,
+                 spawn: SpawnPose | None = None):
         if rtf < 0 or camera_rate <= 0:
             raise ValueError(f"rtf must be >= 0 and camera_rate > 0 (got {rtf}, {camera_rate})")
         self.rtf = rtf
         self.steps_per_frame = steps_at(camera_rate)
         faults = faults if faults is not None else FaultConfig(laser_noise=laser_noise)
-        world = load_world(world_file, seed) if world_file else None
+        self.world_file = str(Path(world_file or WORLD_PATH).resolve())
+        world = load_world(self.world_file, seed)
+        if spawn is not None:
+            world = with_spawn(world, spawn)
         self.sim = Simulation(world=world, seed=seed, gui=gui, faults=faults)
+        blocked = self.sim.base_obstruction()
+        if blocked:
+            self.sim.close()
+            where = f"gzpose '{format_gzpose(spawn)}'" if spawn is not None else "the world file's robot_spawn"
+            raise SpawnPoseError(f"{where} puts the robot's base into {blocked}")
+        x, y, yaw = world.robot_spawn
+        rospy.loginfo("sim_node: world %s, robot spawned at world (%.3f, %.3f) yaw %.3f", self.world_file, x, y, yaw)
+        rospy.set_param("/sim/world_file", self.world_file)
         if self.sim.spurious:
             rospy.loginfo("sim_node: laser_spurious fault: obstacles (r %.2f m) only the laser sees at %s (world)",
                           SPURIOUS_RADIUS, ", ".join(f"({x:.3f}, {y:.3f})" for x, y in self.sim.spurious))
@@ -108,7 +136,7 @@ class SimNode:
         self._pub_js = rospy.Publisher("/joint_states", JointState, queue_size=10)
         self._pub_odom = rospy.Publisher("/mobile_base_controller/odom", Odometry, queue_size=10)
         self._pub_scan = rospy.Publisher("/scan", LaserScan, queue_size=5)
-        self._pub_image = rospy.Publisher("/xtion/rgb/image_raw", Image, queue_size=2)
+        self._pub_images = [rospy.Publisher(topic, Image, queue_size=2) for topic in IMAGE_TOPICS]
         self._pub_info = rospy.Publisher("/xtion/rgb/camera_info", CameraInfo, queue_size=2)
         # the bag's copy of each frame: a deeper queue than the live image's, so a busy recorder loses none
         self._pub_preview = rospy.Publisher("/xtion/rgb/image_raw/compressed", CompressedImage, queue_size=20)
@@ -118,12 +146,14 @@ class SimNode:
         # test interface: how many camera frames were rendered so far (1 Hz sim time)
         self._pub_frames = rospy.Publisher("/sim/camera_frames", UInt32, queue_size=1, latch=True)
         self._tf = tf2_ros.TransformBroadcaster()
+        self._links = head_frames.robot_links(self.kin)
+        self._tf_points = TfPoints(target=head_frames.ODOM)
         limits = {n: Limit(l.lower, l.upper, l.velocity) for n, l in self.sim.robot.limits.items()}
         self.controllers = []
         for name, joints in GROUPS.items():
             kw = {}
             if name == "head_controller":
-                kw["head"] = (self._point_in_base, self.kin)
+                kw["head"] = (self._head_target, self._tf_points.lookup, self.kin)
             if name == "gripper_controller":
                 kw["stall"] = self._fingers_stalled_on
             if name in ("gripper_controller", "torso_controller"):
@@ -162,6 +192,9 @@ class SimNode:
     def _on_set_model_state(self, req) -> SetModelStateResponse:
         p, o, l, a = req.pose.position, req.pose.orientation, req.twist.linear, req.twist.angular
         quat = (o.x, o.y, o.z, o.w)
+        problem = nonfinite_message(req, "request")
+        if problem:
+            return SetModelStateResponse(False, problem)
         if abs(np.linalg.norm(quat) - 1.0) > 1e-3:
             return SetModelStateResponse(False, f"orientation is not a unit quaternion: {quat}")
         try:
@@ -183,38 +216,13 @@ class SimNode:
         return ResetResponse(True, "world reset")
 
     # ----------------------------------------------------------------- helpers (sim loop thread)
-    def _point_in_base(self, frame: str, point) -> np.ndarray:
-        """A point given in ``frame`` (map, odom, world, base_footprint or a robot link) in base_footprint."""
-        p = np.array([point.x, point.y, point.z])
-        x, y, yaw = self.sim.base_pose
-        c, s = math.cos(yaw), math.sin(yaw)
-
-        def world_to_base(pw):
-            d = pw - np.array([x, y, 0.0])
-            return np.array([c * d[0] + s * d[1], -s * d[0] + c * d[1], d[2]])
-
-        if frame in ("", "base_footprint"):
-            return p
-        if frame == "world":
-            return world_to_base(p)
-        if frame in ("map", "odom") and self.sim.drifting_odom is not None:
-            # TF resolves map (= odom, identity) through the drifting odometry: so does the head
-            ox, oy, oyaw = self.sim.odometry()[0]
-            d = p - np.array([ox, oy, 0.0])
-            co, so = math.cos(oyaw), math.sin(oyaw)
-            return np.array([co * d[0] + so * d[1], -so * d[0] + co * d[1], d[2]])
-        if frame == "map":
-            ox, oy = self.sim.world.map_offset
-            return world_to_base(p - np.array([ox, oy, 0.0]))
-        if frame == "odom":
-            sx, sy, syaw = self.sim.world.robot_spawn
-            cs, ss = math.cos(syaw), math.sin(syaw)
-            return world_to_base(np.array([sx + cs * p[0] - ss * p[1], sy + ss * p[0] + cs * p[1], p[2]]))
-        if frame in self.sim.robot.link_index:
-            lp, lq = self.sim.robot.link_pose(frame)
-            R = np.array(pb.getMatrixFromQuaternion(lq)).reshape(3, 3)
-            return world_to_base(lp + R @ p)
-        raise ValueError(f"unknown frame '{frame}' (use map, odom, world, base_footprint or a robot link)")
+    def _head_target(self, frame: str, point, q: dict):
+        """A PointHead target (geometry_msgs/Point or x, y, z) given in ``frame``, in base_footprint, when the sim
+        owns the frame (see head_frames); None when only TF knows it."""
+        if not head_frames.owned_by_sim(frame, self._links):
+            return None
+        p = (point.x, point.y, point.z) if hasattr(point, "x") else point
+        return head_frames.point_in_base(frame, p, self.kin, q, self.sim.odometry()[0], self.sim.base_pose)
 
     def _fingers_stalled_on(self) -> str:
         _, _, qd, _ = self.sim.robot.joint_state()
@@ -340,10 +348,13 @@ class SimNode:
             self._pub_frames.publish(UInt32(self.frames_rendered))
         self.profile.lap("publish other")
         if step % self.steps_per_frame == 0:
-            if self._pub_image.get_num_connections() > 0:
+            viewers = [pub for pub in self._pub_images if pub.get_num_connections() > 0]
+            if viewers:
                 if not sim.drop_camera_frame():   # camera_drop_rate fault: a dropped frame is not published
                     rgb = sim.render_camera()
-                    self._pub_image.publish(messages.image(now, rgb))
+                    image = messages.image(now, rgb)
+                    for pub in viewers:
+                        pub.publish(image)
                     self.frames_rendered += 1
                     if self._pub_preview.get_num_connections() > 0:
                         self._pub_preview.publish(preview.encode(now, rgb))

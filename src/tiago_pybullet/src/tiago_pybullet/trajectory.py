@@ -79,8 +79,17 @@ class Trajectory:
         return dict(zip(self.joint_names, self.positions[-1]))
 
 
-def _finite(values) -> bool:
-    return all(math.isfinite(v) for v in values)
+def _nonfinite_entry(point: Point, names: list) -> str | None:
+    """The first non-finite number of ``point`` named as in a JointTrajectoryPoint, with its joint and value
+    (``"positions[1] (arm_2_joint) is nan"``), or None when every number is finite. The point's lengths are
+    checked before: ``names`` has an entry for each value."""
+    if not math.isfinite(point.time):
+        return f"time_from_start is {point.time}"
+    for field in ("positions", "velocities"):
+        for j, v in enumerate(getattr(point, field)):
+            if not math.isfinite(v):
+                return f"{field}[{j}] ({names[j]}) is {v}"
+    return None
 
 
 def build(joint_names, points, limits: dict, current: dict, controller: str = "controller") -> Trajectory:
@@ -112,8 +121,10 @@ def build(joint_names, points, limits: dict, current: dict, controller: str = "c
         if p.velocities and len(p.velocities) != n:
             raise TrajectoryError(INVALID_GOAL, f"{controller}: point {k} has {len(p.velocities)} velocities "
                                                 f"for {n} joints")
-        if not (_finite(p.positions) and _finite(p.velocities) and math.isfinite(p.time)):
-            raise TrajectoryError(INVALID_GOAL, f"{controller}: point {k} has a non-finite value")
+        bad = _nonfinite_entry(p, names)
+        if bad:
+            raise TrajectoryError(INVALID_GOAL, f"{controller}: trajectory.points[{k}].{bad}; "
+                                                f"every number must be finite")
         if p.time < 0 or p.time <= last_t:
             raise TrajectoryError(INVALID_GOAL, f"{controller}: time_from_start must increase strictly from 0; "
                                                 f"point {k} has {p.time:.4f} s after {last_t:.4f} s")
