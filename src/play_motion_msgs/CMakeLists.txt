@@ -1,0 +1,8 @@
+cmake_minimum_required(VERSION 3.0.2)
+project(play_motion_msgs)
+find_package(catkin REQUIRED COMPONENTS message_generation actionlib_msgs)
+add_message_files(FILES MotionInfo.msg)
+add_action_files(FILES PlayMotion.action)
+add_service_files(FILES IsAlreadyThere.srv ListMotions.srv)
+generate_messages(DEPENDENCIES actionlib_msgs)
+catkin_package(CATKIN_DEPENDS message_runtime actionlib_msgs)
