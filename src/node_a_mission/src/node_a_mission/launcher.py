@@ -146,10 +146,16 @@ def run(argv=None):
     os.environ["ROS_MASTER_URI"] = "http://localhost:%d" % port
     console = os.fdopen(os.dup(1), "w", buffering=1)
     capture = OutputCapture(log_path, console if opts.verbose else None)
+    launch_error = None
     try:
-        ended = _run_launch(args, port, opts.timeout, console if not opts.verbose else None)
+        ended = _run_launch(launch_file(), args, port, opts.timeout, console if not opts.verbose else None)
+    except LaunchError as err:
+        launch_error = err
     finally:
         capture.close()
+    if launch_error is not None:
+        print("run_mission: %s (log: %s)" % (launch_error, log_path), file=sys.stderr)
+        return EXIT_USAGE
     if ended == "timeout":
         print("run_mission: mission timed out after %.0f s (wall); log: %s" % (opts.timeout, log_path),
               file=console)
@@ -199,11 +205,18 @@ class OutputCapture:
         self.log.close()
 
 
-def _run_launch(args, port, timeout, progress_out):
-    """Run mission.launch until Node A's process ends (``"ended"``), roslaunch shuts down by itself (a required
-    node died, or SIGINT: ``"shutdown"``) or ``timeout`` wall seconds pass (``"timeout"``); then shut it down.
-    Node A's progress lines go to ``progress_out`` (None: not printed)."""
+class LaunchError(RuntimeError):
+    """roslaunch refused the launch before starting anything (e.g. an include that is missing); one line."""
+
+
+def _run_launch(path, args, port, timeout, progress_out):
+    """Run the launch file ``path`` (mission.launch) with ``args`` until Node A's process ends (``"ended"``),
+    roslaunch shuts down by itself (a required node died, or SIGINT: ``"shutdown"``) or ``timeout`` wall seconds
+    pass (``"timeout"``); then shut it down. Node A's progress lines go to ``progress_out`` (None: not printed).
+
+    :raises LaunchError: the launch files cannot be loaded."""
     import roslaunch
+    import roslaunch.core
     import roslaunch.parent
     import roslaunch.rlutil
 
@@ -211,9 +224,13 @@ def _run_launch(args, port, timeout, progress_out):
     launch_args = ["%s:=%s" % kv for kv in sorted(dict(args, node_a_required="false").items())]
     run_id = roslaunch.rlutil.get_or_generate_uuid(None, False)   # no master yet: a new run id
     roslaunch.configure_logging(run_id)
-    parent = roslaunch.parent.ROSLaunchParent(run_id, [(launch_file(), launch_args)], port=port,
+    parent = roslaunch.parent.ROSLaunchParent(run_id, [(path, launch_args)], port=port,
                                               process_listeners=[watch])
-    parent.start()
+    try:
+        parent.start()
+    except roslaunch.core.RLException as err:
+        parent.shutdown()
+        raise LaunchError("cannot start %s: %s" % (os.path.basename(path), " ".join(str(err).split()))) from None
     listener = _ProgressListener(progress_out) if progress_out is not None else None
     deadline, ended = time.time() + timeout, "ended"
     try:
