@@ -8,6 +8,7 @@
   <maintainer email="team@example.org">TIAGo PyBullet port team</maintainer>
   <license>BSD</license>
   <buildtool_depend>catkin</buildtool_depend>
+  <build_depend>ros_support</build_depend>
   <depend>std_msgs</depend>
   <depend>geometry_msgs</depend>
   <depend>sensor_msgs</depend>

@@ -1,5 +1,7 @@
 cmake_minimum_required(VERSION 3.0.2)
 project(node_b_detection)
-find_package(catkin REQUIRED)
+find_package(catkin REQUIRED COMPONENTS ros_support)
 catkin_python_setup()
 catkin_package()
+
+ros_support_install()

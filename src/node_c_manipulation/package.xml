@@ -6,6 +6,7 @@
   <maintainer email="team@example.org">TIAGo PyBullet port team</maintainer>
   <license>BSD</license>
   <buildtool_depend>catkin</buildtool_depend>
+  <build_depend>ros_support</build_depend>
   <exec_depend>rospy</exec_depend>
   <exec_depend>ros_support</exec_depend>
   <exec_depend>actionlib</exec_depend>

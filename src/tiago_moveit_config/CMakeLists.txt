@@ -1,5 +1,6 @@
 cmake_minimum_required(VERSION 3.0.2)
 project(tiago_moveit_config)
-find_package(catkin REQUIRED)
+find_package(catkin REQUIRED COMPONENTS ros_support)
 catkin_package()
-install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+ros_support_install()

@@ -7,5 +7,6 @@
   <maintainer email="team@example.org">TIAGo PyBullet port team</maintainer>
   <license>BSD</license>
   <buildtool_depend>catkin</buildtool_depend>
+  <build_depend>ros_support</build_depend>
   <exec_depend>moveit_lite</exec_depend>
 </package>

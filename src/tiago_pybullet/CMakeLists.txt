@@ -1,8 +1,10 @@
 cmake_minimum_required(VERSION 3.0.2)
 project(tiago_pybullet)
-find_package(catkin REQUIRED COMPONENTS message_generation std_msgs geometry_msgs)
+find_package(catkin REQUIRED COMPONENTS message_generation std_msgs geometry_msgs ros_support)
 catkin_python_setup()
 add_message_files(FILES ModelStates.msg Contact.msg)
 add_service_files(FILES SetModelState.srv Reset.srv)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 catkin_package(CATKIN_DEPENDS message_runtime std_msgs geometry_msgs)
+
+ros_support_install()

@@ -1,5 +1,6 @@
 """The install space: ``catkin_make install`` of a copy of src/ into a temporary workspace, then the mission run from
-that install/ alone (``rosrun node_a_mission run_mission``: its exit code and the report JSON).
+that install/ alone (``rosrun node_a_mission run_mission``: its exit code, the report JSON, and that its output is
+the progress lines and the summary, without roslaunch's banner of a required node's death).
 
 Before the run the copy's sources, build and devel spaces are deleted and the environment keeps none of the sourced
 workspace's variables, so only install/ (and the venv, whose python3 runs the installed scripts) can serve the
@@ -139,3 +140,9 @@ def test_the_mission_runs_from_the_install_space(installed):
     assert report["success"] is True, report.get("reason")
     assert sorted(report["ids"]) == [1, 2, 3]
     assert [o["placed"] for o in report["objects"]] == [True, True, True], report["objects"]
+    # what the person running it reads: a progress line per phase, the summary and the report's path, and none of
+    # roslaunch's output (the log has it), so no "REQUIRED process has died" banner for a mission that succeeded
+    assert "REQUIRED process" not in out and "REQUIRED process" not in launch_log, out
+    assert "place on cylinder" in out and "object 3/3" in out, out
+    assert "mission  SUCCESS" in out and "report: %s" % (tmp / "report.json") in out, out
+    assert "process has finished cleanly" in launch_log and "process[sim_node" not in out, out
