@@ -6,7 +6,7 @@ MoveGroupInterface sends (see move_group_client for the names):
 - ``plan()``: a MoveGroupGoal with ``planning_options.plan_only = True``; returns the Noetic 4-tuple
   ``(success, RobotTrajectory, planning_time (s), MoveItErrorCodes)``;
 - ``go()``: the same goal with ``plan_only = False`` (move_group plans and executes); returns bool;
-- ``execute()``: an ExecuteTrajectoryGoal; ``stop()``: "stop" on ``trajectory_execution_event``;
+- ``execute()``: an ExecuteTrajectoryGoal; ``stop()``: "stop" on ``trajectory_execution_event`` while a goal runs;
 - ``compute_cartesian_path()``: GetCartesianPath, returns ``(RobotTrajectory, fraction)``.
 
 Targets and tolerances become goal constraints in goal_constraints. Pose targets are for the end effector link

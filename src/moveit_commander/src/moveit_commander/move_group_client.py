@@ -143,11 +143,17 @@ class MoveGroupClient:
         return code, result
 
     def stop(self):
-        """Tell move_group to stop executing (MoveIt's "stop" execution event) and cancel our own goals."""
+        """While one of this commander's goals runs, tell move_group to stop executing (MoveIt's "stop" execution
+        event) and cancel it. With none running there is nothing of ours to stop, and no event is sent: a "stop"
+        that reached move_group late (a loaded machine) would halt the next motion, the one that the tutorial's
+        ``go(wait=True); stop()`` pattern starts right after."""
+        running = [c for c in (self.move_action, self.execute_action)
+                   if c.gh is not None and c.get_state() in (GoalStatus.PENDING, GoalStatus.ACTIVE)]
+        if not running:
+            return
         self._events.publish(String(data="stop"))
-        for client in (self.move_action, self.execute_action):
-            if client.gh is not None and client.get_state() in (GoalStatus.PENDING, GoalStatus.ACTIVE):
-                client.cancel_goal()
+        for client in running:
+            client.cancel_goal()
 
     # ---- services
     def query_planner_interface(self):
