@@ -10,7 +10,8 @@ above -> tucked. The chain of start states is fixed (IK with fixed random stream
             first, then RRTConnect with rounds of several IK goals; broad-phase collision function)
   baseline: OMPL's stock RRTConnect (no direct connection), one IK goal, and a plain pairwise collision checker
             (one getClosestPoints call per link pair, no broad phase).
-Prints success rate, median and p95 planning time (wall and process CPU) and median joint-space path length.
+Prints success rate, median and p95 planning time (wall and process CPU) and median joint-space path length, and
+the problems of a dense replay of every plan against the exact scene (collisions, limits; --no-replay skips it).
 
 With --ros (the default; --no-ros skips it) the project configuration's queries are also planned through MoveIt's
 ROS API, as the mission plans: a private ROS master + move_group (move_group_client.py), the same scene through
@@ -20,6 +21,7 @@ from send_goal to the result. The difference of the medians is what the ROS API 
 import argparse
 import contextlib
 import copy
+import json
 import os
 import sys
 import time
@@ -29,6 +31,7 @@ import numpy as np
 import pybullet as pb
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "unit" / "moveit_lite"))
+from replay import replay_violations  # noqa: E402
 from table_scene import (OBJECTS, PICKABLE, grasp_tool_z, load_config, make_pipeline, named_state,  # noqa: E402
                          tool_pose_top_down)
 
@@ -153,9 +156,11 @@ def _with_scene(pipeline, held, removed, fn):
             scene.add_object(i, o.primitives, o.pose)
 
 
-def run(pipeline, queries, baseline):
-    """(successes, wall times s, CPU times s, path lengths) of the queries."""
-    times, cpu, lengths, ok = [], [], [], 0
+def run(pipeline, queries, baseline, replay=True):
+    """(successes, wall times s, CPU times s, path lengths, replay problems) of the queries. With ``replay`` each
+    plan is replayed densely against the exact scene it was planned in (untimed; tests' replay_violations): every
+    problem found is one "label: problem" text."""
+    times, cpu, lengths, ok, problems = [], [], [], 0, []
     original = pipeline.collision_fn
     if baseline:
         # the bench's queries carry no path constraints: collisions are all there is to check
@@ -167,8 +172,13 @@ def run(pipeline, queries, baseline):
                 call = lambda: pipeline.plan_to_pose(GROUP, start, goal)  # noqa: E731
             else:
                 call = lambda: pipeline.plan_to_joints(GROUP, start, goal)  # noqa: E731
-            # the scene change is not planning: time the call only
-            out, wall, proc = _with_scene(pipeline, (held, start) if held else None, removed, lambda: _timed(call))
+            def planned():       # the scene change and the replay are not planning: time the call only
+                out, wall, proc = _timed(call)
+                if replay and out.success:
+                    problems.extend("%s: %s" % (label, p) for p in replay_violations(pipeline, GROUP, start,
+                                                                                      out.trajectory))
+                return out, wall, proc
+            out, wall, proc = _with_scene(pipeline, (held, start) if held else None, removed, planned)
             times.append(wall)
             cpu.append(proc)
             if out.success:
@@ -178,7 +188,7 @@ def run(pipeline, queries, baseline):
                 print("  [%s] %s failed: %s" % ("baseline" if baseline else "project", label, out.message))
     finally:
         pipeline.collision_fn = original
-    return ok, times, cpu, lengths
+    return ok, times, cpu, lengths, problems
 
 
 @contextlib.contextmanager
@@ -245,6 +255,12 @@ def main():
     parser.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                         help="override a planning setting of the project configuration, e.g. rrt_range=0.5 "
                              "(move_group's too where it is a moveit_lite.yaml planning key)")
+    parser.add_argument("--json", metavar="PATH",
+                        help="also write every query's wall and CPU time (s) per configuration to PATH, for comparing "
+                             "runs query by query")
+    parser.add_argument("--replay", action=argparse.BooleanOptionalAction, default=True,
+                        help="replay every in-process plan densely against the exact scene (untimed) and report "
+                             "collisions and limit violations (default: on)")
     parser.add_argument("--ros", action=argparse.BooleanOptionalAction, default=True,
                         help="also plan the project configuration's queries through move_group's /move_group action "
                              "(private ROS master; default: on)")
@@ -265,18 +281,20 @@ def main():
     base = make_pipeline(config=config)
     print("%d queries x %d repeat(s); load average %.1f on %d cores" % (len(queries), args.repeat, os.getloadavg()[0],
                                                                       os.cpu_count()))
-    rows, project_times = [], None
+    rows, project_times, replay_problems, per_query = [], None, {}, {}
     for label, pipeline, is_base in (("project", project, False), ("baseline", base, True)):
         if args.only and args.only != label:
             continue
         ok, times, cpu, lengths = 0, [], [], []
         for _ in range(args.repeat):
-            o, t, c, l_ = run(pipeline, queries, is_base)
+            o, t, c, l_, problems = run(pipeline, queries, is_base, args.replay)
             ok, times, cpu, lengths = ok + o, times + t, cpu + c, lengths + l_
+            replay_problems[label] = replay_problems.get(label, []) + problems
         n = len(queries) * args.repeat
         rows.append((label, 100.0 * ok / n, 1e3 * np.median(times), 1e3 * np.percentile(times, 95),
                      "%.1f" % (1e3 * np.median(cpu)), "%.1f" % (1e3 * np.percentile(cpu, 95)),
                      float(np.median(lengths)) if lengths else float("nan")))
+        per_query[label] = {"labels": [q[0] for q in queries] * args.repeat, "wall": times, "cpu": cpu}
         if label == "project":
             project_times = np.array(times)
     ros = None
@@ -286,9 +304,14 @@ def main():
             print("note: %s reach(es) the in-process planner only (move_group reads them elsewhere than "
                   "moveit_lite.yaml)" % ", ".join(sorted(set(overridden) - set(overrides))))
         ros = bench_ros(project, queries, args.repeat, overrides)
-        ok, times, _, _, lengths = ros
+        ok, times, inside, _, lengths = ros
+        per_query["action"] = {"labels": [q[0] for q in queries] * args.repeat, "wall": times.tolist(),
+                               "planning_time": inside.tolist()}
         rows.append(("action", 100.0 * ok / len(times), 1e3 * np.median(times), 1e3 * np.percentile(times, 95),
                      "-", "-", float(np.median(lengths)) if lengths else float("nan")))
+    if args.json:
+        with open(args.json, "w") as f:
+            json.dump(per_query, f)
     print("planning time per query: wall clock, and CPU time of this process (less sensitive to machine load)%s"
           % ("; action: project's queries through /move_group, send_goal -> result" if ros else ""))
     print("%-9s %8s %11s %8s %11s %8s %14s" % ("config", "success", "median ms", "p95 ms", "CPU med ms", "CPU p95",
@@ -296,6 +319,9 @@ def main():
     for r in rows:
         print("%-9s %7.1f%% %11.1f %8.1f %11s %8s %14.3f" % r)
     print("(path length: joint-space Euclidean, rad with the torso in m)")
+    for label, problems in replay_problems.items():
+        print("replay of %s's plans (every 0.005 rad, exact scene): %s" % (
+            label, "no problem" if not problems else "%d problem(s):\n  %s" % (len(problems), "\n  ".join(problems))))
     if ros:
         _, times, inside, to_feedback, _ = ros
         print("ROS API overhead (action median - in-process median): %+.1f ms" % (
