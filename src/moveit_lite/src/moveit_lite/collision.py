@@ -203,23 +203,29 @@ class CollisionWorld:
     def make_collision_fn(self, joint_names, fixed_values=None):
         """Build once, call many times: ``fn(q) -> True if in collision`` for values of ``joint_names``.
 
-        ``fixed_values`` (dict) sets the other joints (the rest of the current state) once at build time.
+        ``fixed_values`` (dict) sets the other joints (the rest of the current state) once at build time. The
+        attached objects' offsets are converted to PyBullet's form here, once: a check only resets the joints,
+        places the attached objects, and runs one broad-phase pass.
         """
         if fixed_values:
             self.set_joint_positions(fixed_values)
         idx = [self.joint_index[n] for n in joint_names]
         robot, client = self.robot, self.client
-        attached = self._attached_parts()
+        attached = [(body, link) + tuple(pose_to_pb(link_T_obj)) for body, link, link_T_obj in self._attached_parts()]
         penetration = -self.allowed_penetration
+        reset, link_state, multiply, place = (pb.resetJointStatesMultiDof, pb.getLinkState, pb.multiplyTransforms,
+                                              pb.resetBasePositionAndOrientation)
+        detect, contacts = pb.performCollisionDetection, pb.getContactPoints
 
         def collision_fn(q):
-            pb.resetJointStatesMultiDof(robot, idx, [[float(v)] for v in q], physicsClientId=client)
-            for body, link, link_T_obj in attached:
-                state = pb.getLinkState(robot, link, computeForwardKinematics=True, physicsClientId=client)
-                pos, quat = pb.multiplyTransforms(state[4], state[5], *pose_to_pb(link_T_obj), physicsClientId=client)
-                pb.resetBasePositionAndOrientation(body, pos, quat, physicsClientId=client)
-            pb.performCollisionDetection(physicsClientId=client)
-            for cp in pb.getContactPoints(physicsClientId=client):
+            values = q.tolist() if isinstance(q, np.ndarray) else [float(v) for v in q]
+            reset(robot, idx, [[v] for v in values], physicsClientId=client)
+            for body, link, offset_pos, offset_quat in attached:
+                state = link_state(robot, link, computeForwardKinematics=True, physicsClientId=client)
+                pos, quat = multiply(state[4], state[5], offset_pos, offset_quat, physicsClientId=client)
+                place(body, pos, quat, physicsClientId=client)
+            detect(physicsClientId=client)
+            for cp in contacts(physicsClientId=client):
                 if cp[8] < penetration:
                     return True
             return False
