@@ -42,6 +42,20 @@ def _sample(s_total, t_acc, t_cruise, v_peak, t):
     return s, v_peak - a * td, -a
 
 
+def _sample_many(t_acc, t_cruise, v_peak, t):
+    """:func:`_sample` of a unit-length profile (s_total 1) at the times ``t`` (array): arrays s, ds/dt, d2s/dt2."""
+    a = v_peak / t_acc if t_acc > 0 else 0.0
+    accel, cruise = t < t_acc, (t >= t_acc) & (t < t_acc + t_cruise)
+    td = np.minimum(t - t_acc - t_cruise, t_acc)
+    s = np.where(accel, 0.5 * a * t * t,
+                 np.where(cruise, 0.5 * a * t_acc ** 2 + v_peak * (t - t_acc),
+                          0.5 * a * t_acc ** 2 + v_peak * t_cruise + v_peak * td - 0.5 * a * td * td))
+    sd = np.where(accel, a * t, np.where(cruise, v_peak, v_peak - a * td))
+    sdd = np.where(accel, a, np.where(cruise, 0.0, -a))
+    end = t >= 2 * t_acc + t_cruise
+    return np.where(end, 1.0, s), np.where(end, 0.0, sd), np.where(end, 0.0, sdd)
+
+
 def parameterize(path, max_velocity, max_acceleration, velocity_scaling=1.0, acceleration_scaling=1.0,
                  sample_time=0.05):
     """Time a path (N, D waypoints) -> (times (M,), positions (M, D), velocities (M, D), accelerations (M, D)).
@@ -50,7 +64,8 @@ def parameterize(path, max_velocity, max_acceleration, velocity_scaling=1.0, acc
     """
     path = np.asarray(path, dtype=float)
     vlim, alim = _scaled_limits(max_velocity, max_acceleration, velocity_scaling, acceleration_scaling)
-    times, pos, vel, acc = [0.0], [path[0]], [np.zeros(path.shape[1])], [np.zeros(path.shape[1])]
+    zero = np.zeros((1, path.shape[1]))
+    times, pos, vel, acc = [np.zeros(1)], [path[:1]], [zero], [zero]
     t0 = 0.0
     for a, b in zip(path[:-1], path[1:]):
         d = b - a
@@ -63,17 +78,15 @@ def parameterize(path, max_velocity, max_acceleration, velocity_scaling=1.0, acc
         t_acc, t_cruise, v_peak = _segment_profile(1.0, s_vmax, s_amax)
         duration = 2 * t_acc + t_cruise
         n = max(1, int(np.ceil(duration / sample_time)))
-        for k in range(1, n + 1):
-            t = duration * k / n
-            s, sd, sdd = _sample(1.0, t_acc, t_cruise, v_peak, t)
-            if k == n:
-                s, sd, sdd = 1.0, 0.0, 0.0
-            times.append(t0 + t)
-            pos.append(a + d * s)
-            vel.append(d * sd)
-            acc.append(d * sdd)
+        t = duration * np.arange(1, n + 1) / n
+        s, sd, sdd = _sample_many(t_acc, t_cruise, v_peak, t)
+        s[-1], sd[-1], sdd[-1] = 1.0, 0.0, 0.0          # the waypoint itself, at rest
+        times.append(t0 + t)
+        pos.append(a + np.outer(s, d))
+        vel.append(np.outer(sd, d))
+        acc.append(np.outer(sdd, d))
         t0 += duration
-    return np.array(times), np.array(pos), np.array(vel), np.array(acc)
+    return np.concatenate(times), np.vstack(pos), np.vstack(vel), np.vstack(acc)
 
 
 def _scaled_limits(max_velocity, max_acceleration, velocity_scaling, acceleration_scaling):
