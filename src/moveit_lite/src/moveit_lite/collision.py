@@ -37,6 +37,12 @@ def pb_to_pose(pos, quat):
     return T
 
 
+def _shapes_key(shapes, T):
+    """Hashable (shape, dimensions, pose bytes) of each shape of an object at ``T`` (4x4)."""
+    return tuple((int(shape), tuple(float(d) for d in dims), np.asarray(T @ offset, dtype=float).tobytes())
+                 for shape, dims, offset in shapes)
+
+
 class CollisionWorld:
     """The robot and the scene's shapes in a PyBullet DIRECT client owned by this object."""
 
@@ -73,6 +79,7 @@ class CollisionWorld:
         self.attached = {}   # id -> [(body, link index, link->shape transform 4x4)]
         self.touch_links = {}  # id -> link indices the attached object may touch
         self.body_name = {self.robot: "robot"}
+        self._content = {}   # id -> hashable description of the object's shapes and place (see signature)
 
     def close(self):
         if pb.isConnected(self.client):
@@ -117,6 +124,7 @@ class CollisionWorld:
             self.body_name[exact] = obj_id
             bodies.append(exact)
         self.world[obj_id] = bodies
+        self._content[obj_id] = ("world", _shapes_key(shapes, T))
 
     def set_attached_object(self, obj_id, shapes, link, link_T_object, touch_links):
         """Attach ``obj_id`` (``shapes`` as in set_world_object) to robot ``link`` at ``link_T_object`` (4x4); it
@@ -138,8 +146,10 @@ class CollisionWorld:
                     pb.setCollisionFilterPair(a, b, -1, -1, 0, physicsClientId=self.client)
         self.touch_links[obj_id] = touch
         self.attached[obj_id] = parts
+        self._content[obj_id] = ("attached", link, tuple(sorted(touch)), _shapes_key(shapes, link_T_object))
 
     def remove_object(self, obj_id):
+        self._content.pop(obj_id, None)
         for body in self.world.pop(obj_id, ()):
             self._remove_body(body)
         touch = self.touch_links.pop(obj_id, ())
@@ -231,6 +241,13 @@ class CollisionWorld:
             return False
 
         return collision_fn
+
+    def signature(self):
+        """A hashable summary of everything a collision check depends on besides the robot's joints: the padding,
+        the allowed penetration and each object's shapes where they are (world objects in the planning frame,
+        attached ones in their link, with the links they may touch). Equal signatures give equal checks, so results
+        can be kept across requests in an unchanged scene."""
+        return (self.world_padding, self.allowed_penetration, frozenset(self._content.items()))
 
 
 def sample_disabled_pairs(world, joint_names, samples=5000, default_values=None, rng=None):

@@ -11,6 +11,7 @@ IK goal sampling and the Cartesian interpolation all check each state against th
   primitives (box, sphere, cylinder), placed by ``primitive_poses`` in the constraint's frame.
 Visibility constraints are refused.
 """
+import dataclasses
 import math
 from dataclasses import dataclass
 
@@ -137,3 +138,14 @@ def violation(bounds, state, link_pose):
                 return "%s's point outside its region" % b.link
     return None
 
+
+def bounds_key(value):
+    """A hashable form of path bounds (a list of the bound dataclasses, their arrays and regions): equal keys are
+    equal constraints."""
+    if isinstance(value, np.ndarray):
+        return ("array", value.shape, np.asarray(value, dtype=float).tobytes())
+    if isinstance(value, (list, tuple)):
+        return tuple(bounds_key(v) for v in value)
+    if dataclasses.is_dataclass(value):
+        return (type(value).__name__,) + tuple(bounds_key(getattr(value, f.name)) for f in dataclasses.fields(value))
+    return value

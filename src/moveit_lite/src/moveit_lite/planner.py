@@ -4,6 +4,7 @@ Plain values: joint vectors are numpy arrays in the group's joint order (rad / m
 callable ``collision_fn(q) -> bool`` (True = in collision). A path is an (N, D) array of waypoints whose
 straight segments were all checked at ``check_resolution`` (max-norm step, rad / m).
 """
+import functools
 import heapq
 import math
 import time
@@ -15,6 +16,7 @@ from ompl import geometric as og
 from ompl import util as ou
 
 from moveit_lite.errors import ErrorCode
+from moveit_lite.validity_memo import ValidityMemo
 
 ou.setLogLevel(ou.LOG_WARN)
 
@@ -60,8 +62,10 @@ class PlanResult:
         return self.error_code == ErrorCode.SUCCESS
 
 
+@functools.lru_cache(maxsize=1024)
 def _coarse_to_fine(n):
-    """1..n with n first, then halving strides (n/2, n/4, 3n/4, ...): a colliding stretch is hit early."""
+    """1..n with n first, then halving strides (n/2, n/4, 3n/4, ...): a colliding stretch is hit early. A read-only
+    int array, kept per n (edges of the same length recur)."""
     order, seen = [n], {n}
     stride = 1 << max(0, (n - 1).bit_length())
     while stride >= 1:
@@ -70,7 +74,16 @@ def _coarse_to_fine(n):
                 seen.add(i)
                 order.append(i)
         stride //= 2
-    return order
+    out = np.array(order)
+    out.flags.writeable = False
+    return out
+
+
+def segment_samples(a, b, resolution):
+    """The states checked on the straight segment a -> b (b included, a not), coarse to fine: (n, D) array."""
+    a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
+    n = max(1, int(math.ceil(np.max(np.abs(b - a)) / resolution)))
+    return a + (b - a) * (_coarse_to_fine(n) / n)[:, None]
 
 
 def segment_free(collision_fn, a, b, resolution):
@@ -78,10 +91,8 @@ def segment_free(collision_fn, a, b, resolution):
 
     States are checked coarse to fine, so a segment that collides fails after few checks.
     """
-    a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
-    n = max(1, int(math.ceil(np.max(np.abs(b - a)) / resolution)))
-    for i in _coarse_to_fine(n):
-        if collision_fn(a + (b - a) * (i / n)):
+    for q in segment_samples(a, b, resolution).tolist():
+        if collision_fn(q):
             return False
     return True
 
@@ -92,20 +103,67 @@ def path_length(path):
     return float(np.sum(np.linalg.norm(np.diff(path, axis=0), axis=1))) if len(path) > 1 else 0.0
 
 
+# Planners that use the part of a colliding motion up to its last valid state (OMPL's checkMotion with lastValid),
+# which a motion validator written in Python cannot give them: they keep OMPL's DiscreteMotionValidator (L2 steps of
+# check_resolution, finer than max-norm steps).
+PARTIAL_MOTION_PLANNERS = ("KPIECE1", "BKPIECE1", "LBKPIECE1")
+
+
+class _SegmentValidator(ob.MotionValidator):
+    """OMPL motion validation by ``JointSpacePlanner.segment_valid``: the same max-norm steps, coarse to fine, as the
+    roadmap's edges and the Cartesian paths are checked with."""
+
+    def __init__(self, si, planner, resolution, remember):
+        super().__init__(si)
+        self._planner, self._resolution, self._remember = planner, resolution, remember
+        self._dim = planner.dim
+
+    def checkMotion(self, s1, s2, *last_valid):
+        dim = self._dim
+        return self._planner.segment_valid([s1[i] for i in range(dim)], [s2[i] for i in range(dim)],
+                                           self._resolution, self._remember)
+
+
 class JointSpacePlanner:
     """Plans between joint vectors of one group inside ``lower``..``upper`` avoiding ``collision_fn``."""
 
-    def __init__(self, lower, upper, collision_fn):
+    def __init__(self, lower, upper, collision_fn, memo=None):
+        """``memo``: a ValidityMemo of ``collision_fn``'s context (answers kept from earlier requests in the same
+        scene); by default a fresh one, which still saves the checks one request repeats."""
         self.lower = np.asarray(lower, dtype=float)
         self.upper = np.asarray(upper, dtype=float)
         self.collision_fn = collision_fn
+        self.memo = memo if memo is not None else ValidityMemo()
         self.dim = len(self.lower)
+
+    def state_valid(self, q):
+        """True when ``q`` is not in collision (and keeps the path constraints ``collision_fn`` includes)."""
+        valid = self.memo.state(q)
+        if valid is None:
+            valid = not self.collision_fn(q)
+            self.memo.set_state(q, valid)
+        return valid
 
     def in_bounds(self, q, tol=1e-6):
         q = np.asarray(q)
         return bool(np.all(q >= self.lower - tol) and np.all(q <= self.upper + tol))
 
-    def _setup(self, settings):
+    def segment_valid(self, a, b, resolution, remember=False):
+        """True when the straight segment a -> b is free (``segment_free``); with ``remember`` the answer goes to
+        (and may come from) the memo."""
+        if remember:
+            known = self.memo.segment(a, b, resolution)
+            if known is not None:
+                return known
+        valid = segment_free(self.collision_fn, a, b, resolution)
+        if remember:
+            self.memo.set_segment(a, b, resolution, valid)
+        return valid
+
+    def _setup(self, settings, remember=False):
+        """(space, SimpleSetup) for ``settings``: the state validity checker is the collision function and, for the
+        planners that take a plain yes or no for a motion, motions are checked as ``segment_free`` checks them (max-norm
+        steps of ``check_resolution``, coarse to fine), remembered in the memo with ``remember``."""
         space = ob.RealVectorStateSpace(self.dim)
         bounds = ob.RealVectorBounds(self.dim)
         for i in range(self.dim):
@@ -117,7 +175,11 @@ class JointSpacePlanner:
         ss.setStateValidityChecker(lambda s: not fn([s[i] for i in range(dim)]))
         si = ss.getSpaceInformation()
         si.setStateValidityCheckingResolution(min(1.0, settings.check_resolution / space.getMaximumExtent()))
-        planner = getattr(og, planner_name(settings.planner_id))(si)
+        name = planner_name(settings.planner_id) or "RRTConnect"
+        if name not in PARTIAL_MOTION_PLANNERS:
+            self._validator = _SegmentValidator(si, self, settings.check_resolution, remember)
+            si.setMotionValidator(self._validator)
+        planner = getattr(og, name)(si)
         if settings.rrt_range > 0 and hasattr(planner, "setRange"):
             planner.setRange(settings.rrt_range)
         ss.setPlanner(planner)
@@ -138,12 +200,12 @@ class JointSpacePlanner:
         if not self.in_bounds(start):
             return PlanResult(error_code=ErrorCode.INVALID_ROBOT_STATE, message="start state outside the joint limits")
         start = np.clip(start, self.lower, self.upper)
-        if self.collision_fn(start):
+        if not self.state_valid(start):
             return PlanResult(error_code=ErrorCode.START_STATE_IN_COLLISION, message="start state in collision")
         valid = [np.clip(np.asarray(g, dtype=float), self.lower, self.upper) for g in goals if self.in_bounds(g)]
         if not valid:
             return PlanResult(error_code=ErrorCode.INVALID_GOAL_CONSTRAINTS, message="goal outside the joint limits")
-        valid = [g for g in valid if not self.collision_fn(g)]
+        valid = [g for g in valid if self.state_valid(g)]
         if not valid:
             return PlanResult(error_code=ErrorCode.GOAL_IN_COLLISION, message="goal state in collision")
         valid.sort(key=lambda g: float(np.linalg.norm(g - start)))
@@ -170,64 +232,96 @@ class JointSpacePlanner:
     def roadmap_path(self, start, goals, settings):
         """A path over the sparse roadmap {start, via states, goals} with straight joint-space edges, or None.
 
-        Lazy shortest-path search (LazyPRM style): the shortest candidate by joint-space length is checked edge
-        by edge, colliding edges are dropped and the search repeats, so only edges on candidate paths are ever
-        collision-checked. The via states (named targets, recent plans' waypoints) are the poses the mission
-        keeps passing, which answers most of its motions without sampling.
+        Lazy shortest-path search (LazyPRM style): the shortest candidate by joint-space length is checked, colliding
+        edges are dropped and the search repeats, so only edges on candidate paths are ever collision-checked. The
+        edges of a candidate not known yet are checked together, coarse to fine across all of them: an edge that
+        collides is found before the free ones beside it are checked in full. The via states (named targets, recent
+        plans' waypoints) are the poses the mission keeps passing, which answers most of its motions without
+        sampling. The start and the goals are valid states (the caller checked them); states that are equal are one
+        node.
         """
         res = settings.check_resolution
         vias = [np.asarray(v, dtype=float) for v in settings.via_states if self.in_bounds(v)]
-        vias = [v for v in vias if not self.collision_fn(v)]
-        nodes = [start] + vias + list(goals)
-        goal_ids = set(range(1 + len(vias), len(nodes)))
+        vias = [np.clip(v, self.lower, self.upper) for v in vias if self.state_valid(v)]
+        nodes, index = [], {}
+        goal_ids = set()
+        for i, q in enumerate([np.asarray(start, dtype=float)] + vias + [np.asarray(g, dtype=float) for g in goals]):
+            key = q.tobytes()
+            if key not in index:
+                index[key] = len(nodes)
+                nodes.append(q)
+            if i > len(vias):
+                goal_ids.add(index[key])
+        if 0 in goal_ids:
+            return np.array([nodes[0], nodes[0]])
+        nodes_arr = np.array(nodes)
         n = len(nodes)
-        dist = np.linalg.norm(np.array(nodes)[:, None, :] - np.array(nodes)[None, :, :], axis=2)
-        blocked, free = set(), set()
+        dist = np.linalg.norm(nodes_arr[:, None, :] - nodes_arr[None, :, :], axis=2)
         for _ in range(4 * n):
-            prev = self._shortest(dist, blocked, goal_ids)
-            if prev is None:
+            path = self._shortest(dist, goal_ids)
+            if path is None:
                 return None
-            path, ok = prev, True
+            unknown = []
             for a, b in zip(path[:-1], path[1:]):
-                edge = (min(a, b), max(a, b))
-                if edge in free:
-                    continue
-                if segment_free(self.collision_fn, nodes[a], nodes[b], res):
-                    free.add(edge)
-                else:
-                    blocked.add(edge)
-                    ok = False
+                known = self.memo.segment(nodes[a], nodes[b], res)
+                if known is False:
                     break
-            if ok:
-                return np.array([nodes[i] for i in path])
+                if known is None and (a, b) not in unknown:
+                    unknown.append((a, b))
+            else:
+                blocked = self._first_colliding(nodes, unknown, res)
+                if blocked is None:
+                    return nodes_arr[path]
+                a, b = blocked
+            dist[a, b] = dist[b, a] = np.inf
+        return None
+
+    def _first_colliding(self, nodes, edges, resolution):
+        """Check the straight ``edges`` (pairs of node ids) coarse to fine all at once: the k-th of an edge's n
+        samples is checked at priority k / n, so every edge is covered at about the same spacing at any time. The
+        first edge found colliding is remembered and returned; None when all are free (remembered as free)."""
+        if not edges:
+            return None
+        samples = [segment_samples(nodes[a], nodes[b], resolution) for a, b in edges]
+        priority = np.concatenate([np.arange(1, len(s) + 1) / len(s) for s in samples])
+        owner = np.concatenate([np.full(len(s), k) for k, s in enumerate(samples)])
+        order = np.argsort(priority, kind="stable")
+        fn = self.collision_fn
+        for q, k in zip(np.concatenate(samples)[order].tolist(), owner[order].tolist()):
+            if fn(q):
+                a, b = edges[k]
+                self.memo.set_segment(nodes[a], nodes[b], resolution, False)
+                return edges[k]
+        for a, b in edges:
+            self.memo.set_segment(nodes[a], nodes[b], resolution, True)
         return None
 
     @staticmethod
-    def _shortest(dist, blocked, goal_ids):
-        """Dijkstra from node 0 to any goal on the complete graph minus ``blocked`` edges: node ids or None."""
-        n = len(dist)
-        best = {0: 0.0}
-        prev = {}
+    def _shortest(dist, goal_ids):
+        """Dijkstra from node 0 to the nearest goal over the graph whose edge lengths are ``dist`` (inf: no edge):
+        the node ids of the path, or None. Plain Python on the rows: a roadmap has a dozen nodes, too few for numpy's
+        per-call cost to pay."""
+        rows = dist.tolist()
+        n = len(rows)
+        best, prev, done = [math.inf] * n, [-1] * n, [False] * n
+        best[0] = 0.0
         heap = [(0.0, 0)]
-        done = set()
         while heap:
             d, u = heapq.heappop(heap)
-            if u in done:
+            if done[u]:
                 continue
-            done.add(u)
+            done[u] = True
             if u in goal_ids:
                 path = [u]
                 while path[-1] != 0:
                     path.append(prev[path[-1]])
                 return path[::-1]
+            row = rows[u]
             for v in range(n):
-                if v == u or v in done or (min(u, v), max(u, v)) in blocked:
-                    continue
-                nd = d + dist[u, v]
-                if nd < best.get(v, np.inf):
-                    best[v] = nd
-                    prev[v] = u
-                    heapq.heappush(heap, (nd, v))
+                through = d + row[v]
+                if through < best[v] and not done[v]:
+                    best[v], prev[v] = through, u
+                    heapq.heappush(heap, (through, v))
         return None
 
     def _solve(self, start, goals, settings, budget):
@@ -269,7 +363,7 @@ class JointSpacePlanner:
         """OMPL's shortcutting (reduceVertices + partialShortcutPath) of a waypoint path; the ends are kept."""
         if len(waypoints) < 3 or not settings.simplify:
             return np.asarray(waypoints)
-        space, ss = self._setup(settings)
+        space, ss = self._setup(settings, remember=True)
         si = ss.getSpaceInformation()
         si.setup()
         path = og.PathGeometric(si)

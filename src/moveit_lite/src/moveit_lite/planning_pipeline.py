@@ -13,10 +13,11 @@ from moveit_lite.cartesian import cartesian_path
 from moveit_lite.collision import CollisionWorld
 from moveit_lite.errors import ErrorCode
 from moveit_lite.kinematics import GroupKinematics
-from moveit_lite.path_constraints import violation
+from moveit_lite.path_constraints import bounds_key, violation
 from moveit_lite.planner import JointSpacePlanner, PlannerSettings
 from moveit_lite.planning_scene import PlanningScene
 from moveit_lite.time_parameterization import parameterize, parameterize_along
+from moveit_lite.validity_memo import MemoCache
 
 
 @dataclass
@@ -91,6 +92,10 @@ class PlanningPipeline:
         self.orientation_tolerance = k.get("orientation_tolerance", 5e-3)
         self._kinematics = {}
         self.rng = np.random.default_rng(0)
+        # answers of state and segment checks per context (scene, the joints outside the group, path constraints)
+        self._memos = MemoCache()
+        self._movable = [(name, model.joints[name].lower, model.joints[name].upper)
+                         for name in model.movable_joint_names()]
 
     # ---- helpers
     def kinematics(self, group, link=None):
@@ -122,11 +127,7 @@ class PlanningPipeline:
 
     def full_state(self, state):
         """Every movable joint: ``state`` values, 0 for the rest (clamped into the limits)."""
-        out = {}
-        for name in self.model.movable_joint_names():
-            j = self.model.joints[name]
-            out[name] = float(np.clip(state.get(name, 0.0), j.lower, j.upper))
-        return out
+        return {name: min(max(float(state.get(name, 0.0)), lower), upper) for name, lower, upper in self._movable}
 
     def collision_fn(self, group, state, req=None, collisions=True):
         """``fn(q) -> True`` for values of the group's joints (the rest of the robot fixed at ``state``) in
@@ -142,6 +143,18 @@ class PlanningPipeline:
         def invalid(q):
             return in_collision(q) or self.path_violation(bounds, {**full, **dict(zip(joints, q))}) is not None
         return invalid
+
+    def planner(self, group, state, req=None):
+        """A JointSpacePlanner of ``group`` with the rest of the robot at ``state``, checking collisions and the
+        request's path constraints, with the remembered answers of that context."""
+        joints = self.model.group(group).joints
+        lo, hi, _, _ = self.model.limits(joints)
+        full = self.full_state(state)
+        fn = self.collision_fn(group, full, req)
+        group_joints = set(joints)
+        key = (self.collision.signature(), group, tuple((n, v) for n, v in full.items() if n not in group_joints),
+               bounds_key(req.path_bounds if req is not None else None))
+        return JointSpacePlanner(lo, hi, fn, self._memos.get(key))
 
     def path_violation(self, bounds, state):
         """Why the full ``state`` (dict) breaks the path constraints ``bounds``, or None."""
@@ -210,20 +223,20 @@ class PlanningPipeline:
             if broken:
                 return Outcome(ErrorCode.GOAL_VIOLATES_PATH_CONSTRAINTS,
                                "joint goal violates the path constraints: %s" % broken)
-        fn = self.collision_fn(group, start_state, req)
-        if fn(q_goal):
+        planner = self.planner(group, start_state, req)
+        if not planner.state_valid(q_goal):
             self.collision.set_joint_positions(dict(zip(joints, q_goal)))
             return Outcome(ErrorCode.GOAL_IN_COLLISION, "goal state in collision: %s" % "; ".join(self.collision.collisions()))
-        return self._plan(group, q0, [q_goal], fn, req, t0)
+        return self._plan(group, q0, [q_goal], planner, req, t0)
 
-    def _plan(self, group, q0, goals, fn, req, t0, budget=None):
-        """Plan within ``budget`` s (default: what is left of the request's planning time since ``t0``)."""
-        lo, hi, _, _ = self.model.limits(self.model.group(group).joints)
+    def _plan(self, group, q0, goals, planner, req, t0, budget=None):
+        """Plan with ``planner`` (a JointSpacePlanner) within ``budget`` s (default: what is left of the request's
+        planning time since ``t0``)."""
         settings = self.settings(req)
         settings.via_states = self.via_states(group)
         left = settings.planning_time - (time.perf_counter() - t0)
         settings.planning_time = max(1e-3, min(left, budget) if budget is not None else left)
-        result = JointSpacePlanner(lo, hi, fn).plan(q0, goals, settings)
+        result = planner.plan(q0, goals, settings)
         dt = time.perf_counter() - t0
         if not result.success:
             return Outcome(result.error_code, result.message, planning_time=dt)
@@ -271,9 +284,8 @@ class PlanningPipeline:
             if not first.success:
                 first.planning_time = time.perf_counter() - t0
                 return first
-            lo, hi, _, _ = self.model.limits(self.model.group(group).joints)
             settings.via_states = self.via_states(group)
-            planner = JointSpacePlanner(lo, hi, self.collision_fn(group, start_state, req))
+            planner = self.planner(group, start_state, req)
             path = planner.roadmap_path(q0, list(first.path), settings)
             if path is not None:
                 path = planner.shortcut(path, settings)
@@ -288,7 +300,7 @@ class PlanningPipeline:
         # lazily for the same reason).
         round_time = max(0.5, settings.planning_time / 4.0)
         while True:
-            out = self._plan(group, q0, list(ik.path), self.collision_fn(group, start_state, req), req, t0, round_time)
+            out = self._plan(group, q0, list(ik.path), self.planner(group, start_state, req), req, t0, round_time)
             remaining = settings.planning_time - (time.perf_counter() - t0)
             if out.success or out.error_code not in (ErrorCode.TIMED_OUT, ErrorCode.PLANNING_FAILED) \
                     or remaining < 0.1:
