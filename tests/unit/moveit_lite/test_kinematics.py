@@ -60,3 +60,25 @@ def test_position_only_and_approximate(pipeline):
     assert approx.success
     reached = pipeline.link_pose("arm_tool_link", {**start, **approx.solution})
     assert np.linalg.norm(reached[:3, 3] - far[:3, 3]) < 1.0
+
+
+def test_frame_kinematics_matches_the_model():
+    """FrameKinematics (KDL chains, what the pipeline's link poses and path constraints use) gives the poses of the
+    model's own FK, for every link, in random states, also with a planning frame other than the root."""
+    from moveit_lite.kinematics import FrameKinematics
+    from moveit_lite.robot_model import RobotModel
+    from table_scene import load_config
+    from tiago_sim.paths import URDF_PATH
+    rng = np.random.default_rng(3)
+    for planning_frame in (None, "torso_lift_link"):
+        config = load_config()
+        if planning_frame:
+            config["planning_frame"] = planning_frame
+        model = RobotModel(URDF_PATH.read_text(), config)
+        frames = FrameKinematics(model)
+        movable = model.movable_joint_names()
+        lo, hi, _, _ = model.limits(movable)
+        for _ in range(5):
+            state = dict(zip(movable, rng.uniform(lo, hi)))
+            for link in model.links:
+                assert np.allclose(frames.pose(link, state), model.frame_transform(link, state), atol=1e-9), link

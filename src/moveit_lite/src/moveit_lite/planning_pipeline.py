@@ -12,7 +12,7 @@ import numpy as np
 from moveit_lite.cartesian import cartesian_path
 from moveit_lite.collision import CollisionWorld
 from moveit_lite.errors import ErrorCode
-from moveit_lite.kinematics import GroupKinematics
+from moveit_lite.kinematics import FrameKinematics, GroupKinematics
 from moveit_lite.path_constraints import bounds_key, violation
 from moveit_lite.planner import JointSpacePlanner, PlannerSettings
 from moveit_lite.planning_scene import PlanningScene
@@ -82,6 +82,7 @@ class PlanningPipeline:
         # experience: the mission repeats the same few motions, ~10 plans per object)
         self.experience_size = int(p.get("experience_size", 0))
         self._experience = {}
+        self._goal_memory = {}      # group -> the last pose goals' solutions (IK seeds), as many as experience_size
         self.velocity_scaling = p.get("max_velocity_scaling_factor", 1.0)
         self.acceleration_scaling = p.get("max_acceleration_scaling_factor", 1.0)
         self.goal_ik_solutions = int(p.get("goal_ik_solutions", 4))
@@ -91,6 +92,7 @@ class PlanningPipeline:
         self.position_tolerance = k.get("position_tolerance", 5e-4)
         self.orientation_tolerance = k.get("orientation_tolerance", 5e-3)
         self._kinematics = {}
+        self.frames = FrameKinematics(model)
         self.rng = np.random.default_rng(0)
         # answers of state and segment checks per context (scene, the joints outside the group, path constraints)
         self._memos = MemoCache()
@@ -101,7 +103,7 @@ class PlanningPipeline:
     def kinematics(self, group, link=None):
         key = (group, link or self.model.group(group).end_effector_link)
         if key not in self._kinematics:
-            self._kinematics[key] = GroupKinematics(self.model, group, key[1])
+            self._kinematics[key] = GroupKinematics(self.model, group, key[1], self.frames)
         return self._kinematics[key]
 
     def settings(self, req):
@@ -118,6 +120,17 @@ class PlanningPipeline:
         targets = self.model.group(group).named_targets
         named = [targets[n] for n in self.via_named_targets if n in targets]
         return tuple(named) + tuple(self._experience.get(group, ()))
+
+    def ik_seeds(self, group):
+        """IK starts tried after the start state, before random ones: the solutions of the last pose goals, then
+        the via states. A pose goal near one planned before (the same object from another side, the approach
+        after the retreat) converges from them in one descent, where random restarts take several."""
+        return tuple(self._goal_memory.get(group, ())) + self.via_states(group)
+
+    def _remember_goal(self, group, q):
+        if self.experience_size > 0:
+            memory = self._goal_memory.setdefault(group, deque(maxlen=self.experience_size))
+            memory.appendleft(np.array(q))
 
     def _remember(self, group, path):
         if self.experience_size > 0 and len(path) > 2:
@@ -158,7 +171,7 @@ class PlanningPipeline:
 
     def path_violation(self, bounds, state):
         """Why the full ``state`` (dict) breaks the path constraints ``bounds``, or None."""
-        return violation(bounds, state, self.model.frame_transform)
+        return violation(bounds, state, self.frames.pose)
 
     def state_collisions(self, state):
         """Colliding pairs ('A - B') of a full robot state (dict) in the current scene."""
@@ -167,7 +180,7 @@ class PlanningPipeline:
 
     def link_pose(self, link, state):
         """Pose (4x4, planning frame) of ``link`` in ``state``."""
-        return self.model.frame_transform(link, self.full_state(state))
+        return self.frames.pose(link, self.full_state(state))
 
     def _start(self, group, state, check_collision=True, req=None):
         """(clamped start vector, None) or (None, failure Outcome) for ``state`` (dict); with ``req.path_bounds``
@@ -244,12 +257,14 @@ class PlanningPipeline:
             self._remember(group, result.path)
         return Outcome(ErrorCode.SUCCESS, result.message, self.time_path(group, result.path, req), dt, result.path)
 
-    def ik(self, group, pose, seed_state, req=None, avoid_collisions=True, max_solutions=1, timeout=None):
+    def ik(self, group, pose, seed_state, req=None, avoid_collisions=True, max_solutions=1, timeout=None, seeds=(),
+           known=()):
         """IK of ``pose`` (4x4, planning frame) for the group's end effector (or ``req.link``).
 
         Returns an Outcome with ``solution`` (dict of the group's joints) or NO_IK_SOLUTION and the reason.
         ``timeout`` (s) bounds a query without solution (default 10 x the config's timeout); one with a
-        solution ends after the config's timeout.
+        solution ends after the config's timeout. ``seeds``: group joint vectors tried as starts after the seed
+        state, before random ones; ``known``: solutions the caller has, which do not count again.
         """
         req = req or MotionRequest()
         kin = self.kinematics(group, req.link)
@@ -261,7 +276,7 @@ class PlanningPipeline:
                           req.position_tolerance or self.position_tolerance,
                           req.orientation_tolerance or self.orientation_tolerance,
                           (lambda q: not fn(q)) if fn else None, self.rng, max_solutions,
-                          soft_timeout=self.ik_timeout)
+                          soft_timeout=self.ik_timeout, seeds=seeds, known=known)
         if not found:
             return Outcome(ErrorCode.NO_IK_SOLUTION, kin.last_failure)
         out = Outcome(ErrorCode.SUCCESS, found[0].message or "IK solved",
@@ -270,7 +285,13 @@ class PlanningPipeline:
         return out
 
     def plan_to_pose(self, group, start_state, pose, req=None):
-        """Plan ``group`` so that its end effector (or ``req.link``) reaches ``pose`` (4x4, planning frame)."""
+        """Plan ``group`` so that its end effector (or ``req.link``) reaches ``pose`` (4x4, planning frame).
+
+        With direct connection, IK goals come one at a time (the first from the start state, then from the last
+        pose goals' solutions and the via states, then random) and each is tried on the roadmap with the ones
+        before it, until one connects or ``goal_ik_solutions`` are found or the kinematics timeout is spent:
+        only then does sampling start, towards the goals found. A goal that connects is used as soon as it is
+        found, not after the search for the others."""
         req = req or MotionRequest()
         t0 = time.perf_counter()
         q0, fail = self._start(group, start_state, req=req)
@@ -278,23 +299,37 @@ class PlanningPipeline:
             return fail
         settings = self.settings(req)
         ik_budget = min(settings.planning_time * 0.5, max(self.ik_timeout, settings.planning_time * 0.2))
+        seeds = self.ik_seeds(group)
         if settings.try_direct_connection:
-            # the IK solution nearest the start, connected straight or through a via: no sampling at all
-            first = self.ik(group, pose, start_state, req, True, 1, ik_budget)
-            if not first.success:
-                first.planning_time = time.perf_counter() - t0
-                return first
+            ik = self.ik(group, pose, start_state, req, True, 1, ik_budget, seeds)
+            if not ik.success:
+                ik.planning_time = time.perf_counter() - t0
+                return ik
+            goals = list(ik.path)
             settings.via_states = self.via_states(group)
             planner = self.planner(group, start_state, req)
-            path = planner.roadmap_path(q0, list(first.path), settings)
-            if path is not None:
-                path = planner.shortcut(path, settings)
-                return Outcome(ErrorCode.SUCCESS, "direct connection", self.time_path(group, path, req),
-                               time.perf_counter() - t0, path)
-        ik = self.ik(group, pose, start_state, req, True, self.goal_ik_solutions, ik_budget)
-        if not ik.success:
-            ik.planning_time = time.perf_counter() - t0
-            return ik
+            ik_left = self.ik_timeout       # s of IK for the further goals (a search for several ends after it)
+            while True:
+                path = planner.roadmap_path(q0, goals, settings)
+                if path is not None:
+                    path = planner.shortcut(path, settings)
+                    self._remember_goal(group, path[-1])
+                    return Outcome(ErrorCode.SUCCESS, "direct connection", self.time_path(group, path, req),
+                                   time.perf_counter() - t0, path)
+                if len(goals) >= self.goal_ik_solutions or ik_left <= 0:
+                    break
+                t_ik = time.perf_counter()
+                more = self.ik(group, pose, start_state, req, True, 1, ik_left, seeds, goals)
+                ik_left -= time.perf_counter() - t_ik
+                if not more.success:
+                    break
+                goals += list(more.path)
+            ik.path = np.array(goals)
+        else:
+            ik = self.ik(group, pose, start_state, req, True, self.goal_ik_solutions, ik_budget, seeds)
+            if not ik.success:
+                ik.planning_time = time.perf_counter() - t0
+                return ik
         # Rounds of (IK goal set, bounded planning): an IK solution can sit in a pocket of the configuration
         # space that is hard to reach; fresh solutions then do better than more time (MoveIt samples goals
         # lazily for the same reason).
@@ -302,10 +337,13 @@ class PlanningPipeline:
         while True:
             out = self._plan(group, q0, list(ik.path), self.planner(group, start_state, req), req, t0, round_time)
             remaining = settings.planning_time - (time.perf_counter() - t0)
+            if out.success:
+                self._remember_goal(group, out.path[-1])
             if out.success or out.error_code not in (ErrorCode.TIMED_OUT, ErrorCode.PLANNING_FAILED) \
                     or remaining < 0.1:
                 return out
-            fresh = self.ik(group, pose, start_state, req, True, self.goal_ik_solutions, min(ik_budget, remaining / 2))
+            fresh = self.ik(group, pose, start_state, req, True, self.goal_ik_solutions, min(ik_budget, remaining / 2),
+                            seeds)
             if fresh.success:
                 ik = fresh
 
