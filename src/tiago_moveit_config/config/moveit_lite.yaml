@@ -10,7 +10,7 @@ planning:
   # checked lazily, shortest candidate first.
   try_direct_connection: true
   via_named_targets: [prepare_grasp, unfold_arm]   # group states tried as via states
-  experience_size: 8                  # interior waypoints of the last sampled plans, tried as via states too
+  experience_size: 16                 # interior waypoints of the last sampled plans, tried as via states too
   simplify: true                      # shorten sampled paths (OMPL PathSimplifier)
   goal_ik_solutions: 4                # IK solutions taken as goal states of a pose target, nearest first
   trajectory_sample_time: 0.05        # s between trajectory points

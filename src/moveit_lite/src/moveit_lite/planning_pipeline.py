@@ -20,6 +20,9 @@ from moveit_lite.time_parameterization import parameterize, parameterize_along
 from moveit_lite.validity_memo import MemoCache
 
 
+GOAL_SEEDS = 4      # solutions of the last pose goals tried as IK seeds (with experience_size > 0)
+
+
 @dataclass
 class Trajectory:
     """A timed joint trajectory: times (s from start), positions / velocities / accelerations (M, D)."""
@@ -82,7 +85,7 @@ class PlanningPipeline:
         # experience: the mission repeats the same few motions, ~10 plans per object)
         self.experience_size = int(p.get("experience_size", 0))
         self._experience = {}
-        self._goal_memory = {}      # group -> the last pose goals' solutions (IK seeds), as many as experience_size
+        self._goal_memory = {}      # group -> the last GOAL_SEEDS pose goals' solutions (IK seeds)
         self.velocity_scaling = p.get("max_velocity_scaling_factor", 1.0)
         self.acceleration_scaling = p.get("max_acceleration_scaling_factor", 1.0)
         self.goal_ik_solutions = int(p.get("goal_ik_solutions", 4))
@@ -123,13 +126,16 @@ class PlanningPipeline:
 
     def ik_seeds(self, group):
         """IK starts tried after the start state, before random ones: the solutions of the last pose goals, then
-        the via states. A pose goal near one planned before (the same object from another side, the approach
-        after the retreat) converges from them in one descent, where random restarts take several."""
-        return tuple(self._goal_memory.get(group, ())) + self.via_states(group)
+        the named via targets. A pose goal near one planned before (the same object from another side, the approach
+        after the retreat) converges from them in one descent, where random restarts take several; a failing
+        descent costs ~1 ms, so the seeds are few (the recent plans' waypoints are no better than random starts)."""
+        targets = self.model.group(group).named_targets
+        named = tuple(targets[n] for n in self.via_named_targets if n in targets)
+        return tuple(self._goal_memory.get(group, ())) + named
 
     def _remember_goal(self, group, q):
         if self.experience_size > 0:
-            memory = self._goal_memory.setdefault(group, deque(maxlen=self.experience_size))
+            memory = self._goal_memory.setdefault(group, deque(maxlen=GOAL_SEEDS))
             memory.appendleft(np.array(q))
 
     def _remember(self, group, path):
