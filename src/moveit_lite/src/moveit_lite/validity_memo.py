@@ -51,7 +51,7 @@ class ValidityMemo:
 class MemoCache:
     """ValidityMemo per context key, the ``max_contexts`` most recently used kept."""
 
-    def __init__(self, max_contexts=16, max_entries=4096):
+    def __init__(self, max_contexts=8, max_entries=4096):
         self.max_contexts = max_contexts
         self.max_entries = max_entries
         self._memos = OrderedDict()
