@@ -8,8 +8,8 @@ lift (object held), -> extended, -> tucked (object held), and without a held obj
 above -> tucked. The chain of start states is fixed (IK with fixed random streams), then every query runs with
   project : moveit_lite's settings (lazy sparse roadmap of start, named targets, recent waypoints and goals
             first, then RRTConnect with rounds of several IK goals; broad-phase collision function)
-  baseline: OMPL's stock RRTConnect (no direct connection), one IK goal, and a plain pairwise collision checker
-            (one getClosestPoints call per link pair, no broad phase).
+  baseline: OMPL's stock RRTConnect (no direct connection, OMPL's own motion validator), one IK goal, and a plain
+            pairwise collision checker (one getClosestPoints call per link pair, no broad phase).
 Prints success rate, median and p95 planning time (wall and process CPU) and median joint-space path length, and
 the problems of a dense replay of every plan against the exact scene (collisions, limits; --no-replay skips it).
 
@@ -35,6 +35,7 @@ from replay import replay_violations  # noqa: E402
 from table_scene import (OBJECTS, PICKABLE, grasp_tool_z, load_config, make_pipeline, named_state,  # noqa: E402
                          tool_pose_top_down)
 
+from moveit_lite import planner  # noqa: E402
 from moveit_lite.config_loader import PLANNING_KEYS  # noqa: E402
 from moveit_lite.planner import path_length  # noqa: E402
 
@@ -161,11 +162,13 @@ def run(pipeline, queries, baseline, replay=True):
     plan is replayed densely against the exact scene it was planned in (untimed; tests' replay_violations): every
     problem found is one "label: problem" text."""
     times, cpu, lengths, ok, problems = [], [], [], 0, []
-    original = pipeline.collision_fn
+    original, original_partial = pipeline.collision_fn, getattr(planner, "PARTIAL_MOTION_PLANNERS", ())
     if baseline:
         # the bench's queries carry no path constraints: collisions are all there is to check
         pipeline.collision_fn = lambda group, state, req=None, collisions=True: plain_collision_fn(
             pipeline.collision, pipeline.model.group(group).joints, pipeline.full_state(state))
+        # stock OMPL checks motions with its own DiscreteMotionValidator, whatever the planner
+        planner.PARTIAL_MOTION_PLANNERS = planner.PLANNERS
     try:
         for label, start, kind, goal, held, removed in queries:
             if kind == "pose":
@@ -188,6 +191,7 @@ def run(pipeline, queries, baseline, replay=True):
                 print("  [%s] %s failed: %s" % ("baseline" if baseline else "project", label, out.message))
     finally:
         pipeline.collision_fn = original
+        planner.PARTIAL_MOTION_PLANNERS = original_partial
     return ok, times, cpu, lengths, problems
 
 
