@@ -323,7 +323,7 @@ def main():
     for r in rows:
         print("%-9s %7.1f%% %11.1f %8.1f %11s %8s %14.3f" % r)
     print("(path length: joint-space Euclidean, rad with the torso in m)")
-    for label, problems in replay_problems.items():
+    for label, problems in (replay_problems.items() if args.replay else ()):
         print("replay of %s's plans (every 0.005 rad, exact scene): %s" % (
             label, "no problem" if not problems else "%d problem(s):\n  %s" % (len(problems), "\n  ".join(problems))))
     if ros:
