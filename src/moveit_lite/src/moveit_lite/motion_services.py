@@ -5,6 +5,7 @@ Services answer with MoveItErrorCodes; the reason of a failure goes to the log (
 ``plan(request)`` is shared with the ``/move_group`` action, which also reports the reason in its status text.
 """
 import math
+import threading
 
 import numpy as np
 import rospy
@@ -57,9 +58,12 @@ class MotionServices:
         self.planner_configs = dict(node.pipeline.config.get("planning", {}).get("planner_configs", {}))
         self.display_pub = rospy.Publisher("/move_group/display_planned_path", DisplayTrajectory, queue_size=1,
                                            latch=True)
-        # rviz has no display for DisplayTrajectory without MoveIt's plugin: the tool path is drawn as a marker too.
+        # rviz has no display for DisplayTrajectory without MoveIt's plugin: the tool path is drawn as a marker too,
+        # latched like the trajectory: a plan made while nobody subscribes is drawn when someone does.
+        self._marker_lock = threading.Lock()
+        self._pending_marker = None             # (group, start state, trajectory) of a plan not drawn yet
         self.path_marker_pub = rospy.Publisher("/move_group/display_planned_path_markers", MarkerArray, queue_size=1,
-                                               latch=True)
+                                               latch=True, subscriber_listener=_LateMarker(self))
 
     def start(self):
         rospy.Service("/plan_kinematic_path", GetMotionPlan, self._on_plan)
@@ -282,10 +286,25 @@ class MotionServices:
 
     # ---- display
     def publish_path_marker(self, group, start_state, traj):
-        """The planned path of ``group``'s end effector (planning frame) as a line strip, for rviz; only while
-        someone subscribes (FK of every trajectory point costs more than the plan itself)."""
-        if self.path_marker_pub.get_num_connections() == 0:
-            return
+        """The planned path of ``group``'s end effector (planning frame) as a line strip, for rviz. FK of every
+        trajectory point costs about what a plan does: without a subscriber the plan is kept and drawn when one
+        connects. That also covers a subscriber that connected just before the plan but whose connection move_group
+        had not counted yet (the faster the plan, the likelier)."""
+        with self._marker_lock:
+            if self.path_marker_pub.get_num_connections() == 0:
+                self._pending_marker = (group, dict(start_state), traj)
+                return
+            self._pending_marker = None
+            self._draw_path_marker(group, start_state, traj)
+
+    def publish_pending_marker(self):
+        """Draw the last plan made while nobody subscribed, if any (a subscriber has connected)."""
+        with self._marker_lock:
+            pending, self._pending_marker = self._pending_marker, None
+            if pending is not None:
+                self._draw_path_marker(*pending)
+
+    def _draw_path_marker(self, group, start_state, traj):
         link = self.model.group(group).end_effector_link or self.model.groups["arm"].end_effector_link
         m = Marker(type=Marker.LINE_STRIP, action=Marker.ADD, ns="planned_path", id=0)
         m.header.frame_id = self.model.planning_frame
@@ -298,3 +317,14 @@ class MotionServices:
             x, y, z = self.pipeline.link_pose(link, state)[:3, 3]
             m.points.append(Point(x=float(x), y=float(y), z=float(z)))
         self.path_marker_pub.publish(MarkerArray(markers=[m]))
+
+
+class _LateMarker(rospy.SubscribeListener):
+    """Draws the plan kept by MotionServices.publish_path_marker when a subscriber connects."""
+
+    def __init__(self, services):
+        super().__init__()
+        self._services = services
+
+    def peer_subscribe(self, topic_name, topic_publish, peer_publish):
+        self._services.publish_pending_marker()
