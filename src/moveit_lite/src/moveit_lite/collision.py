@@ -37,6 +37,12 @@ def pb_to_pose(pos, quat):
     return T
 
 
+def _shapes_key(shapes, T):
+    """Hashable (shape, dimensions, pose bytes) of each shape of an object at ``T`` (4x4)."""
+    return tuple((int(shape), tuple(float(d) for d in dims), np.asarray(T @ offset, dtype=float).tobytes())
+                 for shape, dims, offset in shapes)
+
+
 class CollisionWorld:
     """The robot and the scene's shapes in a PyBullet DIRECT client owned by this object."""
 
@@ -73,6 +79,7 @@ class CollisionWorld:
         self.attached = {}   # id -> [(body, link index, link->shape transform 4x4)]
         self.touch_links = {}  # id -> link indices the attached object may touch
         self.body_name = {self.robot: "robot"}
+        self._content = {}   # id -> hashable description of the object's shapes and place (see signature)
 
     def close(self):
         if pb.isConnected(self.client):
@@ -117,6 +124,7 @@ class CollisionWorld:
             self.body_name[exact] = obj_id
             bodies.append(exact)
         self.world[obj_id] = bodies
+        self._content[obj_id] = ("world", _shapes_key(shapes, T))
 
     def set_attached_object(self, obj_id, shapes, link, link_T_object, touch_links):
         """Attach ``obj_id`` (``shapes`` as in set_world_object) to robot ``link`` at ``link_T_object`` (4x4); it
@@ -138,8 +146,10 @@ class CollisionWorld:
                     pb.setCollisionFilterPair(a, b, -1, -1, 0, physicsClientId=self.client)
         self.touch_links[obj_id] = touch
         self.attached[obj_id] = parts
+        self._content[obj_id] = ("attached", link, tuple(sorted(touch)), _shapes_key(shapes, link_T_object))
 
     def remove_object(self, obj_id):
+        self._content.pop(obj_id, None)
         for body in self.world.pop(obj_id, ()):
             self._remove_body(body)
         touch = self.touch_links.pop(obj_id, ())
@@ -203,28 +213,42 @@ class CollisionWorld:
     def make_collision_fn(self, joint_names, fixed_values=None):
         """Build once, call many times: ``fn(q) -> True if in collision`` for values of ``joint_names``.
 
-        ``fixed_values`` (dict) sets the other joints (the rest of the current state) once at build time.
+        ``fixed_values`` (dict) sets the other joints (the rest of the current state) once at build time. The
+        attached objects' offsets are converted to PyBullet's form here, once: a check only resets the joints,
+        places the attached objects, and runs one broad-phase pass.
         """
         if fixed_values:
             self.set_joint_positions(fixed_values)
         idx = [self.joint_index[n] for n in joint_names]
         robot, client = self.robot, self.client
-        attached = self._attached_parts()
+        attached = [(body, link) + tuple(pose_to_pb(link_T_obj)) for body, link, link_T_obj in self._attached_parts()]
         penetration = -self.allowed_penetration
+        reset, link_state, multiply, place = (pb.resetJointStatesMultiDof, pb.getLinkState, pb.multiplyTransforms,
+                                              pb.resetBasePositionAndOrientation)
+        detect, contacts = pb.performCollisionDetection, pb.getContactPoints
 
         def collision_fn(q):
-            pb.resetJointStatesMultiDof(robot, idx, [[float(v)] for v in q], physicsClientId=client)
-            for body, link, link_T_obj in attached:
-                state = pb.getLinkState(robot, link, computeForwardKinematics=True, physicsClientId=client)
-                pos, quat = pb.multiplyTransforms(state[4], state[5], *pose_to_pb(link_T_obj), physicsClientId=client)
-                pb.resetBasePositionAndOrientation(body, pos, quat, physicsClientId=client)
-            pb.performCollisionDetection(physicsClientId=client)
-            for cp in pb.getContactPoints(physicsClientId=client):
+            values = q.tolist() if isinstance(q, np.ndarray) else [float(v) for v in q]
+            reset(robot, idx, [[v] for v in values], physicsClientId=client)
+            for body, link, offset_pos, offset_quat in attached:
+                # the joint reset has just updated the links' world transforms: no second FK pass (1.5 us a check)
+                state = link_state(robot, link, physicsClientId=client)
+                pos, quat = multiply(state[4], state[5], offset_pos, offset_quat, physicsClientId=client)
+                place(body, pos, quat, physicsClientId=client)
+            detect(physicsClientId=client)
+            for cp in contacts(physicsClientId=client):
                 if cp[8] < penetration:
                     return True
             return False
 
         return collision_fn
+
+    def signature(self):
+        """A hashable summary of everything a collision check depends on besides the robot's joints: the padding,
+        the allowed penetration and each object's shapes where they are (world objects in the planning frame,
+        attached ones in their link, with the links they may touch). Equal signatures give equal checks, so results
+        can be kept across requests in an unchanged scene."""
+        return (self.world_padding, self.allowed_penetration, frozenset(self._content.items()))
 
 
 def sample_disabled_pairs(world, joint_names, samples=5000, default_values=None, rng=None):

@@ -12,11 +12,15 @@ import numpy as np
 from moveit_lite.cartesian import cartesian_path
 from moveit_lite.collision import CollisionWorld
 from moveit_lite.errors import ErrorCode
-from moveit_lite.kinematics import GroupKinematics
-from moveit_lite.path_constraints import violation
+from moveit_lite.kinematics import FrameKinematics, GroupKinematics
+from moveit_lite.path_constraints import bounds_key, violation
 from moveit_lite.planner import JointSpacePlanner, PlannerSettings
 from moveit_lite.planning_scene import PlanningScene
 from moveit_lite.time_parameterization import parameterize, parameterize_along
+from moveit_lite.validity_memo import MemoCache
+
+
+GOAL_SEEDS = 4      # solutions of the last pose goals tried as IK seeds (with experience_size > 0)
 
 
 @dataclass
@@ -81,6 +85,7 @@ class PlanningPipeline:
         # experience: the mission repeats the same few motions, ~10 plans per object)
         self.experience_size = int(p.get("experience_size", 0))
         self._experience = {}
+        self._goal_memory = {}      # group -> the last GOAL_SEEDS pose goals' solutions (IK seeds)
         self.velocity_scaling = p.get("max_velocity_scaling_factor", 1.0)
         self.acceleration_scaling = p.get("max_acceleration_scaling_factor", 1.0)
         self.goal_ik_solutions = int(p.get("goal_ik_solutions", 4))
@@ -90,13 +95,18 @@ class PlanningPipeline:
         self.position_tolerance = k.get("position_tolerance", 5e-4)
         self.orientation_tolerance = k.get("orientation_tolerance", 5e-3)
         self._kinematics = {}
+        self.frames = FrameKinematics(model)
         self.rng = np.random.default_rng(0)
+        # answers of state and segment checks per context (scene, the joints outside the group, path constraints)
+        self._memos = MemoCache()
+        self._movable = [(name, model.joints[name].lower, model.joints[name].upper)
+                         for name in model.movable_joint_names()]
 
     # ---- helpers
     def kinematics(self, group, link=None):
         key = (group, link or self.model.group(group).end_effector_link)
         if key not in self._kinematics:
-            self._kinematics[key] = GroupKinematics(self.model, group, key[1])
+            self._kinematics[key] = GroupKinematics(self.model, group, key[1], self.frames)
         return self._kinematics[key]
 
     def settings(self, req):
@@ -114,6 +124,20 @@ class PlanningPipeline:
         named = [targets[n] for n in self.via_named_targets if n in targets]
         return tuple(named) + tuple(self._experience.get(group, ()))
 
+    def ik_seeds(self, group):
+        """IK starts tried after the start state, before random ones: the solutions of the last pose goals, then
+        the named via targets. A pose goal near one planned before (the same object from another side, the approach
+        after the retreat) converges from them in one descent, where random restarts take several; a failing
+        descent costs ~1 ms, so the seeds are few (the recent plans' waypoints are no better than random starts)."""
+        targets = self.model.group(group).named_targets
+        named = tuple(targets[n] for n in self.via_named_targets if n in targets)
+        return tuple(self._goal_memory.get(group, ())) + named
+
+    def _remember_goal(self, group, q):
+        if self.experience_size > 0:
+            memory = self._goal_memory.setdefault(group, deque(maxlen=GOAL_SEEDS))
+            memory.appendleft(np.array(q))
+
     def _remember(self, group, path):
         if self.experience_size > 0 and len(path) > 2:
             memory = self._experience.setdefault(group, deque(maxlen=self.experience_size))
@@ -122,11 +146,7 @@ class PlanningPipeline:
 
     def full_state(self, state):
         """Every movable joint: ``state`` values, 0 for the rest (clamped into the limits)."""
-        out = {}
-        for name in self.model.movable_joint_names():
-            j = self.model.joints[name]
-            out[name] = float(np.clip(state.get(name, 0.0), j.lower, j.upper))
-        return out
+        return {name: min(max(float(state.get(name, 0.0)), lower), upper) for name, lower, upper in self._movable}
 
     def collision_fn(self, group, state, req=None, collisions=True):
         """``fn(q) -> True`` for values of the group's joints (the rest of the robot fixed at ``state``) in
@@ -143,9 +163,21 @@ class PlanningPipeline:
             return in_collision(q) or self.path_violation(bounds, {**full, **dict(zip(joints, q))}) is not None
         return invalid
 
+    def planner(self, group, state, req=None):
+        """A JointSpacePlanner of ``group`` with the rest of the robot at ``state``, checking collisions and the
+        request's path constraints, with the remembered answers of that context."""
+        joints = self.model.group(group).joints
+        lo, hi, _, _ = self.model.limits(joints)
+        full = self.full_state(state)
+        fn = self.collision_fn(group, full, req)
+        group_joints = set(joints)
+        key = (self.collision.signature(), group, tuple((n, v) for n, v in full.items() if n not in group_joints),
+               bounds_key(req.path_bounds if req is not None else None))
+        return JointSpacePlanner(lo, hi, fn, self._memos.get(key))
+
     def path_violation(self, bounds, state):
         """Why the full ``state`` (dict) breaks the path constraints ``bounds``, or None."""
-        return violation(bounds, state, self.model.frame_transform)
+        return violation(bounds, state, self.frames.pose)
 
     def state_collisions(self, state):
         """Colliding pairs ('A - B') of a full robot state (dict) in the current scene."""
@@ -154,7 +186,7 @@ class PlanningPipeline:
 
     def link_pose(self, link, state):
         """Pose (4x4, planning frame) of ``link`` in ``state``."""
-        return self.model.frame_transform(link, self.full_state(state))
+        return self.frames.pose(link, self.full_state(state))
 
     def _start(self, group, state, check_collision=True, req=None):
         """(clamped start vector, None) or (None, failure Outcome) for ``state`` (dict); with ``req.path_bounds``
@@ -210,20 +242,20 @@ class PlanningPipeline:
             if broken:
                 return Outcome(ErrorCode.GOAL_VIOLATES_PATH_CONSTRAINTS,
                                "joint goal violates the path constraints: %s" % broken)
-        fn = self.collision_fn(group, start_state, req)
-        if fn(q_goal):
+        planner = self.planner(group, start_state, req)
+        if not planner.state_valid(q_goal):
             self.collision.set_joint_positions(dict(zip(joints, q_goal)))
             return Outcome(ErrorCode.GOAL_IN_COLLISION, "goal state in collision: %s" % "; ".join(self.collision.collisions()))
-        return self._plan(group, q0, [q_goal], fn, req, t0)
+        return self._plan(group, q0, [q_goal], planner, req, t0)
 
-    def _plan(self, group, q0, goals, fn, req, t0, budget=None):
-        """Plan within ``budget`` s (default: what is left of the request's planning time since ``t0``)."""
-        lo, hi, _, _ = self.model.limits(self.model.group(group).joints)
+    def _plan(self, group, q0, goals, planner, req, t0, budget=None):
+        """Plan with ``planner`` (a JointSpacePlanner) within ``budget`` s (default: what is left of the request's
+        planning time since ``t0``)."""
         settings = self.settings(req)
         settings.via_states = self.via_states(group)
         left = settings.planning_time - (time.perf_counter() - t0)
         settings.planning_time = max(1e-3, min(left, budget) if budget is not None else left)
-        result = JointSpacePlanner(lo, hi, fn).plan(q0, goals, settings)
+        result = planner.plan(q0, goals, settings)
         dt = time.perf_counter() - t0
         if not result.success:
             return Outcome(result.error_code, result.message, planning_time=dt)
@@ -231,12 +263,14 @@ class PlanningPipeline:
             self._remember(group, result.path)
         return Outcome(ErrorCode.SUCCESS, result.message, self.time_path(group, result.path, req), dt, result.path)
 
-    def ik(self, group, pose, seed_state, req=None, avoid_collisions=True, max_solutions=1, timeout=None):
+    def ik(self, group, pose, seed_state, req=None, avoid_collisions=True, max_solutions=1, timeout=None, seeds=(),
+           known=()):
         """IK of ``pose`` (4x4, planning frame) for the group's end effector (or ``req.link``).
 
         Returns an Outcome with ``solution`` (dict of the group's joints) or NO_IK_SOLUTION and the reason.
         ``timeout`` (s) bounds a query without solution (default 10 x the config's timeout); one with a
-        solution ends after the config's timeout.
+        solution ends after the config's timeout. ``seeds``: group joint vectors tried as starts after the seed
+        state, before random ones; ``known``: solutions the caller has, which do not count again.
         """
         req = req or MotionRequest()
         kin = self.kinematics(group, req.link)
@@ -248,7 +282,7 @@ class PlanningPipeline:
                           req.position_tolerance or self.position_tolerance,
                           req.orientation_tolerance or self.orientation_tolerance,
                           (lambda q: not fn(q)) if fn else None, self.rng, max_solutions,
-                          soft_timeout=self.ik_timeout)
+                          soft_timeout=self.ik_timeout, seeds=seeds, known=known)
         if not found:
             return Outcome(ErrorCode.NO_IK_SOLUTION, kin.last_failure)
         out = Outcome(ErrorCode.SUCCESS, found[0].message or "IK solved",
@@ -257,7 +291,13 @@ class PlanningPipeline:
         return out
 
     def plan_to_pose(self, group, start_state, pose, req=None):
-        """Plan ``group`` so that its end effector (or ``req.link``) reaches ``pose`` (4x4, planning frame)."""
+        """Plan ``group`` so that its end effector (or ``req.link``) reaches ``pose`` (4x4, planning frame).
+
+        With direct connection, IK goals come one at a time (the first from the start state, then from the last
+        pose goals' solutions and the via states, then random) and each is tried on the roadmap with the ones
+        before it, until one connects or ``goal_ik_solutions`` are found or the kinematics timeout is spent:
+        only then does sampling start, towards the goals found. A goal that connects is used as soon as it is
+        found, not after the search for the others."""
         req = req or MotionRequest()
         t0 = time.perf_counter()
         q0, fail = self._start(group, start_state, req=req)
@@ -265,35 +305,51 @@ class PlanningPipeline:
             return fail
         settings = self.settings(req)
         ik_budget = min(settings.planning_time * 0.5, max(self.ik_timeout, settings.planning_time * 0.2))
+        seeds = self.ik_seeds(group)
         if settings.try_direct_connection:
-            # the IK solution nearest the start, connected straight or through a via: no sampling at all
-            first = self.ik(group, pose, start_state, req, True, 1, ik_budget)
-            if not first.success:
-                first.planning_time = time.perf_counter() - t0
-                return first
-            lo, hi, _, _ = self.model.limits(self.model.group(group).joints)
+            ik = self.ik(group, pose, start_state, req, True, 1, ik_budget, seeds)
+            if not ik.success:
+                ik.planning_time = time.perf_counter() - t0
+                return ik
+            goals = list(ik.path)
             settings.via_states = self.via_states(group)
-            planner = JointSpacePlanner(lo, hi, self.collision_fn(group, start_state, req))
-            path = planner.roadmap_path(q0, list(first.path), settings)
-            if path is not None:
-                path = planner.shortcut(path, settings)
-                return Outcome(ErrorCode.SUCCESS, "direct connection", self.time_path(group, path, req),
-                               time.perf_counter() - t0, path)
-        ik = self.ik(group, pose, start_state, req, True, self.goal_ik_solutions, ik_budget)
-        if not ik.success:
-            ik.planning_time = time.perf_counter() - t0
-            return ik
+            planner = self.planner(group, start_state, req)
+            ik_left = self.ik_timeout       # s of IK for the further goals (a search for several ends after it)
+            while True:
+                path = planner.roadmap_path(q0, goals, settings)
+                if path is not None:
+                    path = planner.shortcut(path, settings)
+                    self._remember_goal(group, path[-1])
+                    return Outcome(ErrorCode.SUCCESS, "direct connection", self.time_path(group, path, req),
+                                   time.perf_counter() - t0, path)
+                if len(goals) >= self.goal_ik_solutions or ik_left <= 0:
+                    break
+                t_ik = time.perf_counter()
+                more = self.ik(group, pose, start_state, req, True, 1, ik_left, seeds, goals)
+                ik_left -= time.perf_counter() - t_ik
+                if not more.success:
+                    break
+                goals += list(more.path)
+            ik.path = np.array(goals)
+        else:
+            ik = self.ik(group, pose, start_state, req, True, self.goal_ik_solutions, ik_budget, seeds)
+            if not ik.success:
+                ik.planning_time = time.perf_counter() - t0
+                return ik
         # Rounds of (IK goal set, bounded planning): an IK solution can sit in a pocket of the configuration
         # space that is hard to reach; fresh solutions then do better than more time (MoveIt samples goals
         # lazily for the same reason).
         round_time = max(0.5, settings.planning_time / 4.0)
         while True:
-            out = self._plan(group, q0, list(ik.path), self.collision_fn(group, start_state, req), req, t0, round_time)
+            out = self._plan(group, q0, list(ik.path), self.planner(group, start_state, req), req, t0, round_time)
             remaining = settings.planning_time - (time.perf_counter() - t0)
+            if out.success:
+                self._remember_goal(group, out.path[-1])
             if out.success or out.error_code not in (ErrorCode.TIMED_OUT, ErrorCode.PLANNING_FAILED) \
                     or remaining < 0.1:
                 return out
-            fresh = self.ik(group, pose, start_state, req, True, self.goal_ik_solutions, min(ik_budget, remaining / 2))
+            fresh = self.ik(group, pose, start_state, req, True, self.goal_ik_solutions, min(ik_budget, remaining / 2),
+                            seeds)
             if fresh.success:
                 ik = fresh
 
