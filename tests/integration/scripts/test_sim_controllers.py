@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
 """Integration: sim_node's FollowJointTrajectory and PointHead servers (see sim_controllers.test)."""
+import threading
 import unittest
 
 import actionlib
@@ -63,14 +64,18 @@ class TestSimControllers(unittest.TestCase):
 
     def test_1_arm_reaches_target_within_velocity_limits(self):
         peaks = {n: 0.0 for n in ARM}
+        heard = threading.Event()
 
         def watch(msg):
             for n, v in zip(msg.name, msg.velocity):
                 if n in peaks:
                     peaks[n] = max(peaks[n], abs(v))
+            heard.set()
         q0 = self.sim.q()
         goal, T = min_jerk_goal(ARM, [q0[n] for n in ARM], UNFOLD)
         sub = rospy.Subscriber("/joint_states", JointState, watch, queue_size=100)
+        # connected before the motion starts: on a loaded machine the connection can take longer than the motion
+        self.assertTrue(heard.wait(30.0), "no /joint_states")
         state, result, text = self.run_goal("arm", goal)
         sub.unregister()
         self.assertEqual(state, GoalStatus.SUCCEEDED, text)
