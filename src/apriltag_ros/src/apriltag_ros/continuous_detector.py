@@ -62,12 +62,23 @@ class ContinuousDetector:
         self._image_sub = None
         self._info_sub = None
         self._tf = tf2_ros.TransformBroadcaster() if publish_tf else None
-        listener = _ConnectionListener(self._update_subscription)
+        # Subscribing or unsubscribing inside rospy's connection callbacks can deadlock against rospy's own locks
+        # (a subscriber that connects and is gone at once left the detector stuck for good), so the callbacks
+        # only wake this thread, which does it.
+        self._changed = threading.Event()
+        listener = _ConnectionListener(self._changed.set)
         self.detections_pub = rospy.Publisher("tag_detections", AprilTagDetectionArray, queue_size=5,
                                               subscriber_listener=listener)
         self.image_pub = rospy.Publisher("tag_detections_image", Image, queue_size=2,
                                          subscriber_listener=listener)
         self._update_subscription()
+        threading.Thread(target=self._follow_subscribers, daemon=True).start()
+
+    def _follow_subscribers(self):
+        while not rospy.is_shutdown():
+            if self._changed.wait(0.5):
+                self._changed.clear()
+                self._update_subscription()
 
     def _wanted(self):
         return self.detections_pub.get_num_connections() > 0 or self.image_pub.get_num_connections() > 0
