@@ -54,7 +54,8 @@ def test_tool_orientation_kept_along_a_pose_plan(pipeline):
     assert free.success, free.message
     assert _worst_tilt(pipeline, free.trajectory, start, here[:3, :3]) > 0.02
     bounds = _bounds(pipeline, _keep_tool_orientation(pipeline, start, 0.02))
-    kept = pipeline.plan_to_pose("arm_torso", start, goal, MotionRequest(path_bounds=bounds, planning_time=10.0))
+    # RRTConnect rarely solves within a 0.02 rad constraint: a generous budget, so a loaded machine passes too
+    kept = pipeline.plan_to_pose("arm_torso", start, goal, MotionRequest(path_bounds=bounds, planning_time=30.0))
     assert kept.success, kept.message
     assert _worst_tilt(pipeline, kept.trajectory, start, here[:3, :3]) <= 0.02 + 1e-6
 

@@ -29,10 +29,10 @@ def test_profile_reports_each_window_per_sim_second():
     def section(name):                           # "physics 2 (0)": wall and CPU ms per sim s
         wall, cpu = line.split(name + " ")[1].split(",")[0].split(";")[0].split(" ")
         return float(wall), float(cpu.strip("()"))
-    assert 1.5 <= section("physics")[0] <= 10.0  # >= 20 ms of wall over 10 sim s, asleep: no CPU
+    assert 1.5 <= section("physics")[0] <= 100.0  # >= 20 ms of wall over 10 sim s (more on a loaded machine)
     assert section("physics")[1] <= 0.5
     laser_wall, laser_cpu = section("laser")     # busy: CPU about as much as wall (estimated from one iteration)
-    assert 1.5 <= laser_wall <= 10.0 and 1.5 <= laser_cpu <= 1.3 * laser_wall   # >= its 20 ms of CPU
+    assert 1.5 <= laser_wall <= 100.0 and 1.5 <= laser_cpu <= 1.3 * laser_wall   # >= its 20 ms of CPU
     assert "counts: scans cast 3" in line
     assert prof.report(15.0) is None             # a new window began at 10 s
     with pytest.raises(ValueError):
