@@ -26,12 +26,12 @@ def test_outcome_from_report(tmp_path):
     p = tmp_path / "r.json"
     p.write_text(json.dumps({"success": True, "ids": [1, 2, 3], "place_mode": "laser",
                              "totals": {"mission": {"sim": 100.0, "wall": 50.0}}}))
-    code, msg = outcome(str(p), 0)
+    code, msg = outcome(str(p))
     assert code == EXIT_OK and "placed" in msg and "wall 50.0 s" in msg
     p.write_text(json.dumps({"success": False, "reason": "navigation to T0: ABORTED (no path)"}))
-    code, msg = outcome(str(p), 0)
+    code, msg = outcome(str(p))
     assert code == EXIT_FAILED and "navigation to T0" in msg and "\n" not in msg
-    code, msg = outcome(str(tmp_path / "missing.json"), 0)
+    code, msg = outcome(str(tmp_path / "missing.json"))
     assert code == EXIT_USAGE and "without a readable report" in msg
 
 
@@ -53,4 +53,4 @@ def test_the_launcher_reads_the_report_where_node_a_writes_it(tmp_path, arg):
     report.success = True
     written, _, _ = report.write(str(tmp_path / arg))
     assert written == report_paths(str(tmp_path / arg))[0] == str(tmp_path / "run.json")
-    assert outcome(written, 0)[0] == EXIT_OK
+    assert outcome(written)[0] == EXIT_OK

@@ -11,22 +11,22 @@ def test_fatal_line_is_read_through_colour_codes():
 
 
 def test_no_report_but_a_fatal_line_is_a_failure_with_that_line(tmp_path):
-    code, msg = outcome(str(tmp_path / "none.json"), 0, ["sim_node: rtf must be >= 0, got -1.0"])
+    code, msg = outcome(str(tmp_path / "none.json"), ["sim_node: rtf must be >= 0, got -1.0"])
     assert code == EXIT_FAILED and msg == "mission failed: sim_node: rtf must be >= 0, got -1.0"
 
 
 def test_a_failed_report_names_the_other_nodes_fatal_first(tmp_path):
     path = tmp_path / "r.json"
     path.write_text(json.dumps({"success": False, "reason": "no /clock after 120 s"}))
-    code, msg = outcome(str(path), 0, ["node_a: mission failed: no /clock", "sim_node: bad world"])
+    code, msg = outcome(str(path), ["node_a: mission failed: no /clock", "sim_node: bad world"])
     assert code == EXIT_FAILED and msg.startswith("mission failed: sim_node: bad world") and "\n" not in msg
 
 
 def test_a_successful_report_ignores_fatal_lines(tmp_path):
     path = tmp_path / "r.json"
     path.write_text(json.dumps({"success": True, "ids": [1, 2, 3], "place_mode": "laser"}))
-    assert outcome(str(path), 0, ["sim_node: something"])[0] == EXIT_OK
-    assert outcome(str(tmp_path / "missing.json"), 1)[0] == EXIT_USAGE
+    assert outcome(str(path), ["sim_node: something"])[0] == EXIT_OK
+    assert outcome(str(tmp_path / "missing.json"))[0] == EXIT_USAGE
 
 
 def test_fault_and_world_arguments_are_known():

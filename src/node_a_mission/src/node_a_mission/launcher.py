@@ -73,7 +73,7 @@ def fatal_line(line):
     return m.group(1).strip() if m else None
 
 
-def outcome(report_json, returncode, fatals=()):
+def outcome(report_json, fatals=()):
     """(exit code, one-line message) from the report file Node A wrote (or its absence).
 
     :param fatals: FATAL messages seen in roslaunch's output, in order; the first that is not Node A's own is the
@@ -86,8 +86,7 @@ def outcome(report_json, returncode, fatals=()):
     except (OSError, ValueError) as err:
         if other:
             return EXIT_FAILED, "mission failed: %s" % other[0]
-        return EXIT_USAGE, ("mission ended without a readable report (%s; roslaunch exit code %s): see the log above"
-                            % (err, returncode))
+        return EXIT_USAGE, "mission ended without a readable report (%s): see the log" % err
     if not report.get("success") and other:
         return EXIT_FAILED, "mission failed: %s (node_a: %s)" % (other[0], report.get("reason") or "no reason")
     t = report.get("totals", {}).get("mission", {})
@@ -160,7 +159,7 @@ def run(argv=None):
         print("run_mission: mission timed out after %.0f s (wall); log: %s" % (opts.timeout, log_path),
               file=console)
         return EXIT_TIMEOUT
-    code, message = outcome(report_json, 0, capture.fatals)
+    code, message = outcome(report_json, capture.fatals)
     _print_summary(report_json, log_path, console)
     print("run_mission: %s" % message, file=console if code == EXIT_OK else sys.stderr)
     console.close()
