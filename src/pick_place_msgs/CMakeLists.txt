@@ -1,6 +1,7 @@
 cmake_minimum_required(VERSION 3.0.2)
 project(pick_place_msgs)
 find_package(catkin REQUIRED COMPONENTS message_generation actionlib_msgs geometry_msgs std_msgs)
+catkin_python_setup()
 add_action_files(FILES Detection.action Manipulation.action MoveDetect.action)
 generate_messages(DEPENDENCIES actionlib_msgs geometry_msgs std_msgs)
 catkin_package(CATKIN_DEPENDS message_runtime actionlib_msgs geometry_msgs std_msgs)

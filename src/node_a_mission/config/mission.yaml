@@ -102,10 +102,9 @@ pick_retry_stages: [extend, open_gripper, approach, descend, grasp, verify_grasp
 # that the target lies at spot [x, y] in base_footprint (m), unless the step is shorter than min_shift or longer
 # than max_shift (m).
 reposition: {stages: [approach, descend], spot: [0.70, 0.0], min_shift: 0.05, max_shift: 0.2}
-# Held or not: the mean opening of the two finger joints (m per finger, 0 closed, 0.044 open) is at least
-# min_holding_opening while an object is held. Checked after a pick, before driving to the cylinders and before
-# placing; an object found lost on the way sends the robot back to the table, at most max_slip_recoveries times.
-grip: {joints: [gripper_left_finger_joint, gripper_right_finger_joint], min_holding_opening: 0.01}
+# Held or not (pick_place_msgs.gripper's finger-gap test, shared with Node C) is checked after a pick, before driving
+# to the cylinders and before placing; an object found lost on the way sends the robot back to the table, at most
+# max_slip_recoveries times.
 max_slip_recoveries: 2
 # A failed /move_detect goal is sent again from where the robot stopped, up to this many goals per leg.
 max_navigation_attempts: 2

@@ -125,11 +125,10 @@ approach_raises: [0.0, 0.04]
 # descent in joint space (a narrow passage between the open fingers and the object: slow, often times out).
 descend_reapproaches: 1
 
-# Grasp verification from the finger gap (the distance between the fingers, sum of both finger joints, from
-# /joint_states, m): after closing, a gap below min_gap means the fingers met (the object was missed: the objects are
-# 0.05-0.07 m wide); once held, a gap closed by more than max_closing since the grasp means the object slipped out
-# (the fingers, still commanded closed, close on nothing).
-grasp_check: {min_gap: 0.01, max_closing: 0.006}
+# Grasp verification from the finger gap (pick_place_msgs.gripper: its measure and holding threshold, shared with
+# Node A): once held, a gap closed by more than max_closing (m) since the grasp means the object slipped out (the
+# fingers, still commanded closed, close on nothing).
+grasp_check: {max_closing: 0.006}
 
 # Physical attachment (/link_attacher_node/attach): the robot's model and link (the course's), and each pickable
 # object's [model, link] by tag ID. The IDs listed are the ones Node C picks.

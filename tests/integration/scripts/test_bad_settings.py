@@ -74,7 +74,7 @@ class TestBadSettings(unittest.TestCase):
 
     def test_node_c_missing_key(self):
         self.check_refused("node_c_manipulation", "node_c", "node_c_missing", MANIPULATION,
-                           "node_c: bad setting: ~grasp_check/min_gap is missing", delete=["grasp_check/min_gap"])
+                           "node_c: bad setting: ~grasp_check/max_closing is missing", delete=["grasp_check/max_closing"])
 
     def test_navigation_server_wrong_type(self):
         self.check_refused("navigation_server", "navigation_server", "navigation_server_bad_scans", NAVIGATION,

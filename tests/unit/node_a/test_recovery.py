@@ -1,26 +1,10 @@
-"""Recovery rules: finger opening, holding, which failed picks are retried, the report's retries keys."""
+"""Recovery rules: which failed picks are retried, the report's retries keys."""
 import pytest
 
-from node_a_mission.recovery import Retries, base_stage, finger_opening, is_holding, pick_retry_allowed
+from node_a_mission.recovery import Retries, base_stage, pick_retry_allowed
 from node_a_mission.report import MissionReport
 
-FINGERS = ["gripper_left_finger_joint", "gripper_right_finger_joint"]
 STAGES = ["approach", "descend", "grasp", "verify_grasp", "lift", "planning"]
-
-
-def test_finger_opening_is_the_mean_of_the_named_joints():
-    names = ["arm_1_joint"] + FINGERS
-    assert finger_opening(names, [1.0, 0.024, 0.026], FINGERS) == pytest.approx(0.025)
-
-
-def test_a_missing_finger_joint_is_a_clear_error():
-    with pytest.raises(ValueError, match="gripper_right_finger_joint"):
-        finger_opening(["gripper_left_finger_joint"], [0.02], FINGERS)
-
-
-@pytest.mark.parametrize("opening,held", [(0.025, True), (0.0261, True), (0.0005, False), (0.009, False)])
-def test_holding_threshold(opening, held):
-    assert is_holding(opening, 0.01) is held
 
 
 @pytest.mark.parametrize("stage,attempt,ok", [("grasp", 1, True), ("approach: planning", 2, True),

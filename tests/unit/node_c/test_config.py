@@ -5,6 +5,7 @@ import yaml
 
 from moveit_lite.planner import planner_name
 from node_c_manipulation.grasp import Offsets
+from pick_place_msgs.gripper import MIN_HOLDING_GAP
 
 CFG = yaml.safe_load(open(pathlib.Path(__file__).resolve().parents[3]
                           / "src/node_c_manipulation/config/manipulation.yaml"))
@@ -24,7 +25,7 @@ def test_offsets_and_planning():
 def test_grasp_check_fits_the_objects():
     g = CFG["grasp_check"]
     narrowest = 0.05                                    # the cube; the hexagon is 0.052 across flats
-    assert 0 < g["min_gap"] < narrowest - g["max_closing"]
+    assert 0 < MIN_HOLDING_GAP < narrowest - g["max_closing"]
     assert 2 * CFG["gripper_open"] > 0.07               # the triangle's width fits the open gripper
 
 

@@ -55,7 +55,7 @@ def test_a_setting_after_the_include_overrides_the_yaml(tmp_path):
     ("walls/0/size", [3.5, 0.15], "~walls[0]/size must have 3 elements"),
     ("attach/objects", {"one": ["Hexagon", "Hexagon_link"]}, "~attach/objects: key 'one' must be an integer"),
     ("lying/objects/1/length", 0.0, "~lying/objects/1/length must be > 0.0 m, got 0.0"),
-    ("grasp_check/min_gap", -0.01, "~grasp_check/min_gap must be >= 0.0 m, got -0.01"),
+    ("grasp_check/max_closing", -0.01, "~grasp_check/max_closing must be > 0.0 m, got -0.01"),
     ("table/surface_z", True, "~table/surface_z must be a number, got True"),
     ("planing", {"eef_step": 0.01}, "~planing is not a setting of ManipulationSettings"),
 ])

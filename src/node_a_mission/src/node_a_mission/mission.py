@@ -22,6 +22,7 @@ from actionlib_msgs.msg import GoalStatus
 from control_msgs.msg import FollowJointTrajectoryAction, FollowJointTrajectoryGoal
 from cv_bridge import CvBridge
 from geometry_msgs.msg import PointStamped, PoseStamped
+from pick_place_msgs import gripper
 from pick_place_msgs.msg import (DetectionAction, DetectionGoal, DetectionResult, ManipulationAction,
                                  ManipulationGoal, MoveDetectAction, MoveDetectGoal)
 from sensor_msgs.msg import Image, JointState
@@ -91,7 +92,6 @@ class Mission:
         self.detection = ResilientClient("/detection", DetectionAction, wait_wall, resends, self._on_resend)
         self.manipulation = ResilientClient("/manipulation", ManipulationAction, wait_wall, resends,
                                             self._on_resend)
-        self.grip = settings.grip
         self._current = 0          # the object being worked on (its retries are counted)
         self.head = actionlib.SimpleActionClient("/head_controller/follow_joint_trajectory",
                                                  FollowJointTrajectoryAction)
@@ -311,21 +311,21 @@ class Mission:
                 ph.detail = "failed at %s: %s" % (recovery.base_stage(result.stage) if result else "?", text)
             return ok, result, text
 
-    def _finger_opening(self):
-        """Mean finger position (m) from one /joint_states message (the robot's own sense of its gripper)."""
+    def _finger_gap(self):
+        """The finger gap (m, pick_place_msgs.gripper) from one /joint_states message: the robot's own sense."""
         try:
             msg = rospy.wait_for_message("/joint_states", JointState, timeout=5.0)
-            return recovery.finger_opening(msg.name, msg.position, self.grip.joints)
+            return gripper.finger_gap(msg.name, msg.position)
         except (rospy.ROSException, ValueError) as err:
             raise MissionError("cannot read the gripper's fingers: %s" % err)
 
     def _check_holding(self, object_id, where):
         """Raise Slipped unless the fingers are held apart by the object."""
-        opening = self._finger_opening()
-        if not recovery.is_holding(opening, self.grip.min_holding_opening):
-            raise Slipped("ID %d not in the gripper %s: fingers at %.1f mm (< %.1f mm when holding)"
-                          % (object_id, where, opening * 1000, self.grip.min_holding_opening * 1000))
-        rospy.loginfo("node_a: [ID %d] still held %s (fingers at %.1f mm)", object_id, where, opening * 1000)
+        gap = self._finger_gap()
+        if not gripper.is_holding(gap):
+            raise Slipped("ID %d not in the gripper %s: finger gap %.1f mm (< %.1f mm when holding)"
+                          % (object_id, where, gap * 1000, gripper.MIN_HOLDING_GAP * 1000))
+        rospy.loginfo("node_a: [ID %d] still held %s (finger gap %.1f mm)", object_id, where, gap * 1000)
 
     # -- the mission ---------------------------------------------------------------------------------------------
     def _detection(self, object_id, timeout):

@@ -1,9 +1,6 @@
-"""Recovery rules of the mission (pure, no rospy): is something still held, may a failed pick be retried.
+"""Recovery rules of the mission (pure, no rospy): which failed picks are retried, what the report counts.
 
-The gripper: TIAGo's two fingers are prismatic joints (m per finger, 0 = closed, 0.044 = open, facts/tiago.md).
-Closed on an object they stop at about half its width (cube 0.05 m, hexagon 0.052 across flats, triangle 0.05 or
-0.07: >= 0.025 m per finger); closed on nothing they reach ~0. So the robot's own /joint_states tells whether it
-still holds something, without any ground truth.
+Whether something is still held is pick_place_msgs.gripper's test, shared with Node C.
 """
 from dataclasses import asdict, dataclass
 
@@ -22,23 +19,6 @@ class Retries:
 
     def as_dict(self):
         return asdict(self)
-
-
-def finger_opening(names, positions, joints):
-    """Mean position (m) of the finger ``joints`` in a JointState's ``names``/``positions``.
-
-    :raises ValueError: when a finger joint is missing from the message.
-    """
-    index = {n: i for i, n in enumerate(names)}
-    missing = [j for j in joints if j not in index]
-    if missing:
-        raise ValueError("joint_states has no %s" % ", ".join(missing))
-    return sum(float(positions[index[j]]) for j in joints) / len(joints)
-
-
-def is_holding(opening, min_opening):
-    """True when the fingers (mean opening, m) are held apart by an object: opening >= ``min_opening``."""
-    return opening >= min_opening
 
 
 def base_stage(stage):

@@ -61,13 +61,6 @@ class Reposition:
 
 
 @dataclass(frozen=True)
-class Grip:
-    """Whether an object is held, from the fingers' mean opening on /joint_states."""
-    joints: List[str]
-    min_holding_opening: float = setting(above=0.0, unit="m")
-
-
-@dataclass(frozen=True)
 class BaseMotionSettings:
     """The cmd_vel manoeuvres (closed loop on odometry)."""
     linear_speed: float = setting(above=0.0, maximum=1.0, unit="m/s")      # TIAGo's base: 1 m/s
@@ -111,7 +104,6 @@ class MissionSettings:
     max_pick_attempts: int = setting(minimum=1)
     pick_retry_stages: List[str] = setting()
     reposition: Reposition = setting()
-    grip: Grip = setting()
     max_slip_recoveries: int = setting(minimum=0)
     max_navigation_attempts: int = setting(minimum=1)
     base_motion: BaseMotionSettings = setting()

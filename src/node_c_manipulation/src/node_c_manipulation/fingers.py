@@ -2,9 +2,8 @@
 import threading
 
 import rospy
+from pick_place_msgs.gripper import FINGER_JOINTS, finger_gap
 from sensor_msgs.msg import JointState
-
-FINGER_JOINTS = ("gripper_left_finger_joint", "gripper_right_finger_joint")
 
 
 class FingerGauge:
@@ -12,25 +11,27 @@ class FingerGauge:
 
     def __init__(self, topic="/joint_states"):
         self._lock = threading.Lock()
-        self._positions = {}
+        self._gap = None
         self._stamp = rospy.Time(0)
         self._sub = rospy.Subscriber(topic, JointState, self._on_state, queue_size=5)
 
     def _on_state(self, msg):
-        found = {n: p for n, p in zip(msg.name, msg.position) if n in FINGER_JOINTS}
-        if len(found) == len(FINGER_JOINTS):
-            with self._lock:
-                self._positions, self._stamp = found, msg.header.stamp
+        try:
+            gap = finger_gap(msg.name, msg.position)
+        except ValueError:
+            return              # a partial JointState (another publisher's joints)
+        with self._lock:
+            self._gap, self._stamp = gap, msg.header.stamp
 
     def gap(self, newer_than=None, timeout=5.0):
-        """Distance between the fingers (m): the sum of both finger joints, from a message stamped after
+        """The finger gap (m, pick_place_msgs.gripper) from a message stamped after
         ``newer_than`` (rospy.Time; default now). Raises RuntimeError after ``timeout`` s (sim) without one."""
         since = rospy.Time.now() if newer_than is None else newer_than
         deadline = rospy.Time.now() + rospy.Duration(timeout)
         while not rospy.is_shutdown():
             with self._lock:
-                if self._positions and self._stamp > since:
-                    return sum(self._positions[n] for n in FINGER_JOINTS)
+                if self._gap is not None and self._stamp > since:
+                    return self._gap
             if rospy.Time.now() > deadline:
                 raise RuntimeError("no /joint_states with %s within %.1f s" % (" and ".join(FINGER_JOINTS), timeout))
             rospy.sleep(0.01)

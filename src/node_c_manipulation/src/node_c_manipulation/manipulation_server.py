@@ -46,7 +46,8 @@ from node_c_manipulation.collision_objects import (CollisionObject, detected_obj
                                                    lying_estimate, lying_normal, lying_object, nearest_index,
                                                    object_centre, object_name,
                                                    place_cylinder, release_raise, table_box, tag_normal)
-from node_c_manipulation.fingers import FINGER_JOINTS, FingerGauge
+from node_c_manipulation.fingers import FingerGauge
+from pick_place_msgs.gripper import FINGER_JOINTS
 from node_c_manipulation.goal_check import GoalError, check_goal
 from node_c_manipulation.joint_speeds import joint_speeds
 from node_c_manipulation.scene import Scene, pose_stamped
@@ -496,7 +497,7 @@ class ManipulationServer:
         g = self.cfg.grasp_check
         rospy.loginfo("node_c: verify_grasp %s: finger gap %.1f mm (%.1f mm at the grasp)", when, gap * 1e3,
                       self.held["gap"] * 1e3)
-        return grasp_check.while_held(gap, self.held["gap"], g.min_gap, g.max_closing)
+        return grasp_check.while_held(gap, self.held["gap"], g.max_closing)
 
     def _verify_held(self, when):
         """Raise StageError('verify_grasp') when the held object has slipped out."""
@@ -683,7 +684,7 @@ class ManipulationServer:
         except StageError as err:       # leave the arm tucked, clear of the table, for a retry
             raise self._abandon_pick(err, tag_id, False, [poses["approach"]] if poses else None)
         self._feedback("verify_grasp")
-        reason = grasp_check.after_close(gap, self.cfg.grasp_check.min_gap, 2 * self.cfg.gripper_open)
+        reason = grasp_check.after_close(gap, 2 * self.cfg.gripper_open)
         rospy.loginfo("node_c: verify_grasp after closing on ID %d: finger gap %.1f mm", tag_id, gap * 1e3)
         if reason:
             raise self._abandon_pick(StageError("verify_grasp", "after closing: " + reason), tag_id, False,

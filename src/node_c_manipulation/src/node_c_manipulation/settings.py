@@ -101,8 +101,7 @@ class Planning:
 
 @dataclass(frozen=True)
 class GraspCheck:
-    """Grasp verification from the finger gap (sum of both finger joints)."""
-    min_gap: float = setting(minimum=0.0, unit="m")                # a gap below this after closing: missed
+    """Grasp verification from the finger gap (pick_place_msgs.gripper holds the measure and its threshold)."""
     max_closing: float = setting(above=0.0, unit="m")              # closing more than this while held: slipped
 
 
