@@ -32,7 +32,7 @@ class CameraSpec:
         """OpenGL projection (column-major, 16 floats) equivalent to K."""
         w, h, n, f = self.width, self.height, self.near, self.far
         # TinyRenderer puts pixel centres on integer coordinates and flips rows as row = H - 1 - y (measured by
-        # tests/unit/sim/test_camera.py): these offsets make row/column indices follow K exactly.
+        # tests/unit/tiago_sim/test_camera.py): these offsets make row/column indices follow K exactly.
         cx_gl, cy_gl = self.cx, self.cy + 1.0
         m = np.array([
             [2 * self.fx / w, 0, (w - 2 * cx_gl) / w, 0],

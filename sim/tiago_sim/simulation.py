@@ -31,7 +31,7 @@ from .world_model import World, load_world
 
 # Hz of sim time. PyBullet's default is 240; at 120 a step costs about the same, so a sim second costs half (the
 # arm and torso moving: 55 -> 27 ms of CPU), and the physics was the largest part of the mission's sim loop. Contacts
-# stay resolved (30 solver iterations; the objects rest, the gripper holds and carries them: tests/unit/sim), and
+# stay resolved (30 solver iterations; the objects rest, the gripper holds and carries them: tests/unit/tiago_sim), and
 # every rate ROS sees (60 Hz and below) is unchanged.
 PHYSICS_RATE = 120
 TIMESTEP = 1.0 / PHYSICS_RATE

@@ -42,6 +42,7 @@
   <exec_depend>tf2_ros</exec_depend>
   <exec_depend>trajectory_msgs</exec_depend>
   <exec_depend>visualization_msgs</exec_depend>
+  <exec_depend>test_common</exec_depend>
   <!-- tiago_sim (sim/: the simulator, a plain Python package that catkin_ws_setup.sh installs into the venv) has
        no key: the keys below include those of what the imported tiago_sim modules import -->
   <exec_depend>python3-apriltag</exec_depend>

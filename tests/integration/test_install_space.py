@@ -19,11 +19,13 @@ import xml.etree.ElementTree as ET
 
 import pytest
 
-ROOT = pathlib.Path(__file__).resolve().parents[2]
+from test_common.packages import workspace_root
+
+ROOT = workspace_root()
 # The package folders whose files the install rules put into share/<package>/.
 DATA_DIRS = ("launch", "config", "rviz", "urdf", "meshes", "worlds", "maps")
-# rostest runs the test package from the source tree: its scripts are not installed.
-NOT_INSTALLED = {"integration_tests"}
+# The test packages run from the source tree: nothing of theirs is installed.
+NOT_INSTALLED = {"integration_tests", "test_common"}
 # What sourcing a catkin workspace sets: dropped, so the copy builds and runs with no underlay but the system's.
 WORKSPACE_VARS = ("CMAKE_PREFIX_PATH", "ROS_PACKAGE_PATH", "PYTHONPATH", "LD_LIBRARY_PATH", "PKG_CONFIG_PATH",
                   "ROSLISP_PACKAGE_DIRECTORIES", "ROS_MASTER_URI")

@@ -11,7 +11,9 @@ import subprocess
 import pytest
 import yaml
 
-ROOT = pathlib.Path(__file__).resolve().parents[2]
+from test_common.packages import workspace_root
+
+ROOT = workspace_root()
 WORLD = ROOT / "sim" / "tiago_sim" / "data" / "world.yaml"
 
 

@@ -5,14 +5,14 @@ panel; its light grey shaded links are the only bright neutral pixels there (the
 dark background, the laser in red).
 """
 import os
-import pathlib
 import subprocess
 
 import numpy as np
 
-ROOT = pathlib.Path(__file__).resolve().parents[3]
-CONFIG = ROOT / "src" / "node_a_mission" / "rviz" / "mission.rviz"
-ARTIFACTS = ROOT / "artifacts"
+from test_common.packages import package_file, workspace_root
+
+CONFIG = package_file("node_a_mission", "rviz", "mission.rviz")
+ARTIFACTS = workspace_root() / "artifacts"
 SCREEN = (1280, 800)
 # The 3D panel of mission.rviz starts right of the 345 px left dock; the robot sits around its centre.
 ROBOT_REGION = (slice(230, 600), slice(650, 980))  # rows, columns

@@ -24,7 +24,7 @@ from tf import transformations as tft
 import moveit_commander
 from moveit_commander.conversions import pose_to_list
 from sim_client import OPEN_FLOOR, SimClient, wait_for
-from tiago_facts_fk import facts_fk
+from test_common.tiago_facts_fk import facts_fk
 
 GROUP = "arm_torso"
 BOX = "box"

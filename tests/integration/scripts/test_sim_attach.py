@@ -15,7 +15,7 @@ from rosgraph_msgs.msg import Log
 from trajectory_msgs.msg import JointTrajectoryPoint
 
 from sim_client import OPEN_FLOOR, SimClient, wait_for
-from sim_geometry import CUBE_GRASP_BASE, CUBE_GRASP_TARGET, CUBE_GRASP_TORSO, top_grasp_ik
+from test_common.sim_geometry import CUBE_GRASP_BASE, CUBE_GRASP_TARGET, CUBE_GRASP_TORSO, top_grasp_ik
 from tiago_pybullet.srv import Reset
 from tiago_sim.kinematics import UrdfKinematics
 

@@ -14,8 +14,8 @@ from std_msgs.msg import UInt32
 from tf import transformations as tft
 
 from sim_client import OPEN_FLOOR, SimClient, wait_for
-from sim_geometry import ray_to_walls
-from tiago_facts_fk import facts_fk
+from test_common.sim_geometry import ray_to_walls
+from test_common.tiago_facts_fk import facts_fk
 from tiago_sim.world_model import load_world
 
 SURFACE = 0.775

@@ -1,16 +1,13 @@
 """Node B's settings: config/detection.yaml and apriltag_ros's tag list, as node_b.launch loads them, become a typed
 DetectionSettings; a missing key, a wrong type or a value out of range (a detection timeout of 0) is a one-line
 SettingsError naming the parameter."""
-import pathlib
-import sys
 
 import pytest
 
 from node_b_detection.settings import DetectionSettings
 from ros_support.settings import SettingsError, parse_settings
 
-sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1]))
-from settings_helpers import DELETE, changed, launch_namespace, package_yaml  # noqa: E402
+from test_common.settings_helpers import DELETE, changed, launch_namespace, package_yaml
 
 YAML = dict(package_yaml("node_b_detection", "config", "detection.yaml"),
             **package_yaml("apriltag_ros", "config", "tags.yaml"))

@@ -1,14 +1,11 @@
 """config/manipulation.yaml holds what the server needs, with values it can use."""
-import pathlib
-
-import yaml
 
 from moveit_lite.planner import planner_name
 from node_c_manipulation.grasp import Offsets
 from pick_place_msgs.gripper import MIN_HOLDING_GAP
+from test_common.packages import package_yaml
 
-CFG = yaml.safe_load(open(pathlib.Path(__file__).resolve().parents[3]
-                          / "src/node_c_manipulation/config/manipulation.yaml"))
+CFG = package_yaml("node_c_manipulation", "config", "manipulation.yaml")
 
 
 def test_offsets_and_planning():

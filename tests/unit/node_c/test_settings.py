@@ -1,15 +1,12 @@
 """Node C's settings: config/manipulation.yaml, as node_c.launch loads it, becomes a typed ManipulationSettings;
 a missing key, a wrong type or a value out of range is a one-line SettingsError naming the parameter."""
-import pathlib
-import sys
 
 import pytest
 
 from node_c_manipulation.settings import ManipulationSettings
 from ros_support.settings import SettingsError, parse_settings
 
-sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1]))
-from settings_helpers import DELETE, changed, launch_namespace, package_yaml  # noqa: E402
+from test_common.settings_helpers import DELETE, changed, launch_namespace, package_yaml
 
 YAML = package_yaml("node_c_manipulation", "config", "manipulation.yaml")
 

@@ -1,15 +1,14 @@
 """play_motion.motions: the motions of config/tiago_motions.yaml parse, and the choices made about a motion."""
-import pathlib
 
 import pytest
 import yaml
 
+from test_common.packages import package_file, package_yaml
 from play_motion.motions import (MotionError, controllers_for, far_joints, parse_motion, planning_group,
                                  playable_times)
 
-ROOT = pathlib.Path(__file__).resolve().parents[3]
-CONFIG = yaml.safe_load((ROOT / "src/play_motion/config/tiago_motions.yaml").read_text())["play_motion"]
-SRDF = (ROOT / "src/tiago_moveit_config/config/tiago.srdf").read_text()
+CONFIG = package_yaml("play_motion", "config", "tiago_motions.yaml")["play_motion"]
+SRDF = package_file("tiago_moveit_config", "config", "tiago.srdf").read_text()
 ARM_TORSO = ["torso_lift_joint"] + [f"arm_{i}_joint" for i in range(1, 8)]
 GROUPS = {"arm": ARM_TORSO[1:], "arm_torso": ARM_TORSO,
           "gripper": ["gripper_left_finger_joint", "gripper_right_finger_joint"]}

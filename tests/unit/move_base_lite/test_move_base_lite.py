@@ -7,6 +7,7 @@ from move_base_lite.costmap import Costmap, CostmapParams, obstacle_mask
 from move_base_lite.grid import GridFrame, crop_to_obstacles
 from move_base_lite.laser_marks import LaserMarks, MarkParams, scan_points
 from move_base_lite.planner import NoPathError, path_length, plan_cells, smooth_path
+from test_common.packages import package_yaml
 
 RES = 0.05
 
@@ -171,12 +172,7 @@ def test_obstacle_ahead_zone_scales_with_speed():
 
 def configured_controller():
     """ControllerParams as move_base_lite runs them (config/move_base_lite.yaml)."""
-    import os
-    import yaml
-    path = os.path.join(os.path.dirname(__file__), "..", "..", "..", "src", "move_base_lite", "config",
-                        "move_base_lite.yaml")
-    with open(path) as f:
-        return ControllerParams(**yaml.safe_load(f)["controller"])
+    return ControllerParams(**package_yaml("move_base_lite", "config", "move_base_lite.yaml")["controller"])
 
 
 def turn_on_simulated_base(turn, lag, wait_for_rest):

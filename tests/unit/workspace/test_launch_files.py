@@ -4,14 +4,14 @@ A launch file that includes one that is missing is found here, not at a user's s
 the same error into one line (``LaunchError``) instead of roslaunch's traceback. No master is needed: roslaunch
 loads the files before it starts anything.
 """
-import pathlib
 
 import pytest
 import roslaunch.config
 
 from node_a_mission import launcher
+from test_common.packages import workspace_src
 
-SRC = pathlib.Path(__file__).resolve().parents[3] / "src"
+SRC = workspace_src()
 LAUNCH_FILES = sorted(SRC.glob("*/launch/*.launch"))
 
 

@@ -1,7 +1,5 @@
 """A top grasp in the physics: open fingers around the cube, close until contact, attach, lift with the torso.
 The fingers alone let the object slip (as the course reports), the attachment carries it."""
-import pathlib
-import sys
 
 import numpy as np
 import pybullet as pb
@@ -10,8 +8,7 @@ import pytest
 from tiago_sim.kinematics import UrdfKinematics
 from tiago_sim.simulation import Simulation
 
-sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[2] / "integration" / "scripts"))
-from sim_geometry import CUBE_GRASP_BASE, CUBE_GRASP_TARGET, CUBE_GRASP_TORSO, top_grasp_ik  # noqa: E402
+from test_common.sim_geometry import CUBE_GRASP_BASE, CUBE_GRASP_TARGET, CUBE_GRASP_TORSO, top_grasp_ik
 
 
 def cube_z(sim):

@@ -3,8 +3,6 @@ become a typed MoveBaseSettings and LocalizerSettings whose sections are the pur
 missing key, a wrong type or a value out of range (a negative speed, a zero rate) is a one-line SettingsError
 naming the parameter."""
 import dataclasses
-import pathlib
-import sys
 
 import pytest
 
@@ -15,8 +13,7 @@ from move_base_lite.scan_matcher import MatchParams
 from move_base_lite.settings import Controller, Costmap, LaserMarks, LocalizerSettings, Match, MoveBaseSettings
 from ros_support.settings import SettingsError, parse_settings
 
-sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1]))
-from settings_helpers import DELETE, changed, launch_namespace, package_yaml  # noqa: E402
+from test_common.settings_helpers import DELETE, changed, launch_namespace, package_yaml
 
 MOVE_BASE = package_yaml("move_base_lite", "config", "move_base_lite.yaml")
 LOCALIZER = package_yaml("move_base_lite", "config", "localizer.yaml")

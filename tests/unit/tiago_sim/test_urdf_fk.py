@@ -4,8 +4,6 @@ PyBullet computes forward kinematics from sim/tiago_sim/data/tiago.urdf; the ref
 table typed in again (tests/integration/scripts/tiago_facts_fk.py) and composed with
 tf.transformations. Both must agree within 1 mm.
 """
-import pathlib
-import sys
 import xml.etree.ElementTree as ET
 
 import numpy as np
@@ -15,8 +13,7 @@ from tf import transformations as tft
 
 from tiago_sim.paths import URDF_PATH
 
-sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[2] / "integration" / "scripts"))
-from tiago_facts_fk import FACTS_CHAIN, facts_fk  # noqa: E402  (shared with the TF integration test)
+from test_common.tiago_facts_fk import FACTS_CHAIN, facts_fk
 
 LIMITS = {  # facts: lower, upper, velocity
     "torso_lift_joint": (0, 0.35, 0.07), "arm_1_joint": (0, 2.7489, 1.95), "arm_2_joint": (-1.5708, 1.0908, 1.95),

@@ -1,8 +1,6 @@
 """The navigation server's settings: config/navigation_server.yaml, as navigation_server.launch loads it, becomes a
 typed NavigationSettings whose circle section is the fitting code's CircleParams; a missing key, a wrong type or a
 value out of range is a one-line SettingsError naming the parameter."""
-import pathlib
-import sys
 
 import pytest
 
@@ -10,8 +8,7 @@ from navigation_server.circles import CircleParams
 from navigation_server.settings import NavigationSettings
 from ros_support.settings import SettingsError, parse_settings
 
-sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1]))
-from settings_helpers import DELETE, changed, launch_namespace, package_yaml  # noqa: E402
+from test_common.settings_helpers import DELETE, changed, launch_namespace, package_yaml
 
 YAML = package_yaml("navigation_server", "config", "navigation_server.yaml")
 

@@ -1,19 +1,13 @@
 """Helpers of the settings tests: a package's YAML as ``rosparam load`` puts it on the parameter server, what a
 launch file loads into a node's namespace (``roslaunch --dump-params``: no master needed), and one-key changes."""
 import copy
-import os
 import subprocess
 
-import rospkg
 import yaml
 
+from test_common.packages import package_yaml  # noqa: F401  (the settings tests' entry point)
+
 DELETE = object()
-
-
-def package_yaml(package, *path):
-    """The dict of a package's YAML file."""
-    with open(os.path.join(rospkg.RosPack().get_path(package), *path)) as f:
-        return yaml.safe_load(f)
 
 
 def launch_namespace(package, launch_file, node, *args):

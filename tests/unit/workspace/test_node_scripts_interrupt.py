@@ -7,7 +7,6 @@ KeyboardInterrupt traceback into the launch's log, and rospy's a ROSInitExceptio
 scripts keep SIGINT's default action until ``init_node`` has registered.
 """
 import os
-import pathlib
 import queue
 import signal
 import subprocess
@@ -16,8 +15,9 @@ import threading
 import time
 
 import pytest
+from test_common.packages import workspace_src
 
-SRC = pathlib.Path(__file__).resolve().parents[3] / "src"
+SRC = workspace_src()
 NODE_SCRIPTS = ["tiago_pybullet/scripts/sim_node", "node_a_mission/scripts/node_a", "node_b_detection/scripts/node_b",
                 "node_c_manipulation/scripts/node_c", "moveit_lite/scripts/move_group",
                 "move_base_lite/scripts/move_base_lite", "move_base_lite/scripts/localizer",

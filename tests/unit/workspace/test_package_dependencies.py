@@ -21,8 +21,10 @@ import xml.etree.ElementTree as ET
 import pytest
 import yaml
 
-ROOT = pathlib.Path(__file__).resolve().parents[3]
-SRC = ROOT / "src"
+from test_common.packages import workspace_root, workspace_src
+
+ROOT = workspace_root()
+SRC = workspace_src()
 KEYS = yaml.safe_load(pathlib.Path(__file__).with_name("module_keys.yaml").read_text())
 STDLIB = set(sys.stdlib_module_names)
 RUN_TAGS = ("depend", "exec_depend", "run_depend")

@@ -3,8 +3,6 @@ leaves the simulation as it was, each fault on has its measurable effect with th
 a seed reproduces it."""
 import contextlib
 import math
-import pathlib
-import sys
 
 import apriltag
 import numpy as np
@@ -17,8 +15,7 @@ from tiago_sim.faults import FaultConfig
 from tiago_sim.kinematics import UrdfKinematics
 from tiago_sim.simulation import Simulation
 
-sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[2] / "integration" / "scripts"))
-from sim_geometry import CUBE_GRASP_BASE, CUBE_GRASP_TARGET, CUBE_GRASP_TORSO, top_grasp_ik  # noqa: E402
+from test_common.sim_geometry import CUBE_GRASP_BASE, CUBE_GRASP_TARGET, CUBE_GRASP_TORSO, top_grasp_ik
 
 OPEN_FLOOR = (2.0, 0.5, 0.0)                 # world pose > 1.2 m from anything
 TABLE_VIEW = (1.245, -0.70, -math.pi / 2)    # north of the pick table, facing it

@@ -5,7 +5,6 @@ expected pose is exact. The AprilTag library's first corner of an OpenCV marker 
 (measured), so the apriltag_ros tag frame (x right, y up, z out) has x = image-left, y = image-down of the
 marker image: the marker image lies in the tag frame rotated by pi about z.
 """
-import os
 
 import cv2
 import numpy as np
@@ -14,10 +13,11 @@ from tf.transformations import euler_matrix
 
 from apriltag_ros.detector import DetectorSettings, TagDetector
 from apriltag_ros.pose_estimation import camera_matrix_is_valid, estimate_tag_pose
+from test_common.packages import package_file
 from apriltag_ros.tag_config import TagConfigError, load_tags_yaml, parse_standalone_tags
 
 K = np.array([[522.191, 0.0, 320.5], [0.0, 522.191, 240.5], [0.0, 0.0, 1.0]])
-TAGS_YAML = os.path.join(os.path.dirname(__file__), "..", "..", "..", "src", "apriltag_ros", "config", "tags.yaml")
+TAGS_YAML = str(package_file("apriltag_ros", "config", "tags.yaml"))
 
 
 def render_tag(tag_id, size, R, t, shape=(480, 640), marker_px=400, supersample=4):

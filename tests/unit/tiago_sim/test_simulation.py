@@ -1,8 +1,6 @@
 """tiago_sim.Simulation against ground truth: resting objects, base limits and walls, joints, gripper,
 attachments, laser against analytic wall distances, contacts, model states (PyBullet DIRECT, no ROS)."""
 import math
-import pathlib
-import sys
 
 import numpy as np
 import pybullet as pb
@@ -11,8 +9,7 @@ import pytest
 from tiago_sim.simulation import MODEL_STATE_NAMES, Simulation
 from tiago_sim.world_model import load_world
 
-sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[2] / "integration" / "scripts"))
-from sim_geometry import ray_to_walls  # noqa: E402  (shared with the laser integration test)
+from test_common.sim_geometry import ray_to_walls
 
 SURFACE = 0.775
 
