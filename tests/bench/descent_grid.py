@@ -11,19 +11,16 @@ This is what sets T0's distance from the hexagon (node_a_mission config/mission.
     python tests/bench/descent_grid.py [--kind side|top] [--x 0.56,0.62,...] [--y -0.08,0,0.08]
 """
 import argparse
-import sys
 import time
-from pathlib import Path
 
 import tf.transformations as tft
 import yaml
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "unit" / "moveit_lite"))
-from table_scene import TABLE_SURFACE, make_pipeline, named_state  # noqa: E402
+from node_c_manipulation import grasp
+from test_common.packages import package_file
+from test_common.table_scene import TABLE_SURFACE, make_pipeline, named_state
 
-from node_c_manipulation import grasp  # noqa: E402
-
-CONFIG = Path(__file__).resolve().parents[2] / "src/node_c_manipulation/config/manipulation.yaml"
+CONFIG = package_file("node_c_manipulation", "config", "manipulation.yaml")
 # kind: (tag id, object height m, offsets key in manipulation.yaml)
 KINDS = {"side": (1, 0.105, "side_offsets"), "top": (3, 0.05, "top_offsets")}
 POSTURES = ("home", "unfold_arm", "prepare_grasp")

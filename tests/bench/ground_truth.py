@@ -9,7 +9,7 @@ JSON: ``finished`` (Node A ended), ``placed`` {tag id: on its cylinder at the en
 each first rested on its cylinder), ``final`` {model: [x, y, z] world}, ``contacts`` (robot contacts with
 walls, tables, cylinders, obstacles or cones: "model/link - model/link at t").
 Placement rule (facts/world.md): the object's xy within the cylinder radius minus its half-width of the
-cylinder's axis, z between the cylinder top and 8 cm above it (as tests/integration/scripts/test_mission.py).
+cylinder's axis, z between the cylinder top and 8 cm above it (as tests/integration/mission/test_mission.py).
 """
 import argparse
 import json

@@ -1,6 +1,6 @@
 <launch>
   <!-- The manipulation benchmark's stack (tests/bench/manipulation.py): the simulation, move_group, Node B and Node C,
-       as tests/integration/node_c.test launches them, without a test node. -->
+       as tests/integration/manipulation/node_c.test launches them, without a test node. -->
   <arg name="rtf" default="0.0"/>
   <arg name="grasp_slip_prob" default="0.0"/>
   <arg name="config" default="$(find node_c_manipulation)/config/manipulation.yaml"/>

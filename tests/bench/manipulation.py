@@ -22,7 +22,6 @@ import numpy as np
 import yaml
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent.parent
-sys.path.insert(0, str(ROOT / "tests" / "integration" / "scripts"))
 sys.path.insert(0, str(ROOT / "tests" / "bench"))
 
 from perception_nav import free_port, wait_for_sim_time_param  # noqa: E402
@@ -62,7 +61,7 @@ def robot_contacts(stage_now):
     with ``stage_now()`` naming the stage it came in; contacts with the tagged objects (the gripper's job) are not
     reported."""
     import rospy
-    import manipulation_truth as mt
+    from test_common import manipulation_truth as mt
     from tiago_pybullet.msg import Contact
     contacts = []
 
@@ -85,7 +84,7 @@ def bench(rounds, ids, yaw_offset):
     import tf2_ros
     from actionlib_msgs.msg import GoalStatus
     from pick_place_msgs.msg import DetectionAction, ManipulationAction
-    import manipulation_truth as mt
+    from test_common import manipulation_truth as mt
 
     tf_buffer = tf2_ros.Buffer(rospy.Duration(30.0))
     tf2_ros.TransformListener(tf_buffer)

@@ -18,7 +18,6 @@ import time
 import numpy as np
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "tests" / "integration" / "scripts"))
 
 
 def free_port():
@@ -45,7 +44,7 @@ def bench_detector(frames_per_view=2):
     from cv_bridge import CvBridge
     from geometry_msgs.msg import PoseStamped
     from sensor_msgs.msg import CameraInfo, Image
-    from perception_nav_truth import (model_states, move_joints, place_robot_map, pose_matrix, rotation_angle,
+    from test_common.perception_nav_truth import (model_states, move_joints, place_robot_map, pose_matrix, rotation_angle,
                                       tag_truth_map, world_to_map)
 
     detector = TagDetector(load_tags_yaml(str(ROOT / "src/apriltag_ros/config/tags.yaml")), DetectorSettings())
@@ -115,7 +114,7 @@ def bench_move_base(runs):
     from nav_msgs.msg import Path
     from tf.transformations import quaternion_from_euler
     from tiago_pybullet.msg import Contact, ModelStates
-    from perception_nav_truth import WORLD, place_robot_map, world_to_map
+    from test_common.perception_nav_truth import WORLD, place_robot_map, world_to_map
 
     goal_xy, goal_yaw = (8.18, -1.95), -math.pi / 2
     client = actionlib.SimpleActionClient("/move_base", MoveBaseAction)

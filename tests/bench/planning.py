@@ -23,16 +23,13 @@ import contextlib
 import copy
 import json
 import os
-import sys
 import time
-from pathlib import Path
 
 import numpy as np
 import pybullet as pb
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "unit" / "moveit_lite"))
-from replay import replay_violations  # noqa: E402
-from table_scene import (OBJECTS, PICKABLE, grasp_tool_z, load_config, make_pipeline, named_state,  # noqa: E402
+from test_common.plan_replay import replay_violations
+from test_common.table_scene import (OBJECTS, PICKABLE, grasp_tool_z, load_config, make_pipeline, named_state,
                          tool_pose_top_down)
 
 from moveit_lite import planner  # noqa: E402

@@ -1,8 +1,9 @@
-"""Runs every rostest file in tests/integration (one rostest per file, each on its own master and free port).
+"""Runs every rostest file in tests/integration/<feature>/ (one rostest per file, each on its own master and free
+port).
 
 pytest is the single entry point of the test suite; a .test file is one pytest case here, so
 ``pytest tests`` ends with one summary line for unit and integration tests alike. Each file can also be run
-alone, as users do: ``rostest tests/integration/<feature>.test``.
+alone, as users do: ``rostest tests/integration/<feature>/<name>.test``.
 
 The verdict comes from rostest's JUnit XML results, not from scraping the console: in ``--text`` mode
 rostest cannot see the test node's result at all (it says so: "overall test result is not accurate") and
@@ -16,12 +17,12 @@ import xml.etree.ElementTree as ET
 import pytest
 
 HERE = pathlib.Path(__file__).resolve().parent
-TEST_FILES = sorted(HERE.glob("*.test"))
+TEST_FILES = sorted(HERE.glob("*/*.test"), key=lambda p: p.stem)
 # One rostest file may take this long at most (wall time) before it counts as a failure.
 FILE_TIMEOUT_S = float(os.environ.get("ROSTEST_FILE_TIMEOUT", "900"))
 
 
-@pytest.mark.parametrize("test_file", TEST_FILES, ids=[p.stem for p in TEST_FILES])
+@pytest.mark.parametrize("test_file", TEST_FILES, ids=["%s/%s" % (p.parent.name, p.stem) for p in TEST_FILES])
 def test_rostest(test_file, tmp_path):
     results_dir = tmp_path / "results"
     env = dict(os.environ, ROS_HOME=str(tmp_path / "ros_home"), ROS_LOG_DIR=str(tmp_path / "log"),

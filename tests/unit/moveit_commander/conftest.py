@@ -1,28 +1,14 @@
 """Fixtures of the moveit_commander unit tests: the real TIAGo URDF and SRDF, and a MoveGroupCommander whose ROS
 side (move_group client, joint_states, parameter server) is replaced by recording fakes, so the messages it
 would send are checked without a master."""
-import pathlib
-import sys
-
 import pytest
 import yaml
 
-HERE = pathlib.Path(__file__).resolve().parent
-ROOT = HERE.parents[2]
-sys.path.insert(0, str(HERE))
-# Before the workspace is rebuilt with these packages, import them from their sources.
-for src in ("src/moveit_commander/src", "src/srdfdom/src"):
-    try:
-        __import__(pathlib.Path(src).parent.name)
-    except ImportError:
-        sys.path.insert(0, str(ROOT / src))
+from test_common.commander_fakes import HOME, FakeClient, FakeState
+from test_common.packages import package_file
+from tiago_sim.paths import URDF_PATH
 
-pytest.importorskip("moveit_msgs.msg", reason="moveit_msgs is not built")
-
-from commander_fakes import HOME, FakeClient, FakeState  # noqa: E402
-
-URDF_PATH = ROOT / "sim/tiago_sim/data/tiago.urdf"
-CONFIG = ROOT / "src/tiago_moveit_config/config"
+CONFIG = package_file("tiago_moveit_config", "config")
 
 
 @pytest.fixture(scope="session")

@@ -10,7 +10,7 @@ from shape_msgs.msg import SolidPrimitive
 
 from moveit_commander import goal_constraints
 
-from commander_fakes import HOME
+from test_common.commander_fakes import HOME
 
 ARM_TORSO = ["torso_lift_joint"] + ["arm_%d_joint" % i for i in range(1, 8)]
 UNFOLD = [0.3, 0.21, -0.2, -2.2, 1.15, -1.57, 0.2, 0.0]

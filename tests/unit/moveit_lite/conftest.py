@@ -1,10 +1,6 @@
-import sys
-from pathlib import Path
-
 import pytest
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from table_scene import make_pipeline  # noqa: E402
+from test_common.table_scene import make_pipeline
 
 
 @pytest.fixture(scope="module")

@@ -6,8 +6,8 @@ from tf import transformations as tft
 from moveit_lite.collision import BOX
 from moveit_lite.errors import ErrorCode
 from moveit_lite.planning_scene import Primitive
-from replay import replay_violations
-from table_scene import TABLE_SURFACE, make_pipeline, named_state, tool_pose_top_down
+from test_common.plan_replay import replay_violations
+from test_common.table_scene import TABLE_SURFACE, make_pipeline, named_state, tool_pose_top_down
 
 GRIP = "gripper_grasping_frame"
 

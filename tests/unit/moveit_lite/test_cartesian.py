@@ -3,7 +3,7 @@ fraction is < 1."""
 import numpy as np
 
 from moveit_lite.cartesian import interpolate_poses
-from table_scene import FINGER_BELOW_GRASP, TABLE_SURFACE, TOOL_TO_GRASP, named_state, tool_pose_top_down
+from test_common.table_scene import FINGER_BELOW_GRASP, TABLE_SURFACE, TOOL_TO_GRASP, named_state, tool_pose_top_down
 
 TOOL = "arm_tool_link"
 # fingertips 13 cm above the table, between the objects: a 10 cm descent ends 3 cm above the top

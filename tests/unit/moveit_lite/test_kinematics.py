@@ -8,7 +8,7 @@ import pytest
 from moveit_lite.errors import ErrorCode
 from moveit_lite.kinematics import pose_error
 from moveit_lite.planning_pipeline import MotionRequest
-from table_scene import named_state, tool_pose_top_down
+from test_common.table_scene import named_state, tool_pose_top_down
 
 
 @pytest.mark.parametrize("group", ["arm", "arm_torso"])
@@ -67,7 +67,7 @@ def test_frame_kinematics_matches_the_model():
     model's own FK, for every link, in random states, also with a planning frame other than the root."""
     from moveit_lite.kinematics import FrameKinematics
     from moveit_lite.robot_model import RobotModel
-    from table_scene import load_config
+    from test_common.table_scene import load_config
     from tiago_sim.paths import URDF_PATH
     rng = np.random.default_rng(3)
     for planning_frame in (None, "torso_lift_link"):

@@ -9,7 +9,7 @@ from moveit_lite import conversions as cv
 from moveit_lite import path_constraints
 from moveit_lite.errors import ErrorCode
 from moveit_lite.planning_pipeline import MotionRequest
-from table_scene import named_state
+from test_common.table_scene import named_state
 
 TOOL = "arm_tool_link"
 

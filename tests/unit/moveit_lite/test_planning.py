@@ -4,8 +4,8 @@ import pytest
 
 from moveit_lite.errors import ErrorCode
 from moveit_lite.planning_pipeline import MotionRequest
-from replay import replay_violations
-from table_scene import OBJECTS, PICKABLE, grasp_tool_z, named_state, tool_pose_top_down
+from test_common.plan_replay import replay_violations
+from test_common.table_scene import OBJECTS, PICKABLE, grasp_tool_z, named_state, tool_pose_top_down
 
 
 @pytest.mark.parametrize("planner_id", ["RRTConnect", "RRT", "KPIECE1"])

@@ -3,7 +3,7 @@ import xml.etree.ElementTree as ET
 
 from moveit_lite.robot_model import RobotModel
 from tiago_sim.paths import URDF_PATH
-from table_scene import load_config
+from test_common.table_scene import load_config
 
 
 def test_velocity_limits_never_exceed_the_urdf():

@@ -11,7 +11,7 @@ from moveit_lite import conversions as cv
 from moveit_lite import scene_messages
 from moveit_lite.errors import ErrorCode
 from moveit_lite.planning_scene import SceneError
-from table_scene import make_pipeline, named_state
+from test_common.table_scene import make_pipeline, named_state
 
 GRIP = "gripper_grasping_frame"
 

@@ -1,7 +1,7 @@
 """The URDF's kinematics against an independent chain built from the origins of facts/tiago.md.
 
 PyBullet computes forward kinematics from sim/tiago_sim/data/tiago.urdf; the reference is the facts' joint
-table typed in again (tests/integration/scripts/tiago_facts_fk.py) and composed with
+table typed in again (tests/common/src/test_common/tiago_facts_fk.py) and composed with
 tf.transformations. Both must agree within 1 mm.
 """
 import xml.etree.ElementTree as ET

@@ -1,0 +1,102 @@
+#!/usr/bin/env python3
+"""Integration: a hexagon lying on its side (as a slipped one can land) is seen by Node B, planned around as a lying
+box and picked by Node C with the top grasp across its axis, then placed on its cylinder (ground truth by the test).
+
+The test lays the hexagon down on the table (test hook) with its tag facing the T0 side, where Node A picks it, lets
+it settle, detects it from there and sends the goals Node A sends. The pick must lift it >= 5 cm and the place must
+leave it resting on top of the blue cylinder (within the radius minus its half length).
+
+A far view can report the other of a small tag's two ambiguous poses (its normal mirrored about the line of sight:
+Node A's memory held such a view from T1, normal z 0.6). The second test sends Node C that reading, with the
+viewpoint it was seen from, and the pick must lift the hexagon all the same.
+"""
+import copy
+import math
+import unittest
+
+import numpy as np
+import rospy
+import rostest
+from actionlib_msgs.msg import GoalStatus
+from geometry_msgs.msg import PointStamped
+from tf.transformations import quaternion_matrix, quaternion_from_matrix, rotation_matrix
+
+from test_common import manipulation_truth as mt
+from node_c_manipulation.collision_objects import mirror_normal
+
+HALF_LENGTH = 0.053            # m, the hexagon's half length (its axis lies horizontal)
+
+
+class TestNodeCLying(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        mt.connect(cls, "test_node_c_lying")
+
+    def run_goal(self, goal, timeout=400.0):
+        stages = []
+        self.man.send_goal(goal, feedback_cb=lambda fb: stages.append(fb.stage))
+        self.assertTrue(mt.wait_wall(self.man, timeout), "no result within %.0f s; stages %s" % (timeout, stages))
+        text = self.man.get_goal_status_text()
+        self.assertEqual(self.man.get_state(), GoalStatus.SUCCEEDED, "%s; stages %s" % (text, stages))
+        return text
+
+    def test_lying_hexagon_is_picked_across_and_placed(self):
+        # its spawn place, 0.70 m ahead of T0; the axis points north (map +y), the tag towards T0
+        z_rest = mt.lay_on_side(1, (8.098, -2.653), math.pi / 2)
+        mt.go_to_table_side(1)
+        d = mt.detect(self.det, 1)
+        self.assertTrue(d.found, "the lying hexagon's tag is not seen from T0: %s" % list(d.ids))
+        text = self.run_goal(mt.pick_goal(1, d))
+        self.assertIn("lying on its side", text)
+        z = mt.pose_of("Hexagon")[0].position.z
+        self.assertGreater(z, z_rest + 0.05, "not lifted: z %.3f from %.3f (%s)" % (z, z_rest, text))
+        text = self.run_goal(mt.dock_and_place_goal(self.tf, 1))
+        rospy.sleep(2.0)
+        p = mt.pose_of("Hexagon")[0].position
+        off = mt.landing_offset(1)
+        self.assertLess(off, mt.CYL_R - HALF_LENGTH, "landed %.3f m from the axis (%s)" % (off, text))
+        self.assertTrue(mt.CYL_H < p.z < mt.CYL_H + 0.08, "not resting on the top: z %.3f" % p.z)
+        rospy.loginfo("lying test: picked and placed, %.3f m from the cylinder's axis, z %.3f", off, p.z)
+
+    def test_the_mirror_reading_of_its_tag_is_picked_with_its_viewpoint(self):
+        z_rest = mt.lay_on_side(1, (8.098, -2.653), math.pi / 2)
+        mt.go_to_table_side(1)
+        d = mt.detect(self.det, 1)
+        self.assertTrue(d.found, "the lying hexagon's tag is not seen from T0: %s" % list(d.ids))
+        camera = self.tf.lookup_transform("base_footprint", "xtion_rgb_optical_frame", rospy.Time(0),
+                                          rospy.Duration(2.0)).transform.translation
+        goal = mt.pick_goal(1, d)
+        goal.poses = list(goal.poses)
+        i = d.target_index
+        goal.poses[i], normal = mirrored(goal.poses[i], (camera.x, camera.y, camera.z))
+        self.assertGreater(normal[2], 0.5, "the mirror reading faces sideways: %s" % (normal,))
+        goal.viewpoints = []
+        for _ in goal.poses:
+            v = PointStamped()
+            v.header.frame_id = "base_footprint"
+            v.point.x, v.point.y, v.point.z = camera.x, camera.y, camera.z
+            goal.viewpoints.append(v)
+        text = self.run_goal(goal)
+        self.assertIn("lying on its side", text)
+        z = mt.pose_of("Hexagon")[0].position.z
+        self.assertGreater(z, z_rest + 0.05, "not lifted: z %.3f from %.3f (%s)" % (z, z_rest, text))
+        rospy.loginfo("lying test: the mirror reading (normal z %.2f) picked", normal[2])
+
+
+def mirrored(pose, camera):
+    """``pose`` (a tag's PoseStamped) turned so that its normal is the mirror about the line of sight from
+    ``camera``: the other pose a far view of it could report. Returns (pose, its normal)."""
+    p, q = pose.pose.position, pose.pose.orientation
+    R = quaternion_matrix((q.x, q.y, q.z, q.w))
+    n = R[:3, 2]
+    m = np.array(mirror_normal(n, (p.x, p.y, p.z), camera))
+    axis = np.cross(n, m)
+    turn = rotation_matrix(math.atan2(np.linalg.norm(axis), n @ m), axis)
+    out = copy.deepcopy(pose)
+    out.pose.orientation.x, out.pose.orientation.y, out.pose.orientation.z, out.pose.orientation.w = \
+        quaternion_from_matrix(turn @ R)
+    return out, tuple(float(v) for v in (turn @ R)[:3, 2])
+
+
+if __name__ == "__main__":
+    rostest.rosrun("integration_tests", "node_c_lying", TestNodeCLying)

@@ -1,0 +1,55 @@
+#!/usr/bin/env python3
+"""Integration: Node A's head sweep (Mission._look) against the simulation, the real detector and Node B."""
+import dataclasses
+import math
+import unittest
+
+import rospy
+import rostest
+
+from test_common.mission_under_test import mission_for
+from test_common.perception_nav_truth import place_robot_map
+
+T0 = (8.10, -2.01, -math.pi / 2)      # Node A's first table waypoint, facing the hexagon (ID 1)
+
+
+class TestDetectionSweep(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        rospy.init_node("test_detection_sweep")
+        cls.mission = mission_for(1, ["detection"])     # only what _look needs
+        place_robot_map(*T0)
+        rospy.sleep(1.0)
+
+    def test_1_seen_normally_no_sweep(self):
+        det, reachable = self.mission._look(1, "T0")
+        self.assertTrue(det is not None and det.found and reachable, det)
+        self.assertEqual(self.mission.report.outcomes[1].retries["detection"], 0)
+
+    def test_2_head_too_high_is_swept_back_to_the_target(self):
+        normal = self.mission.cfg
+        # looking over the table (ID 1 out of the frame), then swept back to tilt -0.20, then -0.55
+        self.mission.cfg = dataclasses.replace(normal, head_table=(0.0, 0.15),
+                                               detection_sweep=[(0.0, 0.0), (0.0, -0.35), (0.0, -0.70)])
+        try:
+            det, reachable = self.mission._look(1, "T0")
+        finally:
+            self.mission.cfg = normal
+        used = self.mission.report.outcomes[1].retries["detection"]
+        self.assertTrue(det is not None and det.found, "not found after %d sweep steps" % used)
+        self.assertTrue(reachable)
+        self.assertGreaterEqual(used, 1)
+        self.assertLessEqual(used, 3)
+        sweeps = [p.stage for p in self.mission.report.phases if p.stage.startswith("detect at T0 (sweep")]
+        self.assertEqual(len(sweeps), used)
+        rospy.loginfo("test_detection_sweep: found after %d sweep steps", used)
+
+    def test_3_never_seen_target_at_a_middle_side_is_not_swept_for(self):
+        before = self.mission.report.outcomes[1].retries["detection"]
+        det, _ = self.mission._look(2, "T0")      # the triangle, never seen before, from the first side
+        self.assertTrue(det is not None and not det.found, "ID 2 is visible from T0: %s" % det)
+        self.assertEqual(self.mission.report.outcomes[1].retries["detection"], before)
+
+
+if __name__ == "__main__":
+    rostest.rosrun("integration_tests", "detection_sweep", TestDetectionSweep)
