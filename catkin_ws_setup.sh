@@ -27,7 +27,7 @@ APT_PACKAGES=(
   libvisualization-msgs-dev libmove-base-msgs-dev ros-shape-msgs libshape-msgs-dev python3-shape-msgs ros-rosgraph-msgs libros-rosgraph-msgs-dev
   python3-std-msgs python3-geometry-msgs python3-sensor-msgs python3-nav-msgs python3-trajectory-msgs
   python3-visualization-msgs python3-move-base-msgs python3-rosgraph-msgs ros-std-srvs
-  python3-cv-bridge python3-apriltag python3-pykdl python3-numpy python3-yaml python3-venv python3-dev
+  python3-cv-bridge python3-apriltag python3-pykdl python3-numpy python3-yaml python3-shapely python3-venv python3-dev
   rviz xvfb x11-apps imagemagick build-essential cmake git
 )
 

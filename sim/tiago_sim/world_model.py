@@ -80,7 +80,8 @@ class Tag:
 
 @dataclass(frozen=True)
 class WorldObject:
-    """A dynamic tagged object; ``x, y, z, yaw`` is its spawn pose (it then falls to rest)."""
+    """A dynamic tagged body; ``x, y, z, yaw`` is its spawn pose (it then falls to rest). ``role`` is ``object``
+    (one the mission picks) or ``obstacle`` (one it plans around)."""
     name: str
     link: str
     colour: str
@@ -92,6 +93,7 @@ class WorldObject:
     z: float
     yaw: float
     tag: Tag
+    role: str = "object"
 
 
 @dataclass(frozen=True)
@@ -111,6 +113,7 @@ class World:
         raise KeyError(name)
 
 
+ROLES = ("object", "obstacle")
 SHAPE_KEYS = {
     "box": {"size": 3},
     "cylinder": {"radius": 1, "length": 1},
@@ -167,6 +170,12 @@ class _Reader:
         v = self._get(key)
         if isinstance(v, bool) or not isinstance(v, int):
             raise WorldFileError(f"{self.where}.{key}: expected an integer, got {v!r}")
+        return v
+
+    def role(self) -> str:
+        v = self.data.get("role", "object")
+        if v not in ROLES:
+            raise WorldFileError(f"{self.where}.role: one of {', '.join(ROLES)}, got {v!r}")
         return v
 
     def sub(self, key) -> "_Reader":
@@ -249,7 +258,7 @@ def parse_world(data: Any, source: str = "world") -> World:
         objects.append(WorldObject(
             name, r.string("link"), r.string("colour"), _rgba(r), r.number("mass", True), _shape(r.sub("shape")),
             pose.number("x"), pose.number("y"), pose.number("z"), pose.number("yaw"),
-            Tag(tag_id, tag.number("size", True), tag.vector("xyz", 3), tag.vector("rpy", 3))))
+            Tag(tag_id, tag.number("size", True), tag.vector("xyz", 3), tag.vector("rpy", 3)), r.role()))
     pert = top.sub("perturbation")
     return World((spawn.number("x"), spawn.number("y"), spawn.number("yaw")), top.vector("map_offset", 2),
                  tuple(walls), tuple(statics), tuple(objects), pert.number("xy"), pert.number("yaw"))

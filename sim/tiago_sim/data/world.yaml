@@ -62,6 +62,8 @@ static_models:                   # fixed bodies made of primitive parts
 # Dynamic objects, each with an AprilTag tag36h11 on a thin quad fixed to it. tag.size is the black-border edge
 # (apriltag_ros tags.yaml); the quad adds a one-cell white margin (quad edge = size * 10 / 8 = the course tag box).
 # The tag pose is the centre of the tag's face, its z axis out of the tag; the face sits on the object's surface.
+# role: object (picked by the mission, the default) or obstacle (planned around). Every body stands on the pick
+# table's top and no two overlap (tiago_sim.layout checks it when the simulation loads the file).
 objects:
   - name: Hexagon
     link: Hexagon_link
@@ -89,6 +91,7 @@ objects:
     tag: {id: 3, size: 0.026, xyz: [0, 0, 0.025], rpy: [0, 0, 0]}
   - name: Obstacle0
     link: Obstacle0_link
+    role: obstacle
     colour: gold
     rgba: [0.85, 0.68, 0.1, 1.0]
     mass: 2.0
@@ -97,6 +100,7 @@ objects:
     tag: {id: 4, size: 0.052, xyz: [0, 0, 0.095], rpy: [0, 0, 0]}
   - name: Obstacle1
     link: Obstacle1_link
+    role: obstacle
     colour: gold
     rgba: [0.85, 0.68, 0.1, 1.0]
     mass: 2.0
@@ -105,6 +109,7 @@ objects:
     tag: {id: 5, size: 0.052, xyz: [0, 0, 0.095], rpy: [0, 0, 0]}
   - name: Obstacle2
     link: Obstacle2_link
+    role: obstacle
     colour: gold
     rgba: [0.85, 0.68, 0.1, 1.0]
     mass: 2.0
@@ -113,6 +118,7 @@ objects:
     tag: {id: 6, size: 0.052, xyz: [0, 0, 0.095], rpy: [0, 0, 0]}
   - name: Obstacle3
     link: Obstacle3_link
+    role: obstacle
     colour: gold
     rgba: [0.85, 0.68, 0.1, 1.0]
     mass: 2.0

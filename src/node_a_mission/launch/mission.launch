@@ -19,6 +19,7 @@
   <arg name="grasp_slip_prob" default="0.0"/>
   <arg name="odom_drift" default="0.0"/>
   <arg name="world_file" default=""/>
+  <arg name="layout" default="course"/>   <!-- course | random: tiago_pybullet simulation.launch -->
   <!-- laser localisation on the map (amcl's stand-in, move_base_lite's localizer) corrects odometry drift
        (odom_drift); false: the robot trusts its odometry, exact in the simulation without the fault
        (docs/decisions.md says why that is the default) -->
@@ -36,6 +37,7 @@
     <arg name="odom_drift" value="$(arg odom_drift)"/>
     <arg name="localization" value="$(arg localization)"/>
     <arg name="world_file" value="$(arg world_file)"/>
+    <arg name="layout" value="$(arg layout)"/>
   </include>
   <include file="$(find tiago_moveit_config)/launch/move_group.launch"/>
 

@@ -24,6 +24,7 @@
   <arg name="seed" default="0"/>
   <arg name="camera_rate" default="6.0"/>
   <arg name="world_file" default=""/>
+  <arg name="layout" default="course"/>   <!-- course | random: tiago_pybullet simulation.launch -->
   <arg name="laser_noise" default="0.0"/>
   <arg name="camera_drop_rate" default="0.0"/>
   <arg name="tag_jitter" default="0.0"/>
@@ -34,6 +35,7 @@
   <include file="$(find tiago_pybullet)/launch/simulation.launch">
     <arg name="world_name" value="$(arg world_name)"/>
     <arg name="world_file" value="$(arg world_file)"/>
+    <arg name="layout" value="$(arg layout)"/>
     <arg name="gzpose" value="$(arg gzpose)"/>
     <arg name="gui" value="$(arg gui)"/>
     <arg name="rtf" value="$(arg rtf)"/>

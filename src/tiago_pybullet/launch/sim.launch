@@ -10,6 +10,7 @@
   <arg name="laser_noise" default="0.0"/>
   <arg name="camera_rate" default="6.0"/>
   <arg name="world_file" default=""/>
+  <arg name="layout" default="course"/>   <!-- course | random (simulation.launch) -->
   <arg name="camera_drop_rate" default="0.0"/>
   <arg name="tag_jitter" default="0.0"/>
   <arg name="laser_spurious" default="0"/>

@@ -12,6 +12,9 @@
   <arg name="world_name" default="ias_lab_room_full_tables"/>
   <!-- a world description file; when given it overrides world_name -->
   <arg name="world_file" default=""/>
+  <!-- where the tagged bodies stand on the pick table: course = the world file's layout (perturbed by seed > 0),
+       random = drawn from seed (any yaw, 6 cm apart, each object within 0.25 m of an edge: tiago_sim.layout) -->
+  <arg name="layout" default="course"/>
   <!-- the robot's spawn pose in the world frame, Gazebo spawn_model's flags (-x -y -z -R -P -Y, m and rad); empty =
        the world file's robot_spawn. Odometry starts there. -->
   <arg name="gzpose" default=""/>
@@ -33,6 +36,7 @@
     <param name="camera_rate" value="$(arg camera_rate)"/>
     <param name="world_name" type="str" value="$(arg world_name)"/>
     <param name="world_file" type="str" value="$(arg world_file)"/>
+    <param name="layout" type="str" value="$(arg layout)"/>
     <param name="gzpose" type="str" value="$(arg gzpose)"/>
     <param name="camera_drop_rate" value="$(arg camera_drop_rate)"/>
     <param name="tag_jitter" value="$(arg tag_jitter)"/>

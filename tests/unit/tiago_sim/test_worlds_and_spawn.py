@@ -92,6 +92,13 @@ def test_params_world_file_overrides_world_name():
     assert p.world_file == "/tmp/my_world.yaml" and p.spawn == SpawnPose(x=1.0, yaw=0.5)
 
 
+def test_params_layout_is_course_by_default_and_checked():
+    assert read_params(lambda name, default: default).layout == "course"
+    assert read_params(lambda name, default: {"layout": "random"}.get(name, default)).layout == "random"
+    with pytest.raises(ParamError, match="~layout must be one of course, random, got 'spiral'"):
+        read_params(lambda name, default: {"layout": "spiral"}.get(name, default))
+
+
 @pytest.mark.parametrize("values, words", [({"world_name": "robotics_library"},
                                             "~world_name: unknown world_name 'robotics_library' (known: "
                                             "ias_lab_room_full_tables)"),

@@ -45,6 +45,7 @@ rosdep_keys:
   pytest: python3-pytest
   rospkg: python3-rospkg
   scipy: python3-scipy
+  shapely: python3-shapely
   yaml: python3-yaml
   # the venv holds PyPI's opencv-python-headless (requirements.txt); Debian's python3-opencv is the same module
   cv2: python3-opencv

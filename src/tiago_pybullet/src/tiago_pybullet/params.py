@@ -13,6 +13,7 @@ import math
 from dataclasses import dataclass
 
 from tiago_sim.faults import FaultConfig
+from tiago_sim.layout import LAYOUTS
 from tiago_sim.spawn import SpawnPose, SpawnPoseError, parse_gzpose
 from tiago_sim.worlds import DEFAULT_WORLD, UnknownWorldError, world_path
 
@@ -30,6 +31,7 @@ class NodeParams:
     world_file: str                  # the world description loaded: ~world_file, else the file of ~world_name
     faults: FaultConfig
     spawn: SpawnPose | None = None   # ~gzpose; None: the world file's robot_spawn
+    layout: str = "course"           # ~layout: the world file's layout (course) or one drawn from ~seed (random)
 
 
 def _number(get, name, default) -> float:
@@ -84,7 +86,10 @@ def read_params(get) -> NodeParams:
         faults = FaultConfig(laser_spurious=spurious, **values)
     except ValueError as exc:
         raise ParamError(f"~{exc}") from None
-    return NodeParams(rtf, _boolean(get, "gui", False), seed, camera_rate, world_file, faults, spawn)
+    layout = get("layout", "course")
+    if layout not in LAYOUTS:
+        raise ParamError(f"~layout must be one of {', '.join(LAYOUTS)}, got {layout!r}")
+    return NodeParams(rtf, _boolean(get, "gui", False), seed, camera_rate, world_file, faults, spawn, layout)
 
 
 def _world_file(get) -> str:

@@ -51,7 +51,7 @@ from tiago_sim.faults import SPURIOUS_RADIUS, FaultConfig
 from tiago_sim.paths import WORLD_PATH
 from tiago_sim.simulation import TIMESTEP, Simulation, steps_at
 from tiago_sim.spawn import SpawnPose, SpawnPoseError, format_gzpose, with_spawn
-from tiago_sim.world_model import load_world
+from tiago_sim.layout import load_layout
 
 from ros_support.message_checks import nonfinite_message
 from tiago_pybullet.msg import Contact, ModelStates
@@ -101,18 +101,19 @@ class SimNode:
     """The simulation node. ``rtf``: real-time factor cap (0 = as fast as possible); ``world_file``: the world
     description (default: tiago_sim's world.yaml; raises WorldFileError if malformed); ``faults``: injected
     faults (default: none; ``laser_noise`` is a shorthand used when ``faults`` is None); ``spawn``: the robot's
-    spawn pose (default: the world file's; raises SpawnPoseError for one the base cannot stand at)."""
+    spawn pose (default: the world file's; raises SpawnPoseError for one the base cannot stand at); ``layout``:
+    ``course`` (the file's, perturbed by ``seed`` > 0) or ``random`` (drawn from ``seed``, tiago_sim.layout)."""
 
     def __init__(self, rtf: float = 0.0, gui: bool = False, seed: int = 0, laser_noise: float = 0.0,
                  camera_rate: float = 6.0, world_file: str | None = None, faults: FaultConfig | None = None,
-                 spawn: SpawnPose | None = None):
+                 spawn: SpawnPose | None = None, layout: str = "course"):
         if rtf < 0 or camera_rate <= 0:
             raise ValueError(f"rtf must be >= 0 and camera_rate > 0 (got {rtf}, {camera_rate})")
         self.rtf = rtf
         self.steps_per_frame = steps_at(camera_rate)
         faults = faults if faults is not None else FaultConfig(laser_noise=laser_noise)
         self.world_file = str(Path(world_file or WORLD_PATH).resolve())
-        world = load_world(self.world_file, seed)
+        world = load_layout(self.world_file, seed, layout)
         if spawn is not None:
             world = with_spawn(world, spawn)
         self.sim = Simulation(world=world, seed=seed, gui=gui, faults=faults)
@@ -122,7 +123,8 @@ class SimNode:
             where = f"gzpose '{format_gzpose(spawn)}'" if spawn is not None else "the world file's robot_spawn"
             raise SpawnPoseError(f"{where} puts the robot's base into {blocked}")
         x, y, yaw = world.robot_spawn
-        rospy.loginfo("sim_node: world %s, robot spawned at world (%.3f, %.3f) yaw %.3f", self.world_file, x, y, yaw)
+        rospy.loginfo("sim_node: world %s (%s layout), robot spawned at world (%.3f, %.3f) yaw %.3f",
+                      self.world_file, layout, x, y, yaw)
         rospy.set_param("/sim/world_file", self.world_file)
         if self.sim.spurious:
             rospy.loginfo("sim_node: laser_spurious fault: obstacles (r %.2f m) only the laser sees at %s (world)",
