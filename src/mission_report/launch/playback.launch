@@ -1,7 +1,8 @@
 <launch>
   <!-- Replays a mission bag (record:=true) into rviz: roslaunch mission_report playback.launch bag:=/path/to/run.bag
        The bag's /clock drives sim time; TF, scan, map, markers and plans come from the bag; the camera preview is
-       decoded back onto /xtion/rgb/image_raw (half size) for rviz's camera panel. -->
+       decoded back onto /xtion/rgb/image_raw (half size), as a live camera; rviz.launch decodes it for its
+       camera panel as during a live mission. -->
   <arg name="bag"/>
   <arg name="rate" default="1.0"/>        <!-- playback speed factor -->
   <arg name="start" default="0"/>         <!-- s into the bag -->

@@ -38,6 +38,8 @@
     <arg name="localization" value="$(arg localization)"/>
     <arg name="world_file" value="$(arg world_file)"/>
     <arg name="layout" value="$(arg layout)"/>
+    <!-- rviz's panels show the frames the mission renders anyway, so watching does not slow the simulation -->
+    <arg name="image_wakes_camera" value="$(eval not arg('rviz'))"/>
   </include>
   <include file="$(find tiago_moveit_config)/launch/move_group.launch"/>
 

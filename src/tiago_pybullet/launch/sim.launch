@@ -19,12 +19,16 @@
   <!-- true: laser localisation (move_base_lite's localizer, amcl's stand-in) owns map -> odom; false: map -> odom
        is the identity, i.e. the robot trusts its odometry -->
   <arg name="localization" default="false"/>
+  <!-- false when only a viewer (rviz) looks at the detector's image: see apriltag_ros continuous_detection.launch -->
+  <arg name="image_wakes_camera" default="true"/>
 
   <include file="$(find tiago_pybullet)/launch/simulation.launch" pass_all_args="true"/>
   <node name="human_node" pkg="tiago_iaslab_simulation" type="human_node" output="screen">
     <param name="seed" value="$(arg seed)"/>
   </node>
-  <include file="$(find apriltag_ros)/launch/continuous_detection.launch"/>
+  <include file="$(find apriltag_ros)/launch/continuous_detection.launch">
+    <arg name="image_wakes_camera" value="$(arg image_wakes_camera)"/>
+  </include>
   <include file="$(find move_base_lite)/launch/navigation.launch">
     <arg name="localization" value="$(arg localization)"/>
   </include>

@@ -1,8 +1,10 @@
 """The continuous detector node's ROS side: camera in, AprilTagDetectionArray / TF / annotated image out.
 
-It subscribes to the camera (``image_raw`` + ``camera_info``) only while ``/tag_detections`` or
-``/tag_detections_image`` has a subscriber, because the simulation renders frames only while someone
-listens and rendering is the expensive part. Detection itself is :class:`apriltag_ros.detector.TagDetector`.
+It subscribes to the camera (``image_raw`` + ``camera_info``) only while ``/tag_detections`` has a subscriber, or
+``/tag_detections_image`` has one and ``image_wakes_camera`` is true, because the simulation renders frames only
+while someone listens and rendering is the expensive part. With ``image_wakes_camera`` false a viewer of the
+annotated image (rviz watching a mission) sees the frames detected for others and costs no rendering of its own.
+Detection itself is :class:`apriltag_ros.detector.TagDetector`.
 """
 import threading
 
@@ -49,11 +51,13 @@ class ContinuousDetector:
     :param image_topic: the image topic (any encoding cv_bridge converts to rgb8).
     :param info_topic: the CameraInfo topic (K, D of that image).
     :param publish_tf: broadcast ``tag_<id>`` (the tag's name) from the image frame.
+    :param image_wakes_camera: whether a subscriber of the annotated image alone switches the camera on.
     """
 
-    def __init__(self, detector, image_topic, info_topic, publish_tf=True):
+    def __init__(self, detector, image_topic, info_topic, publish_tf=True, image_wakes_camera=True):
         self.detector = detector
         self.image_topic = image_topic
+        self.image_wakes_camera = image_wakes_camera
         self.info_topic = info_topic
         self.publish_tf = publish_tf
         self._bridge = CvBridge()
@@ -81,7 +85,8 @@ class ContinuousDetector:
                 self._update_subscription()
 
     def _wanted(self):
-        return self.detections_pub.get_num_connections() > 0 or self.image_pub.get_num_connections() > 0
+        return (self.detections_pub.get_num_connections() > 0
+                or (self.image_wakes_camera and self.image_pub.get_num_connections() > 0))
 
     def _update_subscription(self):
         """Subscribe to the camera when an output has listeners, unsubscribe when none is left."""
