@@ -22,6 +22,7 @@ from node_a_mission.report_paths import report_paths
 
 LAUNCH_ARGS = {"gui": "bool", "rviz": "bool", "seed": "int", "place_mode": ("fixed", "laser"), "rtf": "float",
                "record": "bool", "report": "path", "world_file": "path", "localization": "bool",
+               "layout": ("course", "random"),
                # fault injection (sim/README.md), validated again by sim_node
                "laser_noise": "float", "camera_drop_rate": "float", "tag_jitter": "float", "laser_spurious": "int",
                "grasp_slip_prob": "float", "odom_drift": "float"}
@@ -122,7 +123,7 @@ def run(argv=None):
         prog="run_mission", description="Run the TIAGo pick-and-place mission headless; exit 0 when every object "
         "is placed, non-zero with a one-line reason otherwise.",
         epilog="launch arguments (name:=value): gui, rviz, seed, place_mode (fixed|laser), rtf, record, report, "
-        "world_file, localization (true|false), and the faults laser_noise, camera_drop_rate, tag_jitter, "
+        "world_file, layout (course|random), localization (true|false), and the faults laser_noise, camera_drop_rate, tag_jitter, "
         "laser_spurious, grasp_slip_prob, odom_drift")
     parser.add_argument("args", nargs="*", help="mission.launch arguments as name:=value")
     parser.add_argument("--timeout", type=float, default=1800.0, help="wall seconds before giving up (1800)")
