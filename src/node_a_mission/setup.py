@@ -2,4 +2,4 @@
 from setuptools import setup
 from catkin_pkg.python_setup import generate_distutils_setup
 
-setup(**generate_distutils_setup(packages=["node_a_mission"], package_dir={"": "src"}))
+setup(**generate_distutils_setup(packages=["node_a_mission", "node_a_mission.adapters"], package_dir={"": "src"}))

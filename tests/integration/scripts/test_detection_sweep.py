@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Integration: Node A's head sweep (Mission._look) against the simulation, the real detector and Node B."""
+"""Integration: Node A's head sweep (TableViews.look) against the simulation, the real detector and Node B."""
 import dataclasses
 import math
 import unittest
@@ -17,27 +17,28 @@ class TestDetectionSweep(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         rospy.init_node("test_detection_sweep")
-        cls.mission = mission_for(1, ["detection"])     # only what _look needs
+        cls.mission = mission_for(1, ["detector"])     # only what the table views need
         place_robot_map(*T0)
         rospy.sleep(1.0)
 
     def test_1_seen_normally_no_sweep(self):
-        det, reachable = self.mission._look(1, "T0")
-        self.assertTrue(det is not None and det.found and reachable, det)
+        look = self.mission.views.look(1, "T0")
+        self.assertTrue(look.seen and look.reachable, look)
         self.assertEqual(self.mission.report.outcomes[1].retries["detection"], 0)
 
     def test_2_head_too_high_is_swept_back_to_the_target(self):
-        normal = self.mission.cfg
+        views = self.mission.views
+        normal = views.cfg
         # looking over the table (ID 1 out of the frame), then swept back to tilt -0.20, then -0.55
-        self.mission.cfg = dataclasses.replace(normal, head_table=(0.0, 0.15),
-                                               detection_sweep=[(0.0, 0.0), (0.0, -0.35), (0.0, -0.70)])
+        views.cfg = dataclasses.replace(normal, head_table=(0.0, 0.15),
+                                        detection_sweep=[(0.0, 0.0), (0.0, -0.35), (0.0, -0.70)])
         try:
-            det, reachable = self.mission._look(1, "T0")
+            look = views.look(1, "T0")
         finally:
-            self.mission.cfg = normal
+            views.cfg = normal
         used = self.mission.report.outcomes[1].retries["detection"]
-        self.assertTrue(det is not None and det.found, "not found after %d sweep steps" % used)
-        self.assertTrue(reachable)
+        self.assertTrue(look.seen, "not found after %d sweep steps" % used)
+        self.assertTrue(look.reachable)
         self.assertGreaterEqual(used, 1)
         self.assertLessEqual(used, 3)
         sweeps = [p.stage for p in self.mission.report.phases if p.stage.startswith("detect at T0 (sweep")]
@@ -46,8 +47,8 @@ class TestDetectionSweep(unittest.TestCase):
 
     def test_3_never_seen_target_at_a_middle_side_is_not_swept_for(self):
         before = self.mission.report.outcomes[1].retries["detection"]
-        det, _ = self.mission._look(2, "T0")      # the triangle, never seen before, from the first side
-        self.assertTrue(det is not None and not det.found, "ID 2 is visible from T0: %s" % det)
+        look = self.mission.views.look(2, "T0")      # the triangle, never seen before, from the first side
+        self.assertTrue(look.view is not None and not look.seen, "ID 2 is visible from T0: %s" % look)
         self.assertEqual(self.mission.report.outcomes[1].retries["detection"], before)
 
 

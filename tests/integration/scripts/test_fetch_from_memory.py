@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Integration: Node A's second round for an object no side saw within reach (Mission._fetch against the
+"""Integration: Node A's second round for an object no side saw within reach (Fetch.fetch against the
 simulation, the real detector, Nodes B and C, move_base_lite and the navigation server).
 
 The test lays the hexagon on its side where it spawns, 0.70 m ahead of T0, with its tag facing east: T0, which can
@@ -19,12 +19,12 @@ class TestFetchFromMemory(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         rospy.init_node("test_fetch_from_memory")
-        cls.mission = mission_for(1, ["move_detect", "detection", "manipulation"])
+        cls.mission = mission_for(1, ["navigation", "detector", "manipulator"])
 
     def test_hexagon_seen_only_out_of_reach_is_picked_where_it_was_seen(self):
         # its spawn place, 0.70 m ahead of T0; the axis and the tag towards map +x (east, T1)
         z_rest = mt.lay_on_side(1, (8.098, -2.653), 0.0)
-        side = self.mission._fetch(1)
+        side = self.mission.fetch.fetch(1)
         self.assertEqual(side, 0, "picked at T%d" % side)
         z = mt.pose_of("Hexagon")[0].position.z
         self.assertGreater(z, z_rest + 0.05, "not held: z %.3f from %.3f" % (z, z_rest))

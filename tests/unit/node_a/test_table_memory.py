@@ -1,7 +1,7 @@
 """Node A's memory of the table: what earlier views saw goes to Node C, except objects a pick has moved since."""
 from geometry_msgs.msg import PointStamped, PoseStamped
 
-from node_a_mission.table_memory import TableMemory
+from node_a_mission.table_memory import ObjectEstimate, TableMemory
 
 
 def seen_at(x, y):
@@ -13,7 +13,7 @@ def seen_at(x, y):
 
 
 def xy(entries):
-    return [(tag_id, pose.pose.position.x, pose.pose.position.y, size) for tag_id, pose, size, _ in entries]
+    return [(s.tag_id, s.pose.pose.position.x, s.pose.pose.position.y, s.size) for s in entries]
 
 
 def test_tags_seen_earlier_but_not_in_this_view_are_returned_obstacles_and_objects_alike():
@@ -36,10 +36,10 @@ def test_a_picked_object_is_forgotten_until_it_is_seen_again():
     memory.remember(1, seen_at(8.1, -2.65), 0.026)
     memory.remember(7, seen_at(8.4, -2.6), 0.04)
     memory.forget(1)
-    assert [e[0] for e in memory.not_in([])] == [7]
+    assert [s.tag_id for s in memory.not_in([])] == [7]
     memory.forget(1)                                   # forgetting twice (a second failed attempt) is harmless
     memory.remember(1, seen_at(8.0, -2.7), 0.026)
-    assert [e[0] for e in memory.not_in([])] == [1, 7]
+    assert [s.tag_id for s in memory.not_in([])] == [1, 7]
 
 
 def test_last_says_where_a_tag_was_last_seen_until_it_is_forgotten():
@@ -47,8 +47,9 @@ def test_last_says_where_a_tag_was_last_seen_until_it_is_forgotten():
     assert memory.last(1) is None
     memory.remember(1, seen_at(8.1, -2.65), 0.026)
     memory.remember(1, seen_at(8.17, -2.66), 0.026)   # seen again from another side
-    pose, size, viewpoint = memory.last(1)
-    assert (pose.pose.position.x, pose.pose.position.y, size, viewpoint) == (8.17, -2.66, 0.026, None)
+    last = memory.last(1)
+    assert (last.pose.pose.position.x, last.pose.pose.position.y, last.size, last.viewpoint) == (8.17, -2.66, 0.026,
+                                                                                                None)
     memory.forget(1)
     assert memory.last(1) is None
 
@@ -60,5 +61,14 @@ def test_where_the_camera_saw_a_tag_from_is_kept_with_it():
     camera_at_t1.point.x, camera_at_t1.point.y, camera_at_t1.point.z = 8.9, -2.98, 1.15
     memory.remember(1, seen_at(8.1, -2.65), 0.026, camera_at_t1)
     memory.remember(7, seen_at(8.4, -2.6), 0.04)
-    assert [(e[0], e[3]) for e in memory.not_in([])] == [(1, camera_at_t1), (7, None)]
-    assert memory.last(1)[2] is camera_at_t1
+    assert [(s.tag_id, s.viewpoint) for s in memory.not_in([])] == [(1, camera_at_t1), (7, None)]
+    assert memory.last(1).viewpoint is camera_at_t1
+
+
+def test_a_mission_objects_estimate_outlives_its_pick_obstacles_have_none():
+    memory = TableMemory(object_ids=[1, 2, 3])
+    memory.remember(1, seen_at(8.1, -2.65), 0.026)
+    memory.remember(7, seen_at(8.4, -2.6), 0.04)
+    memory.forget(1)
+    assert memory.estimate(1) == ObjectEstimate(8.1, -2.65) and memory.estimate(1).xy == (8.1, -2.65)
+    assert memory.estimate(7) is None and memory.estimate(2) is None

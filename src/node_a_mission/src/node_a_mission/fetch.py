@@ -1,0 +1,97 @@
+"""Fetching one object: round the table side by side until it is picked, and a second round for an object that
+only an unreachable side saw (it is then picked where that view saw it)."""
+import rospy
+
+from node_a_mission import waypoints
+from node_a_mission.adapters.detection import TagView
+from node_a_mission.adapters.manipulation import collisions_goal
+from node_a_mission.errors import FrameUnknown, ObjectFailed
+from node_a_mission.reach import in_reach
+from node_a_mission.table_views import Look
+
+
+class Fetch:
+    """:param route: :class:`~node_a_mission.route.Route`. :param views:
+    :class:`~node_a_mission.table_views.TableViews`. :param picker: :class:`~node_a_mission.pick.Picker`.
+    :param manipulator, frames: the adapters (or fakes). :param memory, log, cfg: the mission's TableMemory,
+    MissionLog and MissionSettings."""
+
+    def __init__(self, route, views, picker, manipulator, frames, memory, log, cfg):
+        self.route, self.sides = route, route.sides
+        self.views, self.picker = views, picker
+        self.manipulator, self.frames = manipulator, frames
+        self.memory, self.log, self.cfg = memory, log, cfg
+
+    def fetch(self, object_id, from_memory=False):
+        """Go round the table from S0 until the object is picked; return the table side index (the robot is there).
+
+        Each side is looked at; the target seen within reach is picked, else Node C gets the view's collision
+        objects. The sides before the first one that can reach where the object was seen are passed
+        (:meth:`~node_a_mission.side_order.SideOrder.first_side`). When no side had it in view within reach but a
+        view saw it (its tag facing away from the side that can reach it), the robot goes round once more
+        (``from_memory``) and picks it where it was last seen, if it is still not in view there; the fingers say
+        whether it was there (test_fetch_policy).
+        :raises ObjectFailed: not picked at any side.
+        """
+        at, n = "S0", self.sides.n_sides
+        first = self._first_side(object_id)
+        for side in range(n):
+            names = self.sides.legs_to(at, side)
+            if side < first:
+                self.route.moves(object_id, names)
+                at = names[-1]
+                continue
+            at = waypoints.table_name(side)
+            self.route.moves(object_id, names + [at])
+            self.route.side = side
+            if self._at_side(object_id, at, side == n - 1, from_memory):
+                return side
+        if not from_memory and self._reaching_side_of_memory(object_id) is not None:
+            rospy.logwarn("node_a: [ID %d] not seen within reach at any of the %d table sides, but seen from one of "
+                          "them: going round once more to pick it where it was seen", object_id, n)
+            self.route.leave_table(object_id)
+            return self.fetch(object_id, from_memory=True)
+        raise ObjectFailed("ID %d was not seen within reach at any of the %d table sides%s"
+                           % (object_id, n, " (twice round)" if from_memory else ""))
+
+    def _first_side(self, object_id):
+        first = self.sides.first_side(self.memory.estimate(object_id))
+        if first:
+            rospy.loginfo("node_a: [ID %d] seen before within reach of %s: passing %s without a look", object_id,
+                          waypoints.table_name(first), ", ".join(waypoints.table_name(i) for i in range(first)))
+        return first
+
+    def _at_side(self, object_id, where, last_side, from_memory):
+        """Look at table side ``where`` and pick the target when it is within reach; True when it is held."""
+        look = self.views.look(object_id, where, last_side=last_side)
+        if from_memory and not look.reachable and not look.seen and self._remembered_in_reach(object_id):
+            self.log.retry("detection", "ID %d not in view at %s, but an earlier view saw it within reach of here: "
+                           "picking it where that view saw it", object_id, where)
+            look = Look(look.view or TagView(), True)
+        if look.reachable and self.picker.pick_here(object_id, where, look):
+            return True
+        if look.view is not None:
+            self.manipulator.manipulate(object_id, collisions_goal(object_id, look.view),
+                                        "collision objects at %s" % where)
+        return False
+
+    def _remembered_in_reach(self, object_id):
+        """Is the target's last remembered tag pose (from any earlier view) within reach of where the robot is?"""
+        last = self.memory.last(object_id)
+        if last is None:
+            return False
+        try:
+            p = self.frames.now_in_base(last.pose).pose.position
+        except FrameUnknown as err:
+            rospy.logwarn("node_a: [ID %d] cannot bring its remembered pose into base_footprint (%s)", object_id, err)
+            return False
+        r = self.cfg.reach
+        return in_reach(p.x, p.y, r.min_x, r.max_x, r.max_abs_y)
+
+    def _reaching_side_of_memory(self, object_id):
+        """Index of the first table side whose reach box holds the target's last remembered pose, or None."""
+        last = self.memory.last(object_id)
+        if last is None:
+            return None
+        p = last.pose.pose.position
+        return self.sides.reaching_side((p.x, p.y), margin=0.0)

@@ -1,0 +1,138 @@
+"""Picking at a table side: the pick goal with what earlier views saw, the retry rules after a failed pick or a
+slip, and the base's step beside the table when the arm could not plan or reach the grasp."""
+import math
+
+import rospy
+
+from node_a_mission import recovery
+from node_a_mission.adapters.manipulation import pick_goal
+from node_a_mission.errors import FrameUnknown, MissionError, ObjectFailed, Slipped
+from node_a_mission.holding import check_holding
+from node_a_mission.reach import reposition_pose
+
+REMEMBERED_RANGE = 1.3   # m from the robot: remembered tags farther than this are beyond the arm's sweep
+
+
+class Picker:
+    """:param manipulator, fingers, frames: the adapters (or fakes). :param views:
+    :class:`~node_a_mission.table_views.TableViews` (the look after a failed pick). :param route:
+    :class:`~node_a_mission.route.Route` (the reposition step). :param memory, log, cfg: the mission's
+    TableMemory, MissionLog and MissionSettings."""
+
+    def __init__(self, manipulator, fingers, frames, views, route, memory, log, cfg):
+        self.manipulator, self.fingers, self.frames = manipulator, fingers, frames
+        self.views, self.route = views, route
+        self.memory, self.log, self.cfg = memory, log, cfg
+
+    def pick_here(self, object_id, where, look):
+        """Pick the object seen within reach at table side ``where`` (``look``), retrying as the config allows.
+
+        A pick that fails at a retry stage (``pick_retry_stages``), or succeeds but leaves the fingers closed on
+        nothing (a slip), is followed by a new look and, when the target is still within reach, another pick; after
+        a failure at a ``reposition.stages`` stage the base steps once first (test_pick_policy).
+        :returns: True when held; False when the target is no longer within reach here (try the next side).
+        :raises ObjectFailed: out of attempts, or a failure a retry would not fix.
+        """
+        max_attempts = self.cfg.max_pick_attempts
+        repositioned = False
+        for attempt in range(1, max_attempts + 1):
+            stage = self._attempt(object_id, where, look, attempt)
+            if stage is None:
+                return True
+            look = self.views.look(object_id, where)
+            if look.reachable and not repositioned and stage in self.cfg.reposition.stages:
+                repositioned = self._reposition(object_id, where)
+                if repositioned:
+                    look = self.views.look(object_id, where)
+            if not look.reachable:
+                rospy.logwarn("node_a: [ID %d] after the failed pick the target is not within reach at %s: "
+                              "going on to the next side", object_id, where)
+                return False
+        raise ObjectFailed("pick of ID %d at %s: %d attempts used" % (object_id, where, max_attempts))
+
+    def _attempt(self, object_id, where, look, attempt):
+        """One pick; None when the object is held, else Node C's failed stage ("" after a slip) when another
+        attempt is allowed. :raises ObjectFailed: when it is not."""
+        max_attempts = self.cfg.max_pick_attempts
+        outcome = self.manipulator.manipulate(object_id, self.goal(object_id, look.view),
+                                              "pick at %s (attempt %d/%d)" % (where, attempt, max_attempts),
+                                              check=False)
+        self.memory.forget(object_id)   # held, or dropped where a new look will see it
+        if outcome.ok:
+            try:
+                check_holding(self.fingers, object_id, "after the pick at %s" % where)
+                self.log.outcome(object_id).picked_at = where
+                return None
+            except Slipped as err:
+                if attempt >= max_attempts:
+                    raise ObjectFailed("%s; no pick attempts left (%d)" % (err, max_attempts))
+                self.log.retry("slip_recovered", "%s: re-detecting at %s to pick it again", err, where)
+                return ""
+        stage = self.manipulator.failed_stage(outcome)
+        if not recovery.pick_retry_allowed(stage, attempt, max_attempts, self.cfg.pick_retry_stages):
+            raise ObjectFailed("pick of ID %d at %s failed at stage %s after %d attempt(s): %s"
+                               % (object_id, where, stage or "?", attempt, outcome.text))
+        # verify_grasp: Node C saw the fingers close on nothing after the close or the lift (a slip)
+        self.log.retry("slip_recovered" if stage == "verify_grasp" else "pick",
+                       "pick at %s failed at stage %s (%s): re-detecting, attempt %d/%d next",
+                       where, stage, outcome.text, attempt + 1, max_attempts)
+        return stage
+
+    def goal(self, object_id, view):
+        """The pick goal: this view's tags plus those seen from earlier views but not in this one (obstacles, and
+        mission objects not picked since) within :data:`REMEMBERED_RANGE`, in base_footprint where they were seen
+        and from where. The viewpoints are empty (Node C takes the camera's place now) when one is unknown."""
+        ids, sizes, poses = list(view.ids), list(view.sizes), list(view.poses)
+        viewpoints = [self.frames.camera_point("base_footprint", poses[0].header.stamp) if poses else None] * len(poses)
+        added = []
+        for seen in self.memory.not_in(ids):
+            try:
+                base = self.frames.now_in_base(seen.pose)
+                seen_from = None if seen.viewpoint is None else self.frames.now_in_base(seen.viewpoint)
+            except FrameUnknown as err:
+                rospy.logwarn("node_a: cannot bring tag %d into base_footprint (%s)", seen.tag_id, err)
+                continue
+            if math.hypot(base.pose.position.x, base.pose.position.y) > REMEMBERED_RANGE:
+                continue
+            ids.append(seen.tag_id)
+            sizes.append(seen.size)
+            poses.append(base)
+            viewpoints.append(seen_from)
+            added.append(seen.tag_id)
+        if added:
+            rospy.loginfo("node_a: tags %s not in this view, seen from earlier ones, go to Node C too", added)
+        return pick_goal(object_id, ids, sizes, poses, [] if None in viewpoints else viewpoints)
+
+    def _reposition(self, object_id, where):
+        """Step the base so that the target lies where the arm picks best (``reposition.spot``,
+        :func:`~node_a_mission.reach.reposition_pose`), as a person steps closer: the reach box is only a box, and
+        an object near its far edge can be outside the arm's workspace from the waypoint. Once per side visit; a
+        drive that fails leaves the robot where it stopped, and the pick goes on from there.
+
+        :returns: True when the base was driven to the new pose.
+        """
+        r = self.cfg.reposition
+        estimate = self.memory.estimate(object_id)
+        if estimate is None:      # its map position was not kept (a TF failure, logged)
+            return False
+        try:
+            base = self.frames.base_pose()
+        except FrameUnknown as err:
+            rospy.logwarn("node_a: [ID %d] no reposition at %s: %s", object_id, where, err)
+            return False
+        pose = reposition_pose(base, estimate.xy, r.spot, r.min_shift, r.max_shift)
+        if pose is None:
+            rospy.loginfo("node_a: [ID %d] no reposition at %s: the base is within %.2f m of where the target lies "
+                          "at the arm's pick spot, or more than %.2f m away", object_id, where, r.min_shift,
+                          r.max_shift)
+            return False
+        self.log.retry("reposition", "the target at %s lies off the arm's pick spot %s: stepping the base %.2f m to "
+                       "(%.3f, %.3f)", where, list(r.spot), math.hypot(pose[0] - base[0], pose[1] - base[1]),
+                       pose[0], pose[1])
+        with self.log.phase(object_id, "reposition at %s" % where, "navigation") as ph:
+            try:
+                self.route.go(pose, "%s (repositioned)" % where)
+            except MissionError as err:
+                ph.ok, ph.detail = False, str(err)
+                return False
+        return True
