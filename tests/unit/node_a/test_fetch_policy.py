@@ -1,0 +1,73 @@
+"""Node A's fetch (fetch.Fetch) round the course's table: side by side until the target is seen within reach and
+picked, the sides passed for an object seen before, and the second round that picks an object where an earlier
+view saw it when its tag faces away from the side that can reach it."""
+import pytest
+from node_a_fakes import (FakeFingers, FakeFrames, FakeHead, FakeManipulator, FakeNavigation, WorldDetector, log_for,
+                          settings, stamped)
+
+from node_a_mission import waypoints
+from node_a_mission.errors import ObjectFailed
+from node_a_mission.fetch import Fetch
+from node_a_mission.pick import Picker
+from node_a_mission.route import Route
+from node_a_mission.side_order import SideOrder
+from node_a_mission.table_memory import TableMemory
+from node_a_mission.table_views import TableViews
+
+CFG = settings()
+HEXAGON, TRIANGLE = (8.10, -2.65), (7.77, -3.34)     # 0.70 m ahead of T0, 0.64 m ahead of T2
+
+
+class Bench:
+    def __init__(self, objects, hidden=None, memory=None):
+        self.log = log_for(1, 2)
+        self.frames = FakeFrames(waypoints.from_settings(CFG).pose("S0"))
+        self.memory = memory or TableMemory([1, 2, 3])
+        self.navigation = FakeNavigation(self.frames)
+        self.detector = WorldDetector(self.frames, objects, hidden)
+        self.manipulator = FakeManipulator(world=self.detector)
+        sides = SideOrder(waypoints.from_settings(CFG), CFG.reach, CFG.skip_known_sides, CFG.reverse_sides)
+        self.route = Route(self.navigation, sides, self.log, CFG.max_navigation_attempts)
+        views = TableViews(FakeHead(), self.detector, self.frames, self.memory, self.log, CFG)
+        picker = Picker(self.manipulator, FakeFingers(), self.frames, views, self.route, self.memory, self.log, CFG)
+        self.fetch = Fetch(self.route, views, picker, self.manipulator, self.frames, self.memory, self.log, CFG)
+
+    def sides_looked_at(self):
+        return sorted({at for at in self.detector.looks_at() if at})
+
+
+def test_the_sides_are_looked_at_in_turn_until_the_target_is_within_reach():
+    b = Bench({1: HEXAGON, 2: TRIANGLE})
+    b.log.current = 2
+    assert b.fetch.fetch(2) == 2
+    assert b.sides_looked_at() == ["T0", "T1", "T2"]
+    assert b.manipulator.labels() == ["collision objects at T0", "collision objects at T1", "pick at T2 (attempt 1/3)"]
+    assert b.route.side == 2 and b.log.outcome(2).picked_at == "T2"
+
+
+def test_an_object_seen_before_within_reach_of_a_later_side_is_fetched_straight_from_there():
+    memory = TableMemory([1, 2, 3])
+    memory.remember(2, stamped(*TRIANGLE, frame="map"), 0.04)   # seen from T0 while fetching the hexagon
+    b = Bench({2: TRIANGLE}, memory=memory)
+    b.log.current = 2
+    assert b.fetch.fetch(2) == 2
+    assert b.sides_looked_at() == ["T2"]
+    assert b.navigation.names() == ["S1", "S2", "T2"]           # T0 and T1 passed by the safe waypoints
+
+
+def test_an_object_only_seen_out_of_reach_is_picked_in_a_second_round_where_it_was_seen():
+    b = Bench({1: HEXAGON, 2: TRIANGLE}, hidden={1: {"T0"}})    # lying on its side, its tag facing away from T0
+    assert b.fetch.fetch(1) == 0
+    assert b.log.outcome(1).picked_at == "T0"
+    assert b.log.outcome(1).retries["detection"] >= 1           # the look at T0 that did not see it
+    pick = [g for label, g in b.manipulator.goals if label.startswith("pick")]
+    assert len(pick) == 1 and 1 in list(pick[0].ids)            # the remembered pose goes to Node C
+    looks_at_t0 = [p.stage for p in b.log.report.phases if p.stage == "detect at T0"]
+    assert len(looks_at_t0) == 2
+
+
+def test_an_object_no_side_sees_fails_after_one_round():
+    b = Bench({2: TRIANGLE})
+    with pytest.raises(ObjectFailed, match="not seen within reach at any of the 4 table sides$"):
+        b.fetch.fetch(1)
+    assert b.sides_looked_at() == ["T0", "T1", "T2"] and b.route.side == 3   # T3 is reached by a cmd_vel turn
