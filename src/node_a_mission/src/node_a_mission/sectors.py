@@ -41,8 +41,8 @@ def closest_sector(image, colour, n_sectors=3):
 
 def margin(distances):
     """How much closer the closest sector is than the next one (same units as the distances): a small margin means
-    the frame did not show the three cylinders as they stand (in the bench's frames the margin is 17-39 for the
-    right sector; it was 2-3 in the two frames that showed them otherwise, one of which chose the wrong cylinder)."""
+    the frame did not show the three cylinders as they stand (the threshold is ``sector_min_margin``; how it was
+    found: docs/decisions.md)."""
     d = np.sort(np.asarray(distances, dtype=float).reshape(-1))
     if d.size < 2:
         raise ValueError("a margin needs at least two sector distances, got %d" % d.size)
