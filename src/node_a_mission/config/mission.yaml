@@ -46,8 +46,10 @@ head_move_time: 1.0
 # Head [pan, tilt] (rad) at the cylinder landmark: the three cylinders across the frame.
 head_cylinders: [0.0, -0.35]
 
-# A detected target inside this box of base_footprint (m) is pickable from where the robot stands.
-reach: {min_x: 0.30, max_x: 0.80, max_abs_y: 0.20}
+# A detected target inside this box of base_footprint (m) is pickable from where the robot stands. A target seen
+# within the box's depth but beside it, at most max_side_step to the side, is brought straight ahead by a step of
+# the base along the table side first (the table's corners are 0.46 m from a side's middle).
+reach: {min_x: 0.30, max_x: 0.80, max_abs_y: 0.20, max_side_step: 0.35}
 
 # Where the robot looks at the cylinders [x, y, yaw]: north of them facing south, 1.95 m from their axes, so the
 # image's sectors left to right are the cylinders by decreasing map x.

@@ -71,3 +71,15 @@ def test_an_object_no_side_sees_fails_after_one_round():
     with pytest.raises(ObjectFailed, match="not seen within reach at any of the 4 table sides$"):
         b.fetch.fetch(1)
     assert b.sides_looked_at() == ["T0", "T1", "T2"] and b.route.side == 3   # T3 is reached by a cmd_vel turn
+
+
+def test_an_object_beside_the_reach_box_is_picked_after_a_step_along_the_side():
+    t0 = FakeFrames(waypoints.from_settings(CFG).pose("T0"))
+    beside = tuple(float(v) for v in t0.base_to_map(0.65, -0.32))   # near T0's corner, 0.32 m to its right
+    b = Bench({1: beside})
+    assert b.fetch.fetch(1) == 0
+    assert "T0 (stepped beside)" in b.navigation.names()
+    assert b.manipulator.labels() == ["pick at T0 (attempt 1/3)"]
+    bx, by = b.frames.map_to_base(*beside)                           # picked from straight ahead
+    assert abs(by) < 0.01 and bx == pytest.approx(0.65)
+    assert any(p.stage == "step beside T0" for p in b.log.report.phases)

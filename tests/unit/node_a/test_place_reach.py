@@ -4,7 +4,7 @@ import math
 import pytest
 
 from node_a_mission.place import docking_pose, place_point
-from node_a_mission.reach import in_reach, reposition_pose
+from node_a_mission.reach import in_reach, reposition_pose, side_step
 
 
 def test_docking_faces_the_cylinder_at_the_standoff():
@@ -60,3 +60,22 @@ def test_reposition_puts_the_target_at_the_pick_spot():
                                          ((8.10, -3.00), "0.37 m: too far a step")])
 def test_no_reposition_for_a_small_or_large_step(target, why):
     assert reposition_pose((8.10, -2.01, math.radians(-90)), target, (0.62, 0.0), 0.06, 0.2) is None, why
+
+
+REACH = (0.30, 0.80, 0.20)
+
+
+def test_a_side_step_brings_a_target_beside_the_box_straight_ahead():
+    base = (2.0, 1.0, math.pi / 2)                      # facing +y in map: the base's y axis is map -x
+    x, y, yaw = side_step(base, (0.6, 0.3), *REACH, max_step=0.35)
+    assert (x, y, yaw) == pytest.approx((1.7, 1.0, math.pi / 2))
+    # from there the target (map (1.7, 1.6)) lies 0.6 m straight ahead
+    assert side_step((x, y, yaw), (0.6, 0.0), *REACH, max_step=0.35) is None
+
+
+@pytest.mark.parametrize("target", [(0.6, 0.1),        # already in reach
+                                    (0.9, 0.3),        # beyond the box's depth: another side faces it
+                                    (0.2, 0.3),        # too near
+                                    (0.6, -0.4)])      # more than the largest step to the side
+def test_no_side_step_when_it_would_not_help(target):
+    assert side_step((0.0, 0.0, 0.0), target, *REACH, max_step=0.35) is None

@@ -8,7 +8,7 @@ from node_a_mission import recovery
 from node_a_mission.adapters.manipulation import pick_goal
 from node_a_mission.errors import FrameUnknown, MissionError, ObjectFailed, Slipped
 from node_a_mission.holding import check_holding
-from node_a_mission.reach import reposition_pose
+from node_a_mission.reach import reposition_pose, side_step
 
 REMEMBERED_RANGE = 1.3   # m from the robot: remembered tags farther than this are beyond the arm's sweep
 
@@ -49,6 +49,33 @@ class Picker:
                               "going on to the next side", object_id, where)
                 return False
         raise ObjectFailed("pick of ID %d at %s: %d attempts used" % (object_id, where, max_attempts))
+
+    def step_into_reach(self, object_id, where, look):
+        """A target in view at this side, within the reach box's depth but beside it: step the base along the side
+        (at most ``reach.max_side_step``) to have it straight ahead, and look again (test_fetch_policy). The
+        waypoint stands at the side's middle while objects lie anywhere along it.
+
+        :returns: the look after the step, or ``look`` when no step applies or the drive failed.
+        """
+        r = self.cfg.reach
+        p = look.view.target_pose.pose.position
+        try:
+            base = self.frames.base_pose()
+        except FrameUnknown as err:
+            rospy.logwarn("node_a: [ID %d] no step beside %s: %s", object_id, where, err)
+            return look
+        pose = side_step(base, (p.x, p.y), r.min_x, r.max_x, r.max_abs_y, r.max_side_step)
+        if pose is None:
+            return look
+        rospy.loginfo("node_a: [ID %d] seen %.2f m to the side at %s: stepping the base along the side to "
+                      "(%.3f, %.3f)", object_id, p.y, where, pose[0], pose[1])
+        with self.log.phase(object_id, "step beside %s" % where, "navigation") as ph:
+            try:
+                self.route.go(pose, "%s (stepped beside)" % where)
+            except MissionError as err:
+                ph.ok, ph.detail = False, str(err)
+                return look
+        return self.views.look(object_id, where)
 
     def _attempt(self, object_id, where, look, attempt):
         """One pick; None when the object is held, else Node C's failed stage ("" after a slip) when another

@@ -42,3 +42,15 @@ def reposition_pose(base, target, spot, min_shift, max_shift):
     if not min_shift <= math.hypot(nx - x, ny - y) <= max_shift:
         return None
     return nx, ny, yaw
+
+
+def side_step(base, target_in_base, min_x, max_x, max_abs_y, max_step):
+    """Where the base should stand (x, y, yaw in map, same yaw) to have a target seen at ``target_in_base`` (x, y
+    in base_footprint) straight ahead, moving only along its own y axis (along the table side it faces), or None:
+    when the target is already in the reach box, lies nearer or farther than the box (a step sideways does not
+    help), or more than ``max_step`` m to the side."""
+    tx, ty = target_in_base
+    if in_reach(tx, ty, min_x, max_x, max_abs_y) or not min_x <= tx <= max_x or abs(ty) > max_step:
+        return None
+    x, y, yaw = base
+    return x - math.sin(yaw) * ty, y + math.cos(yaw) * ty, yaw

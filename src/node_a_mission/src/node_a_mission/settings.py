@@ -31,6 +31,7 @@ class Reach:
     min_x: float = setting(above=0.0, unit="m")
     max_x: float = setting(above=0.0, unit="m")
     max_abs_y: float = setting(above=0.0, unit="m")
+    max_side_step: float = setting(minimum=0.0, unit="m")   # a target beside the box: step along the side (0: never)
 
 
 @dataclass(frozen=True)
