@@ -1,0 +1,45 @@
+"""The grasp of an object, its approach alternatives and the descent-ready postures."""
+import math
+import pathlib
+import sys
+
+import pytest
+
+from node_c_manipulation.descent_ready import APPROACH_SEEDS, descent_ready, travel_time
+from node_c_manipulation.grasp import Offsets
+from node_c_manipulation.pick_approaches import grasp_kind, pick_alternatives
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+from node_c_fakes import SETTINGS, estimate, setup  # noqa: E402
+
+TOP = Offsets(**vars(SETTINGS.top_offsets))
+
+
+def test_grasp_kinds():
+    assert not grasp_kind(1, False, SETTINGS).top
+    triangle = grasp_kind(2, False, SETTINGS)
+    assert triangle.top and triangle.axis == pytest.approx(math.pi / 2) and not triangle.symmetric
+    assert grasp_kind(3, False, SETTINGS).symmetric
+    lying = grasp_kind(1, True, SETTINGS)
+    assert lying.top and lying.axis == pytest.approx(math.pi / 2)
+
+
+def test_alternatives_raise_the_approach_and_turn_the_fingers():
+    alts = pick_alternatives(grasp_kind(3, False, SETTINGS), estimate(3, 0.05), TOP, [0.0, 0.04])
+    assert [label for label, _ in alts] == ["approach +0 cm", "approach +0 cm, fingers turned", "approach +4 cm",
+                                            "approach +4 cm, fingers turned"]
+    assert alts[2][1]["approach"].position[2] == pytest.approx(alts[0][1]["approach"].position[2] + 0.04)
+    assert alts[2][1]["grasp"] == alts[0][1]["grasp"]
+
+
+def test_travel_time_is_the_slowest_joints():
+    assert travel_time([0.1, 1.0], [0.0, 0.0], [0.05, 2.0]) == pytest.approx(2.0)
+
+
+def test_descent_ready_keeps_postures_whose_descent_is_feasible():
+    ctx, arm, _ = setup(fail={("goal", "cartesian")})
+    alts = pick_alternatives(grasp_kind(3, False, SETTINGS), estimate(3, 0.05), TOP, [0.0])
+    assert descent_ready(arm, alts, 0.95) == []
+    assert [seed for _, op, seed in arm.calls if op == "ik"] == [None, *APPROACH_SEEDS] * 2
+    ctx, arm, _ = setup()
+    assert [k for k, _ in descent_ready(arm, alts, 0.95)] == [0, 1]
