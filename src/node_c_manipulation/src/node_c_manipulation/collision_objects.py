@@ -166,7 +166,7 @@ def release_raise(target_z, held_height, bottom_clearance, support_top_z, suppor
     bottom; its centre goes to ``target_z``. The placing cylinder is over-estimated by ``support_margin`` on top, so a
     release planned ``gap`` above that is collision-free whatever the arm's posture. An object estimated taller than
     it is (its tag seen a few mm high) puts that box lower in the gripper: released at the nominal height, every IK
-    solution had it inside the cylinder (the faults bench, "all" seed 6: NO_IK_SOLUTION for all ten place plans).
+    solution can have it inside the cylinder (node_c.test's cube estimated taller guards this).
     """
     bottom = float(target_z) - float(held_height) / 2.0 + float(bottom_clearance)
     return max(0.0, float(support_top_z) + float(support_margin) + float(gap) - bottom)
