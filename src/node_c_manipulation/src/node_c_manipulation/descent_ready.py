@@ -6,9 +6,11 @@ the Cartesian descent reaches ``min_cartesian_fraction``.
 """
 import numpy as np
 
+from node_c_manipulation.motion_targets import EXTENDED
+
 # Named configurations whose IK seeds give the approach postures tried (besides the current state's): the extended
 # arm the top grasps start from, and the arm raised in front that side grasps reach from.
-APPROACH_SEEDS = ("unfold_arm", "prepare_grasp")
+APPROACH_SEEDS = (EXTENDED, "prepare_grasp")
 
 
 def travel_time(q, now, speeds):

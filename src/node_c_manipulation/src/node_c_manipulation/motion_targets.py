@@ -4,6 +4,9 @@ from typing import Tuple
 
 from node_c_manipulation.grasp import Pose
 
+EXTENDED = "unfold_arm"     # the SRDF's extended arm, where top grasps start
+TUCKED = "home"             # the SRDF's tucked arm, out of the camera's view of the table
+
 
 @dataclass(frozen=True)
 class NamedTarget:

@@ -12,12 +12,10 @@ from node_c_manipulation.collision_objects import object_name
 from node_c_manipulation.descent_ready import descent_ready
 from node_c_manipulation.grasp_verification import slip_behind, verify_held
 from node_c_manipulation.held_object import HeldObject
-from node_c_manipulation.motion_targets import JointTarget
+from node_c_manipulation.motion_targets import EXTENDED, TUCKED, JointTarget
 from node_c_manipulation.outcomes import StageError
 from node_c_manipulation.pick_approaches import grasp_kind, pick_alternatives
 from node_c_manipulation.recovery import abandon_pick
-
-EXTENDED, TUCKED = "unfold_arm", "home"
 
 
 def pick(ctx, tag_id, estimate):

@@ -7,12 +7,12 @@ import rospy
 from node_c_manipulation import grasp
 from node_c_manipulation.collision_objects import CollisionObject, object_name
 from node_c_manipulation.grasp_verification import verify_held
+from node_c_manipulation.motion_targets import EXTENDED, TUCKED
 from node_c_manipulation.outcomes import StageError
 from node_c_manipulation.place_alternatives import place_alternatives, place_candidates, release_lift
 from node_c_manipulation.recovery import release_lost
 from node_c_manipulation.scene_view import place_scene
 
-EXTENDED, TUCKED = "unfold_arm", "home"
 BENT_EXTENDED_ID = 1      # the ID the config's place_extended_id1 (extended, bent clear of a wall) is for
 
 

@@ -4,10 +4,8 @@ waits until the recovery is done; a recovery step that fails is reported and the
 import rospy
 
 from node_c_manipulation.grasp_verification import verify_held
+from node_c_manipulation.motion_targets import TUCKED
 from node_c_manipulation.outcomes import StageError
-
-TUCKED = "home"
-
 
 def let_go(ctx, tag_id, attached):
     """Leave nothing held: open the fingers, and if ``attached`` undo both attachments. Returns problems."""
