@@ -15,7 +15,9 @@
   <exec_depend>moveit_lite</exec_depend>
   <exec_depend>moveit_msgs</exec_depend>
   <exec_depend>node_a_mission</exec_depend>
+  <exec_depend>node_c_manipulation</exec_depend>
   <exec_depend>pick_place_msgs</exec_depend>
+  <exec_depend>ros_support</exec_depend>
   <exec_depend>rosgraph_msgs</exec_depend>
   <exec_depend>roslaunch</exec_depend>
   <exec_depend>rospy</exec_depend>

@@ -2,7 +2,7 @@
 picked, the sides passed for an object seen before, and the second round that picks an object where an earlier
 view saw it when its tag faces away from the side that can reach it."""
 import pytest
-from node_a_fakes import (FakeFingers, FakeFrames, FakeHead, FakeManipulator, FakeNavigation, WorldDetector, log_for,
+from test_common.node_a_fakes import (FakeFingers, FakeFrames, FakeHead, FakeManipulator, FakeNavigation, WorldDetector, log_for,
                           settings, stamped)
 
 from node_a_mission import waypoints

@@ -2,7 +2,7 @@
 locate the cylinder, dock, place; a slip on the way sends the robot back to the table, at most
 max_slip_recoveries times; an object that cannot be placed is given up and the robot goes back to S0."""
 import pytest
-from node_a_fakes import (EMPTY, HOLDING, FakeCamera, FakeFingers, FakeFrames, FakeHead, FakeManipulator,
+from test_common.node_a_fakes import (EMPTY, HOLDING, FakeCamera, FakeFingers, FakeFrames, FakeHead, FakeManipulator,
                           FakeNavigation, WorldDetector, settings)
 
 from node_a_mission import waypoints

@@ -1,6 +1,6 @@
 """Node A's record of its phases and recoveries (mission_log): what the report, the log and the progress lines get."""
 import pytest
-from node_a_fakes import log_for
+from test_common.node_a_fakes import log_for
 
 
 def test_a_phase_is_timed_recorded_and_published_as_a_progress_line():

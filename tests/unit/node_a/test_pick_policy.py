@@ -1,7 +1,7 @@
 """Node A's pick at a table side (pick.Picker): the retry rules after a failed pick or a slip, the base's step
 beside the table after a failure to plan or reach, and what earlier views add to the pick goal."""
 import pytest
-from node_a_fakes import (EMPTY, BrokenFrames, FakeFingers, FakeFrames, FakeHead, FakeManipulator, FakeNavigation,
+from test_common.node_a_fakes import (EMPTY, BrokenFrames, FakeFingers, FakeFrames, FakeHead, FakeManipulator, FakeNavigation,
                           ScriptedDetector, log_for, settings, stamped, view)
 
 from node_a_mission import waypoints

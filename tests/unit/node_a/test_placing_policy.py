@@ -2,7 +2,7 @@
 hard-coded or by the laser (scanned again while fewer than three circles fit), the docking pose and the place
 goal, and a gripper found empty by Node C before placing."""
 import pytest
-from node_a_fakes import (FakeCamera, FakeFrames, FakeHead, FakeManipulator, FakeNavigation, MoveResult, log_for,
+from test_common.node_a_fakes import (FakeCamera, FakeFrames, FakeHead, FakeManipulator, FakeNavigation, MoveResult, log_for,
                           settings)
 
 from node_a_mission import waypoints

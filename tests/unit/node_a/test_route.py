@@ -1,7 +1,7 @@
 """Node A's driving (route.Route, side_order.SideOrder): failed /move_detect goals are sent again up to
 max_navigation_attempts, cmd_vel legs by the west wall, and the way back from a table side by the return-path rule."""
 import pytest
-from node_a_fakes import FakeFrames, FakeNavigation, log_for, settings
+from test_common.node_a_fakes import FakeFrames, FakeNavigation, log_for, settings
 
 from node_a_mission import waypoints
 from node_a_mission.base_motion import MotionError

@@ -1,6 +1,6 @@
 """Node A's looks at a table side (table_views): the glance on a first visit, the table view, and the head sweep
 that tries the configured views in order and stops at the first that sees the target."""
-from node_a_fakes import FakeFrames, FakeHead, ScriptedDetector, log_for, settings, stamped, view
+from test_common.node_a_fakes import FakeFrames, FakeHead, ScriptedDetector, log_for, settings, stamped, view
 
 from node_a_mission.table_memory import TableMemory
 from node_a_mission.table_views import TableViews

@@ -1,13 +1,10 @@
 """Every way a goal ends maps to a terminal state with a stage and a text (node_c_manipulation.goal_outcome)."""
-import pathlib
-import sys
 
 from node_c_manipulation.goal_check import GoalError
 from node_c_manipulation.goal_outcome import ABORTED, PREEMPTED, SUCCEEDED, run_goal
 from node_c_manipulation.outcomes import Preempted, StageError
 
-sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-from node_c_fakes import setup  # noqa: E402
+from test_common.node_c_fakes import setup
 
 
 def ending(exc, stage="lift: executing"):

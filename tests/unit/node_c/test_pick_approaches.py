@@ -1,7 +1,5 @@
 """The grasp of an object, its approach alternatives and the descent-ready postures."""
 import math
-import pathlib
-import sys
 
 import pytest
 
@@ -9,8 +7,7 @@ from node_c_manipulation.descent_ready import APPROACH_SEEDS, descent_ready, tra
 from node_c_manipulation.grasp import Offsets
 from node_c_manipulation.pick_approaches import grasp_kind, pick_alternatives
 
-sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-from node_c_fakes import SETTINGS, estimate, setup  # noqa: E402
+from test_common.node_c_fakes import SETTINGS, estimate, setup
 
 TOP = Offsets(**vars(SETTINGS.top_offsets))
 

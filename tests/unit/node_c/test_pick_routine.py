@@ -1,7 +1,5 @@
 """The pick routine over a scripted fake arm (no ROS master): the report's step order, each step's failure ending
 at its stage with a reason and the robot left safe, slips, and cancels between steps."""
-import pathlib
-import sys
 
 import pytest
 
@@ -9,8 +7,7 @@ from node_c_manipulation.goal_outcome import ABORTED, PREEMPTED, run_goal
 from node_c_manipulation.outcomes import Preempted, StageError
 from node_c_manipulation.pick_routine import pick
 
-sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-from node_c_fakes import estimate, setup  # noqa: E402
+from test_common.node_c_fakes import estimate, setup
 
 CUBE, HEXAGON = 3, 1            # a top grasp and a side grasp
 HEIGHTS = {CUBE: 0.05, HEXAGON: 0.1055}

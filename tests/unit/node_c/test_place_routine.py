@@ -1,7 +1,5 @@
 """The place routine over a scripted fake arm (no ROS master): step order, failures at their stages, a slip found
 before the place, the release height over the cylinder, cancels between steps and unexpected errors."""
-import pathlib
-import sys
 
 import pytest
 
@@ -12,8 +10,7 @@ from node_c_manipulation.grasp import Offsets
 from node_c_manipulation.place_alternatives import place_alternatives, place_candidates, release_lift
 from node_c_manipulation.place_routine import place
 
-sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-from node_c_fakes import SETTINGS, setup  # noqa: E402
+from test_common.node_c_fakes import SETTINGS, setup
 
 CYLINDER_TOP = (0.65, 0.0, 0.69)
 HEXAGON = HeldObject(tag_id=1, height=0.1055, closing=0.0, gap=0.052, size=(0.065, 0.065, 0.0955), top=False,

@@ -1,8 +1,5 @@
 """A scripted stand-in for Node C's ArmAdapter (no ROS master): every call is logged with the stage it was made
 in, motions succeed unless the script fails them, and the fingers close on an object of a given width."""
-import pathlib
-import sys
-
 import rospy
 from geometry_msgs.msg import PoseStamped
 from moveit_msgs.msg import RobotTrajectory
@@ -14,9 +11,8 @@ from node_c_manipulation.progress import Progress
 from node_c_manipulation.routine_context import RoutineContext
 from node_c_manipulation.settings import ManipulationSettings
 from ros_support.settings import parse_settings
+from test_common.packages import package_yaml
 
-sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1]))
-from settings_helpers import package_yaml  # noqa: E402
 
 JOINTS = ["torso_lift_joint"] + ["arm_%d_joint" % i for i in range(1, 8)]
 SETTINGS = parse_settings(ManipulationSettings, package_yaml("node_c_manipulation", "config", "manipulation.yaml"))
