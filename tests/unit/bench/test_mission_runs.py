@@ -29,7 +29,7 @@ def test_retries_are_summed_over_objects_and_absent_without_the_key():
     assert retries(report()) is None
     objs = [{"retries": {"detection": 2, "pick": 1}}, {"retries": {"slip_recovered": 1, "server_resend": 0}}]
     assert retries(report(objects=objs)) == {"detection": 2, "pick": 1, "server_resend": 0, "slip_recovered": 1,
-                                             "navigation": 0, "cylinder_scan": 0}
+                                             "navigation": 0, "cylinder_scan": 0, "reposition": 0}
 
 
 def test_p95_nearest_rank():
