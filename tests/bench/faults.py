@@ -6,17 +6,19 @@ the mission headless for N seeds (0..N-1 by default; one place mode, default las
 (report AND ground truth, as tests/bench/mission.py), the retries Node A's report counts per object ("retries":
 the keys of node_a_mission.recovery.Retries, summed over the objects; "-" when the report has none), and
 the median mission wall time against the fault-free median. Each run is bounded by ``--timeout`` wall seconds
-and counts as a failure when it hits it.
+and counts as a failure when it hits it. The runs are tasks on a LocalCluster (``--workers``, default one per 2
+cores) or on ``--scheduler``'s workers (cluster.py).
 
     python tests/bench/faults.py [--seeds 10] [--first-seed 0] [--faults camera_drop tag_jitter ...] [--mode laser]
-                                 [--timeout 900] [--no-baseline]
+                                 [--timeout 900] [--no-baseline] [--workers N | --scheduler tcp://HOST:8786]
 """
 import argparse
 import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from mission_runs import RETRY_KEYS, median, p95, retries, run_line, run_mission  # noqa: E402
+import cluster  # noqa: E402
+from mission_runs import RETRY_KEYS, median, p95, retries, run_line  # noqa: E402
 
 # mission.launch fault args per scenario: values that a real TIAGo meets or worse
 FAULTS = {
@@ -43,21 +45,23 @@ def main():
     parser.add_argument("--mode", default="laser", choices=["laser", "fixed"])
     parser.add_argument("--timeout", type=float, default=900.0, help="wall s per run, start-up included (900)")
     parser.add_argument("--out", default="/tmp/faults_bench", help="reports, logs and ground truth per run")
+    cluster.add_arguments(parser)
     args = parser.parse_args()
-    if args.seeds < 1 or args.first_seed < 0 or args.timeout <= 0:
-        parser.error("--seeds must be >= 1, --first-seed >= 0 and --timeout > 0")
+    if args.seeds < 1 or args.first_seed < 0 or args.timeout <= 0 or args.workers < 1:
+        parser.error("--seeds and --workers must be >= 1, --first-seed >= 0 and --timeout > 0")
     seeds = range(args.first_seed, args.first_seed + args.seeds)
-    os.makedirs(args.out, exist_ok=True)
     scenarios = ([] if args.no_baseline else ["none"]) + [f for f in args.faults if f != "none"]
     print("faults bench: seeds %d..%d x %s, place_mode %s, timeout %.0f s per run, load average %.1f"
           % (seeds[0], seeds[-1], ", ".join(scenarios), args.mode, args.timeout, os.getloadavg()[0]), flush=True)
-    results = {}
-    for name in scenarios:
-        results[name] = []
-        for seed in seeds:
-            run = run_mission(args.mode, seed, args.out, args.timeout, FAULTS.get(name, {}), tag=name)
-            results[name].append(run)
-            print("%-11s %s" % (name, run_line(run)), flush=True)
+    with cluster.client(args.scheduler, args.workers) as client:
+        futures = {cluster.submit(client, mode=args.mode, seed=seed, out_dir=args.out, timeout=args.timeout,
+                                  faults=FAULTS.get(name, {}), tag=name): (name, seed)
+                   for name in scenarios for seed in seeds}
+        done = {}
+        for future, run in cluster.runs(futures):
+            done[futures[future]] = run
+            print("%-11s %s" % (futures[future][0], run_line(run)), flush=True)
+    results = {name: [done[name, seed] for seed in seeds] for name in scenarios}
     base = median([r.mission["wall"] for r in results.get("none", []) if r.success])
     print("\n%-11s %-9s %8s %8s %10s  retries (sum over runs: %s)" % ("scenario", "success", "wall med", "wall p95",
                                                                       "vs none", " / ".join(RETRY_KEYS)))

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Benchmark: the whole mission headless (rtf 0), N seeds x each place mode, one mission at a time.
+"""Benchmark: the whole mission headless (rtf 0), N seeds x each place mode, one mission per Dask worker at a time.
 
 Prints per run its outcome, and per place mode: success rate (Node A's report says success AND ground truth,
 read by the benchmark only, has all three objects on their cylinders), median and p95 of the mission's sim and
@@ -7,15 +7,19 @@ wall time (report: first phase start to last phase end; the whole run with start
 factor, sim and wall time per phase (navigation, detection, perception = head and camera, Node C's planning and
 execution), and the CPU seconds of each process of the run (what bounds the wall time). A run that does not end
 within ``--timeout`` wall seconds is stopped and counts as a failure.
+The runs are tasks on a LocalCluster (``--workers``, default one per 2 cores) or on ``--scheduler``'s workers
+(cluster.py); logs, reports and ground truth stay in ``--out`` on the worker that ran them.
 
     python tests/bench/mission.py [--seeds 10] [--modes laser fixed] [--timeout 600] [--out /tmp/mission_bench]
+                                  [--workers N | --scheduler tcp://HOST:8786]
 """
 import argparse
 import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from mission_runs import run_line, run_mission, summary  # noqa: E402
+import cluster  # noqa: E402
+from mission_runs import run_line, summary  # noqa: E402
 
 
 def main():
@@ -24,21 +28,22 @@ def main():
     parser.add_argument("--modes", nargs="+", default=["laser", "fixed"], choices=["laser", "fixed"])
     parser.add_argument("--timeout", type=float, default=600.0, help="wall s per run, start-up included (600)")
     parser.add_argument("--out", default="/tmp/mission_bench", help="reports, logs and ground truth per run")
+    cluster.add_arguments(parser)
     args = parser.parse_args()
-    if args.seeds < 1 or args.timeout <= 0:
-        parser.error("--seeds must be >= 1 and --timeout > 0")
-    os.makedirs(args.out, exist_ok=True)
+    if args.seeds < 1 or args.timeout <= 0 or args.workers < 1:
+        parser.error("--seeds and --workers must be >= 1 and --timeout > 0")
     print("mission bench: %d seed(s) x %s, timeout %.0f s per run, load average %.1f on %d cores"
           % (args.seeds, "/".join(args.modes), args.timeout, os.getloadavg()[0], os.cpu_count()), flush=True)
-    results = {}
-    for mode in args.modes:
-        results[mode] = []
-        for seed in range(args.seeds):
-            run = run_mission(mode, seed, args.out, args.timeout)
-            results[mode].append(run)
+    with cluster.client(args.scheduler, args.workers) as client:
+        futures = {cluster.submit(client, mode=mode, seed=seed, out_dir=args.out, timeout=args.timeout): (mode, seed)
+                   for mode in args.modes for seed in range(args.seeds)}
+        done = {}
+        for future, run in cluster.runs(futures):
+            done[futures[future]] = run
             print(run_line(run), flush=True)
     print()
-    for mode, runs in results.items():
+    for mode in args.modes:
+        runs = [done[mode, seed] for seed in range(args.seeds)]
         print("\n".join(summary(runs, "place_mode %s" % mode)) + "\n", flush=True)
     print("load average at the end %.1f" % os.getloadavg()[0])
 

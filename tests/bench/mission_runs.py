@@ -4,6 +4,11 @@
 world stays up after it), the ground-truth watcher (ground_truth.py) on that master, and samples the CPU time of
 every process of the run; once Node A has ended (or the wall-time budget is spent: a failure) it stops the launch.
 A run succeeds when Node A's report says so AND ground truth has all three objects on their cylinders.
+
+A run may be a task on a Dask worker (cluster.py) that dies mid-run and has the run rescheduled, so a run is
+idempotent and leaves nothing behind: a fresh master port each time (from ``$BENCH_MASTER_PORTS``, e.g.
+``13300-13399``, when set: a range of one's own on a shared machine), its files removed first, its processes stopped
+on any exception, and a lifeline process (lifeline.py) that stops them should the process running the run die.
 """
 import json
 import os
@@ -22,6 +27,7 @@ from node_a_mission.recovery import Retries
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 LAUNCH = ROOT / "src" / "node_a_mission" / "launch" / "mission.launch"
 WATCHER = pathlib.Path(__file__).resolve().parent / "ground_truth.py"
+LIFELINE = pathlib.Path(__file__).resolve().parent / "lifeline.py"
 PHASES = ("navigation", "detection", "perception", "planning", "execution")
 RETRY_KEYS = tuple(f.name for f in fields(Retries))   # the report's keys, in Node A's order
 STOP_GRACE = 20.0       # wall s for roslaunch to end after SIGINT before SIGKILL
@@ -66,9 +72,16 @@ class Run:
 
 
 def free_port():
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
+    """A port nothing listens on: any (the OS's pick), or one of ``$BENCH_MASTER_PORTS`` ("LOW-HIGH") when set."""
+    low, _, high = os.environ.get("BENCH_MASTER_PORTS", "0-0").partition("-")
+    for port in range(int(low), int(high or low) + 1):
+        with socket.socket() as s:
+            try:
+                s.bind(("127.0.0.1", port))
+            except OSError:
+                continue
+            return s.getsockname()[1]
+    raise RuntimeError("no free port in BENCH_MASTER_PORTS=%s" % os.environ["BENCH_MASTER_PORTS"])
 
 
 def _process_cpu(root):
@@ -141,6 +154,7 @@ def run_mission(mode, seed, out_dir, timeout, faults=None, tag=None):
     ``timeout``: wall s for the whole run (start-up included), after which it counts as a failure."""
     faults = dict(faults or {})
     tag = tag or mode
+    os.makedirs(out_dir, exist_ok=True)
     base = os.path.join(out_dir, "%s_seed%d" % (tag, seed))
     for suffix in (".json", ".truth.json"):
         if os.path.exists(base + suffix):
@@ -155,14 +169,19 @@ def run_mission(mode, seed, out_dir, timeout, faults=None, tag=None):
         launch = subprocess.Popen(cmd, env=env, stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
         sampler = _CpuSampler(launch.pid)
         sampler.start()
-        watcher = subprocess.Popen([sys.executable, str(WATCHER), "--out", base + ".truth.json",
-                                    "--wait", str(timeout)], env=env, stdout=log, stderr=subprocess.STDOUT)
+        watcher = lifeline = None
         try:
+            watcher = subprocess.Popen([sys.executable, str(WATCHER), "--out", base + ".truth.json",
+                                        "--wait", str(timeout)], env=env, stdout=log, stderr=subprocess.STDOUT,
+                                       start_new_session=True)
+            # its own session too: it outlives this process, and stopping the launch's group must not stop it
+            lifeline = subprocess.Popen([sys.executable, str(LIFELINE), str(os.getpid()), str(STOP_GRACE),
+                                         str(launch.pid), str(watcher.pid)], start_new_session=True)
             watcher.wait(timeout + 60.0)
         except subprocess.TimeoutExpired:
             pass
-        finally:                 # also on Ctrl-C / SIGTERM of the benchmark: leave no run behind
-            if watcher.poll() is None:
+        finally:                 # also on an exception, Ctrl-C or SIGTERM of the benchmark: leave no run behind
+            if watcher is not None and watcher.poll() is None:
                 watcher.kill()
                 watcher.wait()
             run.launch_wall = time.time() - t0
@@ -170,6 +189,8 @@ def run_mission(mode, seed, out_dir, timeout, faults=None, tag=None):
             sampler.join()
             run.cpu = sampler.by_name()
             _stop(launch)
+            if lifeline is not None:
+                lifeline.wait()  # it ends with the launch
     run.truth = _load(base + ".truth.json")
     run.report = _load(base + ".json")
     run.timed_out = not (run.truth and run.truth.get("finished"))
