@@ -5,8 +5,8 @@ Prints per run its outcome, and per place mode: success rate (Node A's report sa
 read by the benchmark only, has all three objects on their cylinders), median and p95 of the mission's sim and
 wall time (report: first phase start to last phase end; the whole run with start-up is shown too), the real-time
 factor, sim and wall time per phase (navigation, detection, perception = head and camera, Node C's planning and
-execution), and the CPU seconds of each process of the run (what bounds the wall time). A run that does not end
-within ``--timeout`` wall seconds is stopped and counts as a failure.
+execution), and the CPU seconds of each process of the run (what bounds the wall time) with its CPU budget table
+(cpu_budget.py). A run that does not end within ``--timeout`` wall seconds is stopped and counts as a failure.
 The runs are tasks on a LocalCluster (``--workers``, default one per 2 cores) or on ``--scheduler``'s workers
 (cluster.py); logs, reports and ground truth stay in ``--out`` on the worker that ran them.
 
@@ -19,6 +19,7 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import cluster  # noqa: E402
+from cpu_budget import budget_lines  # noqa: E402
 from mission_runs import run_line, summary  # noqa: E402
 
 
@@ -44,7 +45,8 @@ def main():
     print()
     for mode in args.modes:
         runs = [done[mode, seed] for seed in range(args.seeds)]
-        print("\n".join(summary(runs, "place_mode %s" % mode)) + "\n", flush=True)
+        budget = budget_lines([r.cpu for r in runs], [r.launch_wall for r in runs])
+        print("\n".join(summary(runs, "place_mode %s" % mode) + budget) + "\n", flush=True)
     print("load average at the end %.1f" % os.getloadavg()[0])
 
 
