@@ -83,3 +83,14 @@ def test_an_object_beside_the_reach_box_is_picked_after_a_step_along_the_side():
     bx, by = b.frames.map_to_base(*beside)                           # picked from straight ahead
     assert abs(by) < 0.01 and bx == pytest.approx(0.65)
     assert any(p.stage == "step beside T0" for p in b.log.report.phases)
+
+
+def test_an_object_only_an_earlier_view_saw_beside_the_box_is_picked_after_a_step():
+    t0 = FakeFrames(waypoints.from_settings(CFG).pose("T0"))
+    beside = tuple(float(v) for v in t0.base_to_map(0.65, 0.33))
+    memory = TableMemory([1, 2, 3])
+    memory.remember(1, stamped(*beside, frame="map"), 0.04)    # seen by the glance, not by the table view
+    b = Bench({1: beside}, hidden={1: {"T0"}}, memory=memory)
+    assert b.fetch.fetch(1) == 0
+    assert "T0 (stepped beside)" in b.navigation.names()
+    assert b.manipulator.labels() == ["pick at T0 (attempt 1/3)"]

@@ -68,7 +68,7 @@ class Fetch:
             self.log.retry("detection", "ID %d not in view at %s, but an earlier view saw it within reach of here: "
                            "picking it where that view saw it", object_id, where)
             look = Look(look.view or TagView(), True)
-        if look.seen and not look.reachable:
+        if not look.reachable:
             look = self.picker.step_into_reach(object_id, where, look)
         if look.reachable and self.picker.pick_here(object_id, where, look):
             return True

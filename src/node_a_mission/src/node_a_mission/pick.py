@@ -51,18 +51,21 @@ class Picker:
         raise ObjectFailed("pick of ID %d at %s: %d attempts used" % (object_id, where, max_attempts))
 
     def step_into_reach(self, object_id, where, look):
-        """A target in view at this side, within the reach box's depth but beside it: step the base along the side
-        (at most ``reach.max_side_step``) to have it straight ahead, and look again (test_fetch_policy). The
-        waypoint stands at the side's middle while objects lie anywhere along it.
+        """A target within the reach box's depth but beside it, seen by this look or by an earlier view (the
+        glance to the arm's side sees the table's corners, the table view may not): step the base along the side (at
+        most ``reach.max_side_step``) to have it straight ahead, and look again (test_fetch_policy). The waypoint
+        stands at the side's middle while objects lie anywhere along it.
 
         :returns: the look after the step, or ``look`` when no step applies or the drive failed.
         """
         r = self.cfg.reach
-        p = look.view.target_pose.pose.position
         try:
             base = self.frames.base_pose()
-        except FrameUnknown as err:
+            p = self._target_in_base(object_id, look)
+        except (FrameUnknown, MissionError) as err:
             rospy.logwarn("node_a: [ID %d] no step beside %s: %s", object_id, where, err)
+            return look
+        if p is None:
             return look
         pose = side_step(base, (p.x, p.y), r.min_x, r.max_x, r.max_abs_y, r.max_side_step)
         if pose is None:
@@ -76,6 +79,14 @@ class Picker:
                 ph.ok, ph.detail = False, str(err)
                 return look
         return self.views.look(object_id, where)
+
+    def _target_in_base(self, object_id, look):
+        """Where the target lies in base_footprint: from this look's view, else from the last view that saw it
+        (None when none did). :raises MissionError: no transform to base_footprint."""
+        if look.seen:
+            return look.view.target_pose.pose.position
+        estimate = self.memory.estimate(object_id)
+        return None if estimate is None else self.frames.to_base(estimate.x, estimate.y).pose.position
 
     def _attempt(self, object_id, where, look, attempt):
         """One pick; None when the object is held, else Node C's failed stage ("" after a slip) when another
