@@ -62,14 +62,15 @@ class Fetch:
         return first
 
     def _at_side(self, object_id, where, last_side, from_memory):
-        """Look at table side ``where`` and pick the target when it is within reach; True when it is held."""
+        """Look at table side ``where`` (stepping along it to a target seen beside the reach box) and pick the
+        target when it is within reach; True when it is held."""
         look = self.views.look(object_id, where, last_side=last_side)
+        if not look.reachable:
+            look = self.picker.step_into_reach(object_id, where, look)
         if from_memory and not look.reachable and not look.seen and self._remembered_in_reach(object_id):
             self.log.retry("detection", "ID %d not in view at %s, but an earlier view saw it within reach of here: "
                            "picking it where that view saw it", object_id, where)
             look = Look(look.view or TagView(), True)
-        if not look.reachable:
-            look = self.picker.step_into_reach(object_id, where, look)
         if look.reachable and self.picker.pick_here(object_id, where, look):
             return True
         if look.view is not None:
