@@ -41,17 +41,18 @@ closing_axis_deg: {"2": 90.0, "3": 0.0}
 # IDs whose top grasp may be turned by any quarter turn (the cube's square top): the one that turns the wrist least
 # is taken.
 symmetric_ids: [3]
-# Objects lying on their side (a slipped hexagon can land so), for the tag IDs under `objects`. A lying object's top
-# tag is at its axis, a standing one's higher (the hexagon's: 0.026 and 0.1055 m above the table): a tag at most
-# max_tag_height (m) above the table is a lying object's. Its tag's unit normal then has |z| <= max_normal_z; when
-# the reported normal has not (a small tag seen from afar has two poses, mirror images about the line of sight), its
-# mirror is taken. Per object: tag_to_centre, the distance from the tag to the object's centre along the normal (m);
-# half_height, the axis' height above the table when it rests on a flat (m; the hexagon's 0.03 m corner radius x
-# cos 30 deg: from the shape, as the tag's z is a few mm off when seen from afar); length, the collision box along the
-# axis (m; the hexagon's 0.1055 plus 5 mm). A lying object is picked with the top grasp, the fingers closing across
-# its axis.
-lying: {max_tag_height: 0.066, max_normal_z: 0.5, objects: {"1": {tag_to_centre: 0.05275, half_height: 0.026,
-                                                                  length: 0.11}}}
+# Objects lying on their side (a slipped hexagon or cube can land so), for the tag IDs under `objects`. A lying
+# object's top tag is lower than a standing one's (the hexagon's at its axis, 0.026 against 0.1055 m above the table;
+# the cube's at 0.025 against 0.05): a tag at most the object's max_tag_height (m) above the table is a lying
+# object's. Its tag's unit normal then has |z| <= max_normal_z; when the reported normal has not (a small tag seen
+# from afar has two poses, mirror images about the line of sight), its mirror is taken. Per object: tag_to_centre,
+# the distance from the tag to the object's centre along the normal (m); half_height, the centre's height above the
+# table when it rests on a flat (m; the hexagon's 0.03 m corner radius x cos 30 deg, the cube's half edge: from the
+# shape, as the tag's z is a few mm off when seen from afar); length, the collision box along the normal (m; the
+# object's extent plus 5 mm). A lying object is picked with the top grasp, the fingers closing across the normal.
+lying: {max_normal_z: 0.5, objects: {
+  "1": {max_tag_height: 0.066, tag_to_centre: 0.05275, half_height: 0.026, length: 0.11},
+  "3": {max_tag_height: 0.0375, tag_to_centre: 0.025, half_height: 0.025, length: 0.055}}}
 
 # The report's grasp offsets (m). The tool is arm_tool_link: the fingertips are 0.25 m along its x, the fingers 0.11 m
 # long.

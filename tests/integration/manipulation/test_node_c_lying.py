@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """Integration: a hexagon lying on its side (as a slipped one can land) is seen by Node B, planned around as a lying
-box and picked by Node C with the top grasp across its axis, then placed on its cylinder (ground truth by the test).
+box and picked by Node C with the top grasp across its axis, then placed on its cylinder (ground truth by the test);
+so is a tipped cube, its tag facing sideways.
 
 The test lays the hexagon down on the table (test hook) with its tag facing the T0 side, where Node A picks it, lets
 it settle, detects it from there and sends the goals Node A sends. The pick must lift it >= 5 cm and the place must
@@ -40,23 +41,33 @@ class TestNodeCLying(unittest.TestCase):
         self.assertEqual(self.man.get_state(), GoalStatus.SUCCEEDED, "%s; stages %s" % (text, stages))
         return text
 
+    def lay_pick_and_place(self, tag_id, map_xy, axis_yaw, tolerance):
+        """Lay ``tag_id`` on its side at ``map_xy`` (its tag along ``axis_yaw``), pick it from its table side as a
+        lying object, and place it on its cylinder within ``tolerance`` m of the axis, resting on the top."""
+        model = mt.MODEL[tag_id]
+        z_rest = mt.lay_on_side(tag_id, map_xy, axis_yaw)
+        mt.go_to_table_side(tag_id)
+        d = mt.detect(self.det, tag_id)
+        self.assertTrue(d.found, "the lying %s's tag is not seen from its side: %s" % (model, list(d.ids)))
+        text = self.run_goal(mt.pick_goal(tag_id, d))
+        self.assertIn("lying on its side", text)
+        z = mt.pose_of(model)[0].position.z
+        self.assertGreater(z, z_rest + 0.05, "not lifted: z %.3f from %.3f (%s)" % (z, z_rest, text))
+        text = self.run_goal(mt.dock_and_place_goal(self.tf, tag_id))
+        rospy.sleep(2.0)
+        p = mt.pose_of(model)[0].position
+        off = mt.landing_offset(tag_id)
+        self.assertLess(off, tolerance, "landed %.3f m from the axis (%s)" % (off, text))
+        self.assertTrue(mt.CYL_H < p.z < mt.CYL_H + 0.08, "not resting on the top: z %.3f" % p.z)
+        rospy.loginfo("lying test: %s picked and placed, %.3f m from the cylinder's axis, z %.3f", model, off, p.z)
+
     def test_lying_hexagon_is_picked_across_and_placed(self):
         # its spawn place, 0.70 m ahead of T0; the axis points north (map +y), the tag towards T0
-        z_rest = mt.lay_on_side(1, (8.098, -2.653), math.pi / 2)
-        mt.go_to_table_side(1)
-        d = mt.detect(self.det, 1)
-        self.assertTrue(d.found, "the lying hexagon's tag is not seen from T0: %s" % list(d.ids))
-        text = self.run_goal(mt.pick_goal(1, d))
-        self.assertIn("lying on its side", text)
-        z = mt.pose_of("Hexagon")[0].position.z
-        self.assertGreater(z, z_rest + 0.05, "not lifted: z %.3f from %.3f (%s)" % (z, z_rest, text))
-        text = self.run_goal(mt.dock_and_place_goal(self.tf, 1))
-        rospy.sleep(2.0)
-        p = mt.pose_of("Hexagon")[0].position
-        off = mt.landing_offset(1)
-        self.assertLess(off, mt.CYL_R - HALF_LENGTH, "landed %.3f m from the axis (%s)" % (off, text))
-        self.assertTrue(mt.CYL_H < p.z < mt.CYL_H + 0.08, "not resting on the top: z %.3f" % p.z)
-        rospy.loginfo("lying test: picked and placed, %.3f m from the cylinder's axis, z %.3f", off, p.z)
+        self.lay_pick_and_place(1, (8.098, -2.653), math.pi / 2, mt.CYL_R - HALF_LENGTH)
+
+    def test_tipped_cube_is_picked_and_placed(self):
+        # its spawn place, 0.57 m ahead of T3 (facing east); on a side face, its tag facing T3 (west)
+        self.lay_pick_and_place(3, (7.52, -2.655), math.pi, mt.CYL_R - mt.HALF_WIDTH[3])
 
     def test_the_mirror_reading_of_its_tag_is_picked_with_its_viewpoint(self):
         z_rest = mt.lay_on_side(1, (8.098, -2.653), math.pi / 2)

@@ -72,12 +72,8 @@ class Picker:
             return look
         rospy.loginfo("node_a: [ID %d] seen %.2f m to the side at %s: stepping the base along the side to "
                       "(%.3f, %.3f)", object_id, p.y, where, pose[0], pose[1])
-        with self.log.phase(object_id, "step beside %s" % where, "navigation") as ph:
-            try:
-                self.route.go(pose, "%s (stepped beside)" % where)
-            except MissionError as err:
-                ph.ok, ph.detail = False, str(err)
-                return look
+        if not self._drive(object_id, pose, "step beside %s" % where, "%s (stepped beside)" % where):
+            return look
         return self.views.look(object_id, where)
 
     def _target_in_base(self, object_id, look):
@@ -167,9 +163,14 @@ class Picker:
         self.log.retry("reposition", "the target at %s lies off the arm's pick spot %s: stepping the base %.2f m to "
                        "(%.3f, %.3f)", where, list(r.spot), math.hypot(pose[0] - base[0], pose[1] - base[1]),
                        pose[0], pose[1])
-        with self.log.phase(object_id, "reposition at %s" % where, "navigation") as ph:
+        return self._drive(object_id, pose, "reposition at %s" % where, "%s (repositioned)" % where)
+
+    def _drive(self, object_id, pose, phase, name):
+        """Drive the base to map ``pose`` beside the table as navigation phase ``phase``; False when the drive
+        failed (the robot stays where it stopped, and the pick goes on from there)."""
+        with self.log.phase(object_id, phase, "navigation") as ph:
             try:
-                self.route.go(pose, "%s (repositioned)" % where)
+                self.route.go(pose, name)
             except MissionError as err:
                 ph.ok, ph.detail = False, str(err)
                 return False

@@ -1,7 +1,8 @@
 """Where a detected object is and how it stands, from its tag's pose (pure but for a log line).
 
-An object whose tag faces sideways lies on its side (``lying`` in the config: a slipped hexagon can land so): it is
-planned around as a box along the tag's normal and picked with the top grasp, the fingers closing across its axis.
+An object whose tag faces sideways lies on its side (``lying`` in the config: a slipped hexagon or cube can land so):
+it is planned around as a box along the tag's normal and picked with the top grasp, the fingers closing across its
+axis.
 """
 import math
 from dataclasses import dataclass
@@ -50,7 +51,7 @@ def estimate_object(tag_id, size, pose, viewpoint, cfg):
     table_z = cfg.table.surface_z
     shape = cfg.lying.objects.get(int(tag_id))
     if shape:
-        normal, why = lying_normal(tag, tag_normal(quat), viewpoint, table_z, cfg.lying.max_tag_height,
+        normal, why = lying_normal(tag, tag_normal(quat), viewpoint, table_z, shape.max_tag_height,
                                    cfg.lying.max_normal_z)
         if normal is not None:
             centre, height, yaw = lying_estimate(tag, normal, shape.tag_to_centre, shape.half_height, table_z)

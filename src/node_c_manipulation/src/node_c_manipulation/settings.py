@@ -35,7 +35,8 @@ class Wall:
 
 @dataclass(frozen=True)
 class LyingShape:
-    """An object's shape when it lies on its side."""
+    """An object's shape when it lies on its side, and how it is told from the object standing."""
+    max_tag_height: float = setting(above=0.0, unit="m")           # tag above the table: lying at most this
     tag_to_centre: float = setting(above=0.0, unit="m")            # from the tag to the centre, along the normal
     half_height: float = setting(above=0.0, unit="m")              # its axis above the table
     length: float = setting(above=0.0, unit="m")                   # its collision box along the axis
@@ -44,7 +45,6 @@ class LyingShape:
 @dataclass(frozen=True)
 class Lying:
     """How a lying object is told from a standing one, and the shapes of the objects that can lie."""
-    max_tag_height: float = setting(above=0.0, unit="m")           # tag above the table: lying at most this
     max_normal_z: float = setting(minimum=0.0, maximum=1.0)        # |z| of a lying tag's unit normal at most this
     objects: Dict[int, LyingShape]                                 # by tag ID
 
