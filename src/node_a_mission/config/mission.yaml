@@ -47,9 +47,10 @@ head_move_time: 1.0
 head_cylinders: [0.0, -0.35]
 
 # A detected target inside this box of base_footprint (m) is pickable from where the robot stands. A target seen
-# within the box's depth but beside it, at most max_side_step to the side, is brought straight ahead by a step of
-# the base along the table side first (the table's corners are 0.46 m from a side's middle).
-reach: {min_x: 0.30, max_x: 0.80, max_abs_y: 0.20, max_side_step: 0.35}
+# beside the box (at most max_side_step to the side: the table's corners are 0.46 m from a side's middle) or beyond
+# it (at most max_forward_step deeper) is brought into it, straight ahead, by a step of the base first. A forward
+# step leaves the base >= 0.13 m from the table's edge (T0 and T2 stand 0.5 m from it, the base's radius is 0.27).
+reach: {min_x: 0.30, max_x: 0.80, max_abs_y: 0.20, max_side_step: 0.35, max_forward_step: 0.1}
 
 # Where the robot looks at the cylinders [x, y, yaw]: north of them facing south, 1.95 m from their axes, so the
 # image's sectors left to right are the cylinders by decreasing map x.

@@ -73,9 +73,14 @@ def test_a_side_step_brings_a_target_beside_the_box_straight_ahead():
     assert side_step((x, y, yaw), (0.6, 0.0), *REACH, max_step=0.35) is None
 
 
+def test_a_forward_step_brings_a_deeper_target_to_the_box_edge():
+    x, y, yaw = side_step((1.0, 2.0, math.pi), (0.86, -0.1), *REACH, max_step=0.35, max_forward=0.1)
+    assert (x, y) == pytest.approx((1.0 - 0.06, 2.0 + 0.1))       # facing -x: forward is map -x, base -y is map +y
+
+
 @pytest.mark.parametrize("target", [(0.6, 0.1),        # already in reach
-                                    (0.9, 0.3),        # beyond the box's depth: another side faces it
+                                    (0.95, 0.3),       # beyond the box's depth and the forward step
                                     (0.2, 0.3),        # too near
                                     (0.6, -0.4)])      # more than the largest step to the side
 def test_no_side_step_when_it_would_not_help(target):
-    assert side_step((0.0, 0.0, 0.0), target, *REACH, max_step=0.35) is None
+    assert side_step((0.0, 0.0, 0.0), target, *REACH, max_step=0.35, max_forward=0.1) is None

@@ -67,11 +67,11 @@ class Picker:
             return look
         if p is None:
             return look
-        pose = side_step(base, (p.x, p.y), r.min_x, r.max_x, r.max_abs_y, r.max_side_step)
+        pose = side_step(base, (p.x, p.y), r.min_x, r.max_x, r.max_abs_y, r.max_side_step, r.max_forward_step)
         if pose is None:
             return look
-        rospy.loginfo("node_a: [ID %d] seen %.2f m to the side at %s: stepping the base along the side to "
-                      "(%.3f, %.3f)", object_id, p.y, where, pose[0], pose[1])
+        rospy.loginfo("node_a: [ID %d] seen at (%.2f, %.2f) from %s, off the reach box: stepping the base to "
+                      "(%.3f, %.3f)", object_id, p.x, p.y, where, pose[0], pose[1])
         if not self._drive(object_id, pose, "step beside %s" % where, "%s (stepped beside)" % where):
             return look
         return self.views.look(object_id, where)

@@ -44,13 +44,17 @@ def reposition_pose(base, target, spot, min_shift, max_shift):
     return nx, ny, yaw
 
 
-def side_step(base, target_in_base, min_x, max_x, max_abs_y, max_step):
+def side_step(base, target_in_base, min_x, max_x, max_abs_y, max_step, max_forward=0.0):
     """Where the base should stand (x, y, yaw in map, same yaw) to have a target seen at ``target_in_base`` (x, y
-    in base_footprint) straight ahead, moving only along its own y axis (along the table side it faces), or None:
-    when the target is already in the reach box, lies nearer or farther than the box (a step sideways does not
-    help), or more than ``max_step`` m to the side."""
+    in base_footprint) in the reach box, straight ahead: a step along its own y axis (along the table side it
+    faces) of at most ``max_step``, and for a target beyond the box's depth a step forward of at most
+    ``max_forward`` (m) that brings it to the box's far edge. None when the target is in the box already, or no
+    such step brings it in (too near, too far, too far to the side)."""
     tx, ty = target_in_base
-    if in_reach(tx, ty, min_x, max_x, max_abs_y) or not min_x <= tx <= max_x or abs(ty) > max_step:
+    forward = max(0.0, tx - max_x)
+    if (in_reach(tx, ty, min_x, max_x, max_abs_y) or tx < min_x or forward > max_forward
+            or abs(ty) > max_step):
         return None
     x, y, yaw = base
-    return x - math.sin(yaw) * ty, y + math.cos(yaw) * ty, yaw
+    c, s = math.cos(yaw), math.sin(yaw)
+    return x + c * forward - s * ty, y + s * forward + c * ty, yaw

@@ -32,6 +32,7 @@ class Reach:
     max_x: float = setting(above=0.0, unit="m")
     max_abs_y: float = setting(above=0.0, unit="m")
     max_side_step: float = setting(minimum=0.0, unit="m")   # a target beside the box: step along the side (0: never)
+    max_forward_step: float = setting(minimum=0.0, unit="m")  # a target beyond the box: step towards it (0: never)
 
 
 @dataclass(frozen=True)

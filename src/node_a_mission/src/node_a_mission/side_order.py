@@ -25,11 +25,11 @@ class SideOrder:
 
     def reaching_side(self, point, margin=SEEN_MARGIN):
         """Index of the first table side whose reach box (grown by ``margin``) holds map point ``point``, or None.
-        The box is as wide as a step along the side reaches (``reach.max_side_step``: the step brings the target
-        straight ahead)."""
+        The box is as wide and deep as a step of the base reaches (``reach.max_side_step``,
+        ``reach.max_forward_step``: the step brings the target straight ahead)."""
         r = self.reach
         return reaching_side(point, [self.wp.pose(waypoints.table_name(i)) for i in range(self.n_sides)],
-                             r.min_x, r.max_x, max(r.max_abs_y, r.max_side_step), margin)
+                             r.min_x, r.max_x + r.max_forward_step, max(r.max_abs_y, r.max_side_step), margin)
 
     def first_side(self, estimate):
         """The first side worth a look for an object last seen at ``estimate``
