@@ -3,7 +3,7 @@
 The projection reproduces the pinhole K (ROS convention: pixel i's centre at coordinate i), so a point X in
 xtion_rgb_optical_frame lands at column u = fx X/Z + cx, row v = fy Y/Z + cy. Rendering costs tens of ms:
 the caller renders only on demand, and may pass a ``scene_key`` (the state of what is in view that may move and of
-what poses the camera, see :meth:`tiago_sim.simulation.Simulation.render_camera`): while the key is unchanged the
+what poses the camera, see :meth:`tiago_sim.sensors.Sensors.render_camera`): while the key is unchanged the
 previous image is returned again (a copy), which is what a fresh render draws.
 """
 from __future__ import annotations

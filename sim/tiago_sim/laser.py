@@ -7,7 +7,7 @@ merged into the ranges before the noise is added.
 
 A scan costs ~4 ms of CPU (the batch ray cast, see :data:`NEAR_RANGE`), the sim loop's main sensor cost also while
 the base stands still (manipulation, detection). A caller that passes a ``scene_key`` (the state of what the rays can
-hit that may move and of what poses the laser, see :meth:`tiago_sim.simulation.Simulation.scan`) gets the previous
+hit that may move and of what poses the laser, see :meth:`tiago_sim.sensors.Sensors.scan`) gets the previous
 noise-free ranges again while the key is unchanged, which is what a fresh cast returns; the noise is drawn anew for
 every scan.
 """

@@ -22,6 +22,7 @@ from scipy.spatial.transform import Rotation
 from .kinematics import UrdfKinematics
 from .paths import URDF_PATH
 
+ROBOT_MODEL = "tiago"          # the robot's model name (model states, contacts, the link attacher)
 ROBOT_GROUP = 4                # collision filter group of the robot's links (not hit by the laser's rays)
 POSITION_GAIN = 0.6            # PyBullet position-control gains (dimensionless, per step)
 VELOCITY_GAIN = 1.0

@@ -51,6 +51,11 @@ class BodyRegistry:
         return self.links.get(body, {}).get(link, str(link))
 
 
+def wake(body: int, cid: int) -> None:
+    """Wake a (possibly sleeping) object: a teleport or a constraint change does not do it by itself."""
+    pb.changeDynamics(body, -1, activationState=pb.ACTIVATION_STATE_WAKE_UP, physicsClientId=cid)
+
+
 def _world_filter(body: int, cid: int, group: int = WORLD_GROUP) -> None:
     for link in range(-1, pb.getNumJoints(body, physicsClientId=cid)):
         pb.setCollisionFilterGroupMask(body, link, group, _MASKS[group], physicsClientId=cid)

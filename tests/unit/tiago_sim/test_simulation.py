@@ -95,7 +95,7 @@ def test_base_checks_skipped_within_the_clearance_stop_where_checking_every_step
             s.run(0.05)
         return s.base_pose, [(e.model_b, round(e.time, 6)) for e in s.pop_contacts()]
     skipped = drive(sim)
-    monkeypatch.setattr("tiago_sim.simulation.CLEARANCE_RANGE", 0.0)   # no clearance: a check every step
+    monkeypatch.setattr("tiago_sim.base_motion.CLEARANCE_RANGE", 0.0)   # no clearance: a check every step
     with Simulation() as every:
         assert drive(every) == skipped
     assert skipped[1] and skipped[1][0][0] == "W3"
