@@ -34,6 +34,16 @@ def transform_matrix(tf_msg):
     return T
 
 
+def _fill_feedback(feedback, frame, x, y, yaw, stamp) -> None:
+    """Set ``feedback``'s base_position to the base's pose (x, y, yaw in ``frame``) at ``stamp``."""
+    feedback.base_position.header.frame_id = frame
+    feedback.base_position.header.stamp = stamp
+    feedback.base_position.pose.position.x, feedback.base_position.pose.position.y = x, y
+    q = quaternion_from_euler(0.0, 0.0, yaw)
+    o = feedback.base_position.pose.orientation
+    o.x, o.y, o.z, o.w = q
+
+
 class GoalFailed(Exception):
     """A goal cannot be completed; the message is the action's result text."""
 
@@ -261,21 +271,11 @@ class MoveBaseLite:
         self.server.set_succeeded(MoveBaseResult(), result_text)
 
     def _run(self, goal):
-        problem = goal_problem(goal)
-        if problem:
-            raise GoalFailed(problem)
-        if self._static is None:
-            raise GoalFailed("no map received on /map yet")
-        goal_xy, goal_yaw = self._goal_in_global(goal)
-        with self._lock:
-            self._marks.clear()
-        self._update_marks()
+        goal_xy, goal_yaw = self._accept(goal)
         x, y, yaw, stamp = self.robot_pose()
-        path = self._plan((x, y), goal_xy)
-        self._publish_plan(path, goal_yaw)
-        follower = PathFollower(path, goal_yaw, self.ctl)
+        follower = self._new_follower((x, y), goal_xy, goal_yaw)
         rospy.loginfo("move_base_lite: goal (%.2f, %.2f, %.2f rad), path %.2f m", goal_xy[0], goal_xy[1], goal_yaw,
-                      path_length(path))
+                      path_length(follower.path))
         rate = rospy.Rate(self.s.controller_frequency)
         last_stamp = stamp
         progress = (stamp, follower.remaining_length(x, y), abs(wrap_angle(goal_yaw - yaw)))
@@ -300,9 +300,7 @@ class MoveBaseLite:
             last_stamp = stamp
             path_blocked = self._update_marks() and np.any(self._costmap().is_lethal(follower.remaining_path()))
             if path_blocked or follower.lateral_error(x, y) > self.s.replan_deviation:
-                path = self._plan((x, y), goal_xy)
-                self._publish_plan(path, goal_yaw)
-                follower = PathFollower(path, goal_yaw, self.ctl)
+                follower = self._new_follower((x, y), goal_xy, goal_yaw)
             v, w = follower.command(x, y, yaw, dt)
             if v > 0.0 and self._front_blocked(v):
                 v, w = 0.0, 0.0
@@ -317,18 +315,33 @@ class MoveBaseLite:
             cmd.linear.x, cmd.angular.z = v, w
             self.cmd_pub.publish(cmd)
             progress = self._check_progress(progress, follower, x, y, yaw, goal_yaw, stamp)
-            feedback.base_position.header.frame_id = self.s.global_frame
-            feedback.base_position.header.stamp = stamp
-            feedback.base_position.pose.position.x, feedback.base_position.pose.position.y = x, y
-            q = quaternion_from_euler(0.0, 0.0, yaw)
-            o = feedback.base_position.pose.orientation
-            o.x, o.y, o.z, o.w = q
+            _fill_feedback(feedback, self.s.global_frame, x, y, yaw, stamp)
             self.server.publish_feedback(feedback)
             try:
                 rate.sleep()
             except rospy.ROSTimeMovedBackwardsException:
                 last_stamp = rospy.Time(0)
         raise GoalFailed("node shutting down")
+
+    def _accept(self, goal):
+        """The goal's (x, y) and yaw in the global frame, once it is well formed and a map is there (GoalFailed
+        otherwise); the obstacle marks of the previous goal are cleared and the current scan's are made."""
+        problem = goal_problem(goal)
+        if problem:
+            raise GoalFailed(problem)
+        if self._static is None:
+            raise GoalFailed("no map received on /map yet")
+        goal_xy, goal_yaw = self._goal_in_global(goal)
+        with self._lock:
+            self._marks.clear()
+        self._update_marks()
+        return goal_xy, goal_yaw
+
+    def _new_follower(self, start_xy, goal_xy, goal_yaw) -> PathFollower:
+        """A follower of a path planned (and published) from ``start_xy`` to the goal."""
+        path = self._plan(start_xy, goal_xy)
+        self._publish_plan(path, goal_yaw)
+        return PathFollower(path, goal_yaw, self.ctl)
 
     def _check_progress(self, progress, follower, x, y, yaw, goal_yaw, stamp):
         """New progress mark when the path left or the heading error shrank; GoalFailed after the stall timeout."""

@@ -306,52 +306,17 @@ class PlanningPipeline:
         settings = self.settings(req)
         ik_budget = min(settings.planning_time * 0.5, max(self.ik_timeout, settings.planning_time * 0.2))
         seeds = self.ik_seeds(group)
+        first = 1 if settings.try_direct_connection else self.goal_ik_solutions
+        ik = self.ik(group, pose, start_state, req, True, first, ik_budget, seeds)
+        if not ik.success:
+            ik.planning_time = time.perf_counter() - t0
+            return ik
+        search = _PoseGoalSearch(self, group, start_state, pose, req, q0, settings, seeds, t0)
         if settings.try_direct_connection:
-            ik = self.ik(group, pose, start_state, req, True, 1, ik_budget, seeds)
-            if not ik.success:
-                ik.planning_time = time.perf_counter() - t0
-                return ik
-            goals = list(ik.path)
-            settings.via_states = self.via_states(group)
-            planner = self.planner(group, start_state, req)
-            ik_left = self.ik_timeout       # s of IK for the further goals (a search for several ends after it)
-            while True:
-                path = planner.roadmap_path(q0, goals, settings)
-                if path is not None:
-                    path = planner.shortcut(path, settings)
-                    self._remember_goal(group, path[-1])
-                    return Outcome(ErrorCode.SUCCESS, "direct connection", self.time_path(group, path, req),
-                                   time.perf_counter() - t0, path)
-                if len(goals) >= self.goal_ik_solutions or ik_left <= 0:
-                    break
-                t_ik = time.perf_counter()
-                more = self.ik(group, pose, start_state, req, True, 1, ik_left, seeds, goals)
-                ik_left -= time.perf_counter() - t_ik
-                if not more.success:
-                    break
-                goals += list(more.path)
-            ik.path = np.array(goals)
-        else:
-            ik = self.ik(group, pose, start_state, req, True, self.goal_ik_solutions, ik_budget, seeds)
-            if not ik.success:
-                ik.planning_time = time.perf_counter() - t0
-                return ik
-        # Rounds of (IK goal set, bounded planning): an IK solution can sit in a pocket of the configuration
-        # space that is hard to reach; fresh solutions then do better than more time (MoveIt samples goals
-        # lazily for the same reason).
-        round_time = max(0.5, settings.planning_time / 4.0)
-        while True:
-            out = self._plan(group, q0, list(ik.path), self.planner(group, start_state, req), req, t0, round_time)
-            remaining = settings.planning_time - (time.perf_counter() - t0)
-            if out.success:
-                self._remember_goal(group, out.path[-1])
-            if out.success or out.error_code not in (ErrorCode.TIMED_OUT, ErrorCode.PLANNING_FAILED) \
-                    or remaining < 0.1:
-                return out
-            fresh = self.ik(group, pose, start_state, req, True, self.goal_ik_solutions, min(ik_budget, remaining / 2),
-                            seeds)
-            if fresh.success:
-                ik = fresh
+            connected = search.connect_direct(ik)
+            if connected is not None:
+                return connected
+        return search.plan_in_rounds(ik, ik_budget)
 
     def cartesian(self, group, start_state, waypoints, eef_step, jump_threshold=0.0, avoid_collisions=True, req=None):
         """Straight-line path of the end effector through ``waypoints`` (4x4, planning frame).
@@ -374,3 +339,60 @@ class PlanningPipeline:
         traj = self.time_path(group, path, req, along=True) if len(path) > 1 else None
         msg = "fraction %.3f" % fraction + (" (stopped: %s)" % reason if reason else "")
         return Outcome(ErrorCode.SUCCESS, msg, traj, time.perf_counter() - t0, path, fraction)
+
+
+class _PoseGoalSearch:
+    """The search of one :meth:`PlanningPipeline.plan_to_pose` request once its first IK goals are found: the direct
+    connection and the sampling rounds, from the start configuration ``q0``; ``t0`` (perf_counter s) is when the
+    request began, which its planning time counts from."""
+
+    def __init__(self, pipeline, group, start_state, pose, req, q0, settings, seeds, t0):
+        self.pipeline, self.group, self.start_state, self.pose, self.req = pipeline, group, start_state, pose, req
+        self.q0, self.settings, self.seeds, self.t0 = q0, settings, seeds, t0
+
+    def connect_direct(self, ik):
+        """The roadmap path from ``q0`` to one of the IK goals (``ik.path``, one more per try) as a successful
+        Outcome, or None when none connected; ``ik.path`` then holds every goal found, for the sampling rounds."""
+        p, group, settings = self.pipeline, self.group, self.settings
+        goals = list(ik.path)
+        settings.via_states = p.via_states(group)
+        planner = p.planner(group, self.start_state, self.req)
+        ik_left = p.ik_timeout       # s of IK for the further goals (a search for several ends after it)
+        while True:
+            path = planner.roadmap_path(self.q0, goals, settings)
+            if path is not None:
+                path = planner.shortcut(path, settings)
+                p._remember_goal(group, path[-1])
+                return Outcome(ErrorCode.SUCCESS, "direct connection", p.time_path(group, path, self.req),
+                               time.perf_counter() - self.t0, path)
+            if len(goals) >= p.goal_ik_solutions or ik_left <= 0:
+                break
+            t_ik = time.perf_counter()
+            more = p.ik(group, self.pose, self.start_state, self.req, True, 1, ik_left, self.seeds, goals)
+            ik_left -= time.perf_counter() - t_ik
+            if not more.success:
+                break
+            goals += list(more.path)
+        ik.path = np.array(goals)
+        return None
+
+    def plan_in_rounds(self, ik, ik_budget):
+        """Rounds of (IK goal set, bounded planning) from ``q0`` towards ``ik.path``, fresh goals (``ik_budget`` s of
+        IK at most) each round, until one succeeds, fails otherwise than by time, or the planning time is spent.
+
+        An IK solution can sit in a pocket of the configuration space that is hard to reach; fresh solutions then
+        do better than more time (MoveIt samples goals lazily for the same reason)."""
+        p, group, req, t0 = self.pipeline, self.group, self.req, self.t0
+        round_time = max(0.5, self.settings.planning_time / 4.0)
+        while True:
+            out = p._plan(group, self.q0, list(ik.path), p.planner(group, self.start_state, req), req, t0, round_time)
+            remaining = self.settings.planning_time - (time.perf_counter() - t0)
+            if out.success:
+                p._remember_goal(group, out.path[-1])
+            if out.success or out.error_code not in (ErrorCode.TIMED_OUT, ErrorCode.PLANNING_FAILED) \
+                    or remaining < 0.1:
+                return out
+            fresh = p.ik(group, self.pose, self.start_state, req, True, p.goal_ik_solutions,
+                         min(ik_budget, remaining / 2), self.seeds)
+            if fresh.success:
+                ik = fresh

@@ -113,27 +113,54 @@ class SimNode:
         self.steps_per_frame = steps_at(camera_rate)
         faults = faults if faults is not None else FaultConfig(laser_noise=laser_noise)
         self.world_file = str(Path(world_file or WORLD_PATH).resolve())
+        self.sim = self._start_simulation(seed, gui, faults, spawn, layout)
+        self.requests = RequestQueue()
+        self._cmd_arrived = threading.Event()     # set by each cmd_vel message (see CMD_LAG)
+        self._waited_for = None                   # command_time of the command the loop last waited after
+        self.command_waits = 0                    # waits made (for the loop profile)
+        self.kin = UrdfKinematics()
+        self._advertise()
+        self._tf = tf2_ros.TransformBroadcaster()
+        self._links = head_frames.robot_links(self.kin)
+        self._tf_points = TfPoints(target=head_frames.ODOM)
+        self.controllers = self._make_controllers()
+        rospy.Subscriber("/mobile_base_controller/cmd_vel", Twist, self._on_cmd_vel, queue_size=5)
+        rospy.Service("/link_attacher_node/attach", Attach, lambda r: self._on_attach(r, True))
+        rospy.Service("/link_attacher_node/detach", Attach, lambda r: self._on_attach(r, False))
+        rospy.Service("/sim/set_model_state", SetModelState, self._on_set_model_state)
+        rospy.Service("/sim/reset", Reset, self._on_reset)
+        self._pub_map.publish(messages.occupancy_grid(0.0, build_grid(self.sim.world)))
+        self.frames_rendered = 0
+        self._own_time = False                    # spin() takes rospy's time over from /clock (own_clock)
+        self.profile = LoopProfile(PROFILE_PERIOD)
+        self._counted = (0, 0, 0, 0, 0)  # laser casts / reuses, camera renders / reuses, cmd_vel waits so far
+        for c in self.controllers:
+            c.start()
+
+    def _start_simulation(self, seed: int, gui: bool, faults: FaultConfig, spawn: SpawnPose | None,
+                          layout: str) -> Simulation:
+        """The simulation of ``world_file`` in ``layout`` with the robot at ``spawn`` (the file's when None), its
+        world file on ``/sim/world_file``; SpawnPoseError (the simulation closed) when the base cannot stand there."""
         world = load_layout(self.world_file, seed, layout)
         if spawn is not None:
             world = with_spawn(world, spawn)
-        self.sim = Simulation(world=world, seed=seed, gui=gui, faults=faults)
-        blocked = self.sim.base_obstruction()
+        sim = Simulation(world=world, seed=seed, gui=gui, faults=faults)
+        blocked = sim.base_obstruction()
         if blocked:
-            self.sim.close()
+            sim.close()
             where = f"gzpose '{format_gzpose(spawn)}'" if spawn is not None else "the world file's robot_spawn"
             raise SpawnPoseError(f"{where} puts the robot's base into {blocked}")
         x, y, yaw = world.robot_spawn
         rospy.loginfo("sim_node: world %s (%s layout), robot spawned at world (%.3f, %.3f) yaw %.3f",
                       self.world_file, layout, x, y, yaw)
         rospy.set_param("/sim/world_file", self.world_file)
-        if self.sim.spurious:
+        if sim.spurious:
             rospy.loginfo("sim_node: laser_spurious fault: obstacles (r %.2f m) only the laser sees at %s (world)",
-                          SPURIOUS_RADIUS, ", ".join(f"({x:.3f}, {y:.3f})" for x, y in self.sim.spurious))
-        self.requests = RequestQueue()
-        self._cmd_arrived = threading.Event()     # set by each cmd_vel message (see CMD_LAG)
-        self._waited_for = None                   # command_time of the command the loop last waited after
-        self.command_waits = 0                    # waits made (for the loop profile)
-        self.kin = UrdfKinematics()
+                          SPURIOUS_RADIUS, ", ".join(f"({x:.3f}, {y:.3f})" for x, y in sim.spurious))
+        return sim
+
+    def _advertise(self) -> None:
+        """The node's publishers (the topics of the DESIGN's contract)."""
         self._pub_clock = rospy.Publisher("/clock", Clock, queue_size=10)
         self._pub_js = rospy.Publisher("/joint_states", JointState, queue_size=10)
         self._pub_odom = rospy.Publisher("/mobile_base_controller/odom", Odometry, queue_size=10)
@@ -147,11 +174,11 @@ class SimNode:
         self._pub_map = rospy.Publisher("/map", OccupancyGrid, queue_size=1, latch=True)
         # test interface: how many camera frames were rendered so far (1 Hz sim time)
         self._pub_frames = rospy.Publisher("/sim/camera_frames", UInt32, queue_size=1, latch=True)
-        self._tf = tf2_ros.TransformBroadcaster()
-        self._links = head_frames.robot_links(self.kin)
-        self._tf_points = TfPoints(target=head_frames.ODOM)
+
+    def _make_controllers(self) -> list:
+        """One JointGroupController per group of :data:`GROUPS`, with the robot's joint limits (not started)."""
         limits = {n: Limit(l.lower, l.upper, l.velocity) for n, l in self.sim.robot.limits.items()}
-        self.controllers = []
+        controllers = []
         for name, joints in GROUPS.items():
             kw = {}
             if name == "head_controller":
@@ -160,19 +187,8 @@ class SimNode:
                 kw["stall"] = self._fingers_stalled_on
             if name in ("gripper_controller", "torso_controller"):
                 kw["tolerance"] = PRISMATIC_TOLERANCE
-            self.controllers.append(JointGroupController(name, {j: limits[j] for j in joints}, self.requests, **kw))
-        rospy.Subscriber("/mobile_base_controller/cmd_vel", Twist, self._on_cmd_vel, queue_size=5)
-        rospy.Service("/link_attacher_node/attach", Attach, lambda r: self._on_attach(r, True))
-        rospy.Service("/link_attacher_node/detach", Attach, lambda r: self._on_attach(r, False))
-        rospy.Service("/sim/set_model_state", SetModelState, self._on_set_model_state)
-        rospy.Service("/sim/reset", Reset, self._on_reset)
-        self._pub_map.publish(messages.occupancy_grid(0.0, build_grid(self.sim.world)))
-        self.frames_rendered = 0
-        self._own_time = False                    # spin() takes rospy's time over from /clock (own_clock)
-        self.profile = LoopProfile(PROFILE_PERIOD)
-        self._counted = (0, 0, 0, 0, 0)  # laser casts / reuses, camera renders / reuses, cmd_vel waits so far
-        for c in self.controllers:
-            c.start()
+            controllers.append(JointGroupController(name, {j: limits[j] for j in joints}, self.requests, **kw))
+        return controllers
 
     # ----------------------------------------------------------------- callbacks (ROS threads)
     def _on_cmd_vel(self, msg: Twist) -> None:

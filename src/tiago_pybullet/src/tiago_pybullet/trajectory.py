@@ -100,6 +100,30 @@ def build(joint_names, points, limits: dict, current: dict, controller: str = "c
         or velocities (given or implied by the timing) above the limits.
     """
     names = list(joint_names)
+    _check_names(names, limits, controller)
+    if not points:
+        raise TrajectoryError(INVALID_GOAL, f"{controller}: trajectory has no points")
+    n = len(names)
+    have_vel = all(len(p.velocities) == n for p in points)
+    times, pos, vel = [], [], []
+    last_t = -math.inf
+    for k, p in enumerate(points):
+        _check_point(k, p, last_t, names, limits, controller)
+        last_t = p.time
+        times.append(p.time)
+        pos.append(p.positions)
+        vel.append(p.velocities if have_vel else (0.0,) * n)
+    _start_from_current(times, pos, vel, np.array([current[nm] for nm in names]), names, controller)
+    traj = Trajectory(names, np.array(times), np.clip(np.array(pos, dtype=float),
+                                                      [limits[n_].lower for n_ in names],
+                                                      [limits[n_].upper for n_ in names]),
+                      np.array(vel, dtype=float) if have_vel else None)
+    _check_velocity(traj, limits, controller)
+    return traj
+
+
+def _check_names(names: list, limits: dict, controller: str) -> None:
+    """Reject a trajectory that names no joint, a joint without limits here, or a joint twice."""
     if not names:
         raise TrajectoryError(INVALID_JOINTS, f"{controller}: trajectory names no joints")
     unknown = [n for n in names if n not in limits]
@@ -108,52 +132,46 @@ def build(joint_names, points, limits: dict, current: dict, controller: str = "c
                                               f"this controller has {sorted(limits)}")
     if len(set(names)) != len(names):
         raise TrajectoryError(INVALID_JOINTS, f"{controller}: duplicate joint names {names}")
-    if not points:
-        raise TrajectoryError(INVALID_GOAL, f"{controller}: trajectory has no points")
+
+
+def _check_point(k: int, p: Point, last_t: float, names: list, limits: dict, controller: str) -> None:
+    """Reject point ``k`` if its lengths do not match ``names``, a number is not finite, its time does not follow
+    ``last_t`` (the previous point's) strictly, or a position is outside its joint's limits."""
     n = len(names)
-    have_vel = all(len(p.velocities) == n for p in points)
-    times, pos, vel = [], [], []
-    last_t = -math.inf
-    for k, p in enumerate(points):
-        if len(p.positions) != n:
-            raise TrajectoryError(INVALID_GOAL, f"{controller}: point {k} has {len(p.positions)} positions "
-                                                f"for {n} joints")
-        if p.velocities and len(p.velocities) != n:
-            raise TrajectoryError(INVALID_GOAL, f"{controller}: point {k} has {len(p.velocities)} velocities "
-                                                f"for {n} joints")
-        bad = _nonfinite_entry(p, names)
-        if bad:
-            raise TrajectoryError(INVALID_GOAL, f"{controller}: trajectory.points[{k}].{bad}; "
-                                                f"every number must be finite")
-        if p.time < 0 or p.time <= last_t:
-            raise TrajectoryError(INVALID_GOAL, f"{controller}: time_from_start must increase strictly from 0; "
-                                                f"point {k} has {p.time:.4f} s after {last_t:.4f} s")
-        last_t = p.time
-        for j, name in enumerate(names):
-            lim, q = limits[name], p.positions[j]
-            if q < lim.lower - POSITION_SLACK or q > lim.upper + POSITION_SLACK:
-                raise TrajectoryError(INVALID_GOAL, f"{controller}: {name} = {q:.4f} at point {k} is outside its "
-                                                    f"limits [{lim.lower:.4f}, {lim.upper:.4f}]")
-        times.append(p.time)
-        pos.append(p.positions)
-        vel.append(p.velocities if have_vel else (0.0,) * n)
-    start = np.array([current[nm] for nm in names])
+    if len(p.positions) != n:
+        raise TrajectoryError(INVALID_GOAL, f"{controller}: point {k} has {len(p.positions)} positions "
+                                            f"for {n} joints")
+    if p.velocities and len(p.velocities) != n:
+        raise TrajectoryError(INVALID_GOAL, f"{controller}: point {k} has {len(p.velocities)} velocities "
+                                            f"for {n} joints")
+    bad = _nonfinite_entry(p, names)
+    if bad:
+        raise TrajectoryError(INVALID_GOAL, f"{controller}: trajectory.points[{k}].{bad}; "
+                                            f"every number must be finite")
+    if p.time < 0 or p.time <= last_t:
+        raise TrajectoryError(INVALID_GOAL, f"{controller}: time_from_start must increase strictly from 0; "
+                                            f"point {k} has {p.time:.4f} s after {last_t:.4f} s")
+    for j, name in enumerate(names):
+        lim, q = limits[name], p.positions[j]
+        if q < lim.lower - POSITION_SLACK or q > lim.upper + POSITION_SLACK:
+            raise TrajectoryError(INVALID_GOAL, f"{controller}: {name} = {q:.4f} at point {k} is outside its "
+                                                f"limits [{lim.lower:.4f}, {lim.upper:.4f}]")
+
+
+def _start_from_current(times: list, pos: list, vel: list, start: np.ndarray, names: list, controller: str) -> None:
+    """Make the trajectory (``times``, ``pos``, ``vel``, changed in place) start at the ``start`` positions: a
+    first point later than t = 0 gets a point at rest at ``start`` before it; one at t = 0 must lie within
+    START_JUMP of ``start``."""
     if times[0] > 0:
         times.insert(0, 0.0)
         pos.insert(0, tuple(start))
-        vel.insert(0, (0.0,) * n)
-    else:
-        jump = np.abs(np.array(pos[0]) - start)
-        if jump.max() > START_JUMP:
-            j = int(jump.argmax())
-            raise TrajectoryError(INVALID_GOAL, f"{controller}: the point at t = 0 puts {names[j]} {jump[j]:.3f} "
-                                                f"away from its current position; give it a later time")
-    traj = Trajectory(names, np.array(times), np.clip(np.array(pos, dtype=float),
-                                                      [limits[n_].lower for n_ in names],
-                                                      [limits[n_].upper for n_ in names]),
-                      np.array(vel, dtype=float) if have_vel else None)
-    _check_velocity(traj, limits, controller)
-    return traj
+        vel.insert(0, (0.0,) * len(names))
+        return
+    jump = np.abs(np.array(pos[0]) - start)
+    if jump.max() > START_JUMP:
+        j = int(jump.argmax())
+        raise TrajectoryError(INVALID_GOAL, f"{controller}: the point at t = 0 puts {names[j]} {jump[j]:.3f} "
+                                            f"away from its current position; give it a later time")
 
 
 def _check_velocity(traj: Trajectory, limits: dict, controller: str) -> None:
