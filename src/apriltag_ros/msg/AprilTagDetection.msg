@@ -1,14 +1,10 @@
-# Tag ID(s). If a standalone tag, this is a vector of size 1. If a tag bundle,
-# this is a vector containing the IDs of each tag in the bundle.
+# One detection: a single standalone tag (one ID and one size), or a bundle of tags seen as one rigid body (all
+# its members' IDs and sizes, in matching order).
 int32[] id
 
-# Tag size(s). If a standalone tag, this is a vector of size 1. If a tag bundle,
-# this is a vector containing the sizes of each tag in the bundle, in the same
-# order as the IDs above.
+# Edge length of each tag's black square (m), in the order of id.
 float64[] size
 
-# Pose in the camera frame, obtained from homography transform. If a standalone
-# tag, the homography is from the four tag corners. If a tag bundle, the
-# homography is from at least the four corners of one member tag and at most the
-# four corners of all member tags.
+# The tag's (or bundle's) pose in the camera's optical frame, from the homography of the detected corners (four for
+# a standalone tag; those of every member seen for a bundle).
 geometry_msgs/PoseWithCovarianceStamped pose
