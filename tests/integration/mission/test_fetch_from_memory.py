@@ -5,6 +5,8 @@ simulation, the real detector, Nodes B and C, move_base_lite and the navigation 
 The test lays the hexagon on its side where it spawns, 0.70 m ahead of T0, with its tag facing east: T0, which can
 reach it, does not see the tag; T1, across the corner, sees it out of reach. Node A must go round once more and pick
 it at T0 where T1 saw it; the pick must lift it (ground truth) and the report must count the look that did not see it.
+The base's steps beside the table are off here: a step at T1 would bring the hexagon into reach from there (the
+mission does that; this test is about the second round).
 """
 import unittest
 
@@ -19,7 +21,8 @@ class TestFetchFromMemory(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         rospy.init_node("test_fetch_from_memory")
-        cls.mission = mission_for(1, ["navigation", "detector", "manipulator"])
+        cls.mission = mission_for(1, ["navigation", "detector", "manipulator"], max_side_step=0.0,
+                                  max_forward_step=0.0)
 
     def test_hexagon_seen_only_out_of_reach_is_picked_where_it_was_seen(self):
         # its spawn place, 0.70 m ahead of T0; the axis and the tag towards map +x (east, T1)

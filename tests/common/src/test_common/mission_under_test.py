@@ -1,6 +1,7 @@
 """A Node A Mission built inside an integration test, to drive one of its policies (``views.look``,
 ``fetch.fetch``) against the simulation and the real servers: the node's config, a throw-away report path, the
 report of one object."""
+import dataclasses
 import os
 import tempfile
 
@@ -11,10 +12,12 @@ from node_a_mission.report import MissionReport
 from node_a_mission.settings import package_defaults
 
 
-def mission_for(object_id, adapters):
+def mission_for(object_id, adapters, **reach):
     """A fixed-mode Mission working on ``object_id``, once ``adapters`` (attribute names of its
-    :class:`~node_a_mission.adapters.robot.Robot`, e.g. ``["detector"]``) and the head controller are up."""
-    m = Mission(package_defaults(place_mode="fixed", report=os.path.join(tempfile.mkdtemp(), "report")))
+    :class:`~node_a_mission.adapters.robot.Robot`, e.g. ``["detector"]``) and the head controller are up.
+    ``reach``: changed fields of the settings' reach box (e.g. ``max_side_step=0.0``)."""
+    cfg = package_defaults(place_mode="fixed", report=os.path.join(tempfile.mkdtemp(), "report"))
+    m = Mission(dataclasses.replace(cfg, reach=dataclasses.replace(cfg.reach, **reach)))
     for name in adapters:
         getattr(m.robot, name).wait_for_server("test start")     # raises ServerLost when absent
     assert m.robot.head.client.wait_for_server(rospy.Duration(60.0)), "no head controller"
