@@ -80,7 +80,7 @@ class DirectPlayer:
                                                                         FollowJointTrajectoryResult.INVALID_JOINTS)
                         else PlayMotionResult.GOAL_NOT_REACHED)
                 return outcome.failed(code, f"'{motion.name}': {name} ended its part: {client.get_goal_status_text()}")
-        far = far_joints(motion.final(), self.positions.now(), self.tolerance)
+        far = far_joints(motion.final(), self.positions.fresh(), self.tolerance)
         if far:
             return outcome.failed(PlayMotionResult.GOAL_NOT_REACHED, f"'{motion.name}' ended with "
                                   + ", ".join(f"{j} {e:.3f} off" for j, e in far[:3]))

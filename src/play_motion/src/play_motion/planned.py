@@ -75,7 +75,7 @@ class PlannedPlayer:
             done = self._run(trajectory, stop_requested)
             if done is not None:
                 return done if done.preempted else outcome.failed(done.code, f"{where}: {done.text}")
-        far = far_joints(motion.final(), self.positions.now(), self.tolerance)
+        far = far_joints(motion.final(), self.positions.fresh(), self.tolerance)
         if far:
             return outcome.failed(PlayMotionResult.GOAL_NOT_REACHED, f"'{motion.name}' ended with "
                                   + ", ".join(f"{j} {e:.3f} off" for j, e in far[:3]))
