@@ -112,7 +112,8 @@ def _process_cpu(root):
         name = next((a[len(b"__name:="):].decode() for a in argv if a.startswith(b"__name:=")), None)
         if name is None:
             name = os.path.basename((argv[1] if len(argv) > 1 and argv[0].endswith(b"python3") else argv[0]).decode())
-        out[pid] = (name, cpu)
+        if name:         # a process caught between fork and exec (or as a zombie) has no command line yet
+            out[pid] = (name, cpu)
     return out
 
 

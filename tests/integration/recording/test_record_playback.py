@@ -25,7 +25,8 @@ import rostest
 from sensor_msgs.msg import Image
 from std_msgs.msg import UInt32
 
-from test_common.rviz_capture import ARTIFACTS, MIN_ROBOT_PIXELS, ROOT, robot_pixels, screenshot, start_xvfb, stop
+from test_common.packages import package_file
+from test_common.rviz_capture import ARTIFACTS, MIN_ROBOT_PIXELS, robot_pixels, screenshot, start_xvfb, stop
 from tiago_pybullet import preview
 
 REPLAY_TOPICS = ["/tf", "/tf_static", "/joint_states", "/mobile_base_controller/odom", "/scan", "/map",
@@ -137,7 +138,7 @@ class TestRecordPlayback(unittest.TestCase):
         xvfb, display = start_xvfb()
         env = dict(os.environ, ROS_MASTER_URI=f"http://localhost:{port}", DISPLAY=display, HOME=tmp,
                    ROS_LOG_DIR=tmp)
-        launch = subprocess.Popen(["roslaunch", "-p", str(port), str(ROOT / "src" / "mission_report" / "launch" / "playback.launch"),
+        launch = subprocess.Popen(["roslaunch", "-p", str(port), str(package_file("mission_report", "launch", "playback.launch")),
                                    f"bag:={self.bag_path}", "rate:=0.5", "loop:=true"], env=env,
                                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
         shot, pixels, img = os.path.join(tmp, "shot.png"), 0, None
