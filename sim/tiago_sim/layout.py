@@ -18,8 +18,9 @@ from dataclasses import replace
 
 import numpy as np
 from shapely import affinity
-from shapely.geometry import Point, Polygon, box
+from shapely.geometry import MultiPoint, Point, box
 
+from .shapes import prism_vertices
 from .world_model import World, WorldFileError, WorldObject, load_world, perturbed
 
 TABLE = "pick_table"
@@ -43,10 +44,8 @@ def footprint(obj: WorldObject, x: float | None = None, y: float | None = None, 
         local = box(-p["size"][0] / 2, -p["size"][1] / 2, p["size"][0] / 2, p["size"][1] / 2)
     elif kind == "cylinder":
         local = Point(0.0, 0.0).buffer(p["radius"], CIRCLE_SEGMENTS)
-    elif kind == "hex_prism":       # vertices at multiples of 60 degrees, as tiago_sim.shapes builds it
-        local = Polygon([(p["radius"] * math.cos(a), p["radius"] * math.sin(a)) for a in np.arange(6) * math.pi / 3])
-    else:                           # tri_prism: the triangle stands in x-z, extruded along y
-        local = box(p["x_min"], -p["width"] / 2, p["x_min"] + p["run"], p["width"] / 2)
+    else:                           # the prisms: the outline of the vertices the simulation builds them from
+        local = MultiPoint([tuple(v) for v in prism_vertices(obj.shape)[:, :2]]).convex_hull
     yaw = obj.yaw if yaw is None else yaw
     placed = affinity.rotate(local, yaw, origin=(0.0, 0.0), use_radians=True)
     return affinity.translate(placed, obj.x if x is None else x, obj.y if y is None else y)
