@@ -20,6 +20,7 @@
   <exec_depend>nav_msgs</exec_depend>
   <exec_depend>rosgraph_msgs</exec_depend>
   <exec_depend>tf2_ros</exec_depend>
+  <exec_depend>tf2_msgs</exec_depend>
   <exec_depend>tf</exec_depend>
   <exec_depend>gazebo_ros_link_attacher</exec_depend>
   <exec_depend>robot_state_publisher</exec_depend>

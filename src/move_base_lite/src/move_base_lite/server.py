@@ -24,6 +24,7 @@ from move_base_lite.goal_check import goal_problem
 from move_base_lite.grid import GridFrame, crop_to_obstacles
 from move_base_lite.laser_marks import LaserMarks, scan_points
 from move_base_lite.planner import NoPathError, path_length, plan_cells, smooth_path
+from ros_support.tf_on_demand import OnDemandBuffer
 
 
 def transform_matrix(tf_msg):
@@ -71,8 +72,7 @@ class MoveBaseLite:
         self._marks = None
         self._scan = None
         self._scan_used = None
-        self.tf = tf2_ros.Buffer(cache_time=rospy.Duration(30.0))
-        self._listener = tf2_ros.TransformListener(self.tf)
+        self.tf = OnDemandBuffer(cache_time=30.0)   # listens to TF while a goal runs
         self.cmd_pub = rospy.Publisher("/mobile_base_controller/cmd_vel", Twist, queue_size=1)
         self.plan_pub = rospy.Publisher("/move_base/NavfnROS/plan", Path, queue_size=1, latch=True)
         rospy.Subscriber("/map", OccupancyGrid, self._on_map, queue_size=1)
@@ -251,7 +251,8 @@ class MoveBaseLite:
     # ---------------------------------------------------------------- the goal
     def _execute(self, goal):
         try:
-            result_text = self._run(goal)
+            with self.tf.held():
+                result_text = self._run(goal)
         except GoalFailed as err:
             self.stop()
             rospy.logwarn("move_base_lite: aborted: %s", err)

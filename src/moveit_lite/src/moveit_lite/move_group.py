@@ -23,6 +23,7 @@ from moveit_lite.errors import FrameError, StateError
 from moveit_lite.execution_services import ExecutionServices
 from moveit_lite.motion_services import MotionServices
 from moveit_lite.scene_services import SceneServices
+from ros_support.tf_on_demand import OnDemandBuffer
 
 
 class MoveGroupNode:
@@ -34,8 +35,7 @@ class MoveGroupNode:
         self.lock = threading.RLock()           # one request at a time touches the collision world
         self.joint_state = {}
         self.joint_velocity = {}
-        self.tf_buffer = tf2_ros.Buffer()
-        self.tf_listener = tf2_ros.TransformListener(self.tf_buffer)
+        self.tf_buffer = OnDemandBuffer()   # frames beyond the robot's links are rare: listen to TF only then
         rospy.Subscriber("/joint_states", JointState, self._on_joint_states, queue_size=5)
         self.scene = SceneServices(self)
         self.motion = MotionServices(self)

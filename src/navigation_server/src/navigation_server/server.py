@@ -20,6 +20,7 @@ from tf.transformations import quaternion_matrix
 
 from navigation_server.circles import CircleParams, average_scans, find_circles, window_points
 from navigation_server.goal_check import goal_message_problem
+from ros_support.tf_on_demand import OnDemandBuffer
 
 _STATUS = {v: k for k, v in vars(GoalStatus).items() if isinstance(v, int) and k.isupper()}
 
@@ -33,8 +34,7 @@ class MoveDetectServer:
         self.scans = int(scans)
         self.scan_timeout = scan_timeout
         self.global_frame, self.robot_frame = global_frame, robot_frame
-        self.tf = tf2_ros.Buffer(cache_time=rospy.Duration(30.0))
-        self._listener = tf2_ros.TransformListener(self.tf)
+        self.tf = OnDemandBuffer(cache_time=30.0)   # listens to TF while a goal needs it, not during the drive
         self.move_base = actionlib.SimpleActionClient("/move_base", MoveBaseAction)
         self.move_base_timeout = move_base_timeout
         self.server = actionlib.SimpleActionServer("/move_detect", MoveDetectAction, self._execute,
@@ -81,6 +81,11 @@ class MoveDetectServer:
                 self.server.set_preempted(MoveDetectResult(message="preempted while navigating"),
                                           "preempted while navigating; /move_base goal cancelled")
                 return
+        with self.tf.held():
+            self._finish(goal, feedback)
+
+    def _finish(self, goal, feedback):
+        """After /move_base ended: the reached pose, and the scan's obstacles when the goal asks to detect."""
         state = self.move_base.get_state()
         result = MoveDetectResult()
         result.reached_pose = self._robot_pose()
@@ -165,8 +170,7 @@ class MoveDetectServer:
             return self.tf.lookup_transform(self.global_frame, frame, stamp, wait)
         except tf2_ros.LookupException as err:
             rospy.logwarn("navigation_server: %s: subscribing to /tf and /tf_static again", err)
-            self._listener.unregister()
-            self._listener = tf2_ros.TransformListener(self.tf)
+            self.tf.resubscribe()
             return self.tf.lookup_transform(self.global_frame, frame, stamp, rospy.Duration(3.0))
 
     def _detect(self, scans, goal, result):

@@ -16,8 +16,10 @@ import tf2_ros
 from apriltag_ros.msg import AprilTagDetectionArray
 from geometry_msgs.msg import PoseStamped
 from pick_place_msgs.msg import DetectionAction, DetectionFeedback, DetectionResult
+from ros_support.tf_on_demand import OnDemandBuffer
 
 TOPIC = "/tag_detections"
+CAMERA_FRAME = "xtion_rgb_optical_frame"   # the frame apriltag_ros gives the tag poses in
 # s of wall time the first /tag_detections message gets however fast sim time runs (see _wait_for_tags)
 FIRST_MESSAGE_WALL_S = 5.0
 
@@ -56,8 +58,7 @@ class DetectionServer:
         self.target_frame = config.target_frame
         self.default_timeout = config.default_timeout
         self.transform_timeout = rospy.Duration(config.transform_timeout)
-        self.tf_buffer = tf2_ros.Buffer(rospy.Duration(30.0))
-        self.tf_listener = tf2_ros.TransformListener(self.tf_buffer)
+        self.tf_buffer = OnDemandBuffer(cache_time=30.0)   # listens to TF only while a goal runs
         self.server = actionlib.SimpleActionServer("/detection", DetectionAction, execute_cb=self.execute,
                                                    auto_start=False)
         self.server.start()
@@ -106,9 +107,25 @@ class DetectionServer:
             rospy.logwarn("node_b: goal aborted: %s", result.message)
             self.server.set_aborted(result, result.message)
             return
+        with self.tf_buffer.held():
+            self._serve(goal, result)
+
+    def _history_start(self, now):
+        """The stamp from which on detections can be transformed: ``now``, or the first transform of the camera
+        chain when the buffer (made for this goal) got it later. A failed lookup leaves ``now``: the transform
+        stage then says why."""
+        try:
+            first = self.tf_buffer.lookup_transform(self.target_frame, CAMERA_FRAME, rospy.Time(0),
+                                                    self.transform_timeout).header.stamp
+        except tf2_ros.TransformException:
+            return now
+        return max(now, first)
+
+    def _serve(self, goal, result):
+        """Wait for tags in view, transform them, end the goal (the buffer is held)."""
         timeout = goal.timeout if goal.timeout > 0 else self.default_timeout
         self.server.publish_feedback(DetectionFeedback(stage="waiting_for_detections"))
-        msg, count = self._wait_for_tags(rospy.Time.now(), timeout)
+        msg, count = self._wait_for_tags(self._history_start(rospy.Time.now()), timeout)
         if count < 0:
             result.message = "preempted while waiting for detections"
             self.server.set_preempted(result, result.message)

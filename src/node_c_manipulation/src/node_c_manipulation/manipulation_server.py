@@ -20,7 +20,6 @@ import time
 
 import actionlib
 import rospy
-import tf2_ros
 from pick_place_msgs.msg import ManipulationAction, ManipulationFeedback, ManipulationGoal, ManipulationResult
 
 from node_c_manipulation.arm_adapter import FRAME, ArmAdapter
@@ -33,6 +32,7 @@ from node_c_manipulation.progress import Progress
 from node_c_manipulation.recovery import forget_if_slipped
 from node_c_manipulation.routine_context import RoutineContext
 from node_c_manipulation.scene_view import add_known_objects, view_objects
+from ros_support.tf_on_demand import OnDemandBuffer
 
 
 def _xyz(ps):
@@ -48,8 +48,7 @@ class ManipulationServer:
 
     def __init__(self, config):
         self.cfg = config
-        tf_buffer = tf2_ros.Buffer(rospy.Duration(30.0))
-        self.tf_listener = tf2_ros.TransformListener(tf_buffer)
+        self.tf_buffer = tf_buffer = OnDemandBuffer(cache_time=30.0)   # listens to TF while a goal runs
         self.frames = GoalFrames(tf_buffer, FRAME)
         arm = ArmAdapter(config.planning, config.attach, config.touch_links, tf_buffer, config.connect_timeout)
         add_known_objects(arm.scene, config)
@@ -67,8 +66,9 @@ class ManipulationServer:
         (:func:`~node_c_manipulation.goal_outcome.run_goal`)."""
         started, sim_started = time.time(), rospy.Time.now().to_sec()
         self.progress.start()
-        outcome = run_goal(lambda: self._serve(goal), self.progress,
-                           "goal (mode %d, ID %d)" % (goal.mode, goal.target_id))
+        with self.tf_buffer.held():
+            outcome = run_goal(lambda: self._serve(goal), self.progress,
+                               "goal (mode %d, ID %d)" % (goal.mode, goal.target_id))
         result = ManipulationResult(success=outcome.state == SUCCEEDED, stage=outcome.stage, message=outcome.message)
         if outcome.state == PREEMPTED:
             self.server.set_preempted(result, result.message)

@@ -27,7 +27,7 @@ class Scene:
     """Adds and removes collision objects through a moveit_commander PlanningSceneInterface.
 
     :param interface: moveit_commander.PlanningSceneInterface (synchronous).
-    :param tf_buffer: tf2_ros.Buffer, used to bring map-frame objects (the table) into ``frame``.
+    :param tf_buffer: tf2_ros.Buffer (or ros_support's OnDemandBuffer), used to bring map-frame objects (the table) into ``frame``.
     :param frame: the planning frame (base_footprint).
     """
 
@@ -45,7 +45,8 @@ class Scene:
         if ps.header.frame_id == self.frame:
             return ps
         ps.header.stamp = rospy.Time.now()
-        newest = self.tf_buffer.lookup_transform(self.frame, ps.header.frame_id, rospy.Time(0)).header.stamp
+        newest = self.tf_buffer.lookup_transform(self.frame, ps.header.frame_id, rospy.Time(0),
+                                                rospy.Duration(TF_WAIT)).header.stamp
         behind = (ps.header.stamp - newest).to_sec()
         if behind > TF_BEHIND_WARNING:
             rospy.logwarn("node_c: TF %s -> %s is %.2f s (sim) behind: waiting for it to place %s", ps.header.frame_id,

@@ -10,20 +10,15 @@ every message sim_node publishes carries the exact sim time it was made at).
 from __future__ import annotations
 
 import rospy
-import rospy.impl.simtime as simtime
 import rospy.rostime as rostime
+from ros_support.sim_clock import unsubscribe_clock
 
 RATE = 20.0       # Hz of sim time
 
 
 def take_over() -> bool:
     """Drop this process's /clock subscription; True when sim time is in use and :func:`set_time` must keep it."""
-    sub = getattr(simtime, "_clock_sub", None)
-    if sub is None or not hasattr(rostime, "_set_rostime"):
-        return False
-    sub.unregister()
-    simtime._clock_sub = None
-    return True
+    return unsubscribe_clock()
 
 
 def set_time(seconds: float) -> None:

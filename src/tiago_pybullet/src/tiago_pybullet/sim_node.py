@@ -5,7 +5,8 @@ work on a :class:`~tiago_pybullet.requests.RequestQueue`; action servers raise f
 Everything that must be tight (trajectory following, base limits and the cmd_vel timeout, grasp contact)
 runs in that loop on sim time. Stamps are sim time (s since start; /clock is published before the messages
 of each step). Publication rates, in sim time, are chosen so that the cost of ROS messaging stays small at
-a high real-time factor: /clock, /joint_states, odometry and odom TF at 60 Hz; /scan 10 Hz and model states
+a high real-time factor: /joint_states, odometry and odom TF at 60 Hz, /clock at 60 Hz while the base is driven
+and 20 Hz otherwise (:data:`STEPS_PER_IDLE_CLOCK`); /scan 10 Hz and model states
 20 Hz while they have subscribers; the camera at ``camera_rate`` only while one of its image topics has
 subscribers (the count of rendered frames is on /sim/camera_frames, 1 Hz, for tests). The image topics are
 /xtion/rgb/image_raw and the two that image_proc adds in the course's bring-up, image_color and image_rect_color:
@@ -38,12 +39,12 @@ from pathlib import Path
 
 import numpy as np
 import rospy
-import tf2_ros
 from gazebo_ros_link_attacher.srv import Attach, AttachResponse
 from geometry_msgs.msg import Twist
 from nav_msgs.msg import OccupancyGrid, Odometry
 from rosgraph_msgs.msg import Clock
 from std_msgs.msg import UInt32
+from tf2_msgs.msg import TFMessage
 from sensor_msgs.msg import CameraInfo, CompressedImage, Image, JointState, LaserScan
 from tiago_sim.kinematics import UrdfKinematics
 from tiago_sim.occupancy import build_grid
@@ -64,7 +65,13 @@ from .requests import RequestQueue, RequestTimeout
 from .tf_points import TfPoints
 from .trajectory import Limit
 
-STEPS_PER_STATE = steps_at(60.0)         # /clock, /joint_states, odometry, odom TF
+STEPS_PER_STATE = steps_at(60.0)         # /joint_states, odometry, odom TF; /clock while the base is driven
+# /clock while the base stands without a command. Every node subscribes to /clock (use_sim_time), and each tick
+# wakes each of its threads that sleep on sim time: ~3 s of CPU per node and mission at 60 Hz. The closed loops
+# outside this process that need a fine clock drive the base (move_base_lite at 20 Hz, Node A's manoeuvres at
+# 25 Hz); waits and timeouts elsewhere are as good at 20 Hz. Arm, head and gripper trajectories are followed in
+# this loop on its own time, and every message carries the exact sim time of its step.
+STEPS_PER_IDLE_CLOCK = steps_at(20.0)
 STEPS_PER_SCAN = steps_at(10.0)
 STEPS_PER_MODEL_STATES = steps_at(20.0)
 STEPS_PER_FRAME_COUNT = steps_at(1.0)
@@ -120,7 +127,6 @@ class SimNode:
         self.command_waits = 0                    # waits made (for the loop profile)
         self.kin = UrdfKinematics()
         self._advertise()
-        self._tf = tf2_ros.TransformBroadcaster()
         self._links = head_frames.robot_links(self.kin)
         self._tf_points = TfPoints(target=head_frames.ODOM)
         self.controllers = self._make_controllers()
@@ -161,9 +167,11 @@ class SimNode:
 
     def _advertise(self) -> None:
         """The node's publishers (the topics of the DESIGN's contract)."""
-        self._pub_clock = rospy.Publisher("/clock", Clock, queue_size=10)
-        self._pub_js = rospy.Publisher("/joint_states", JointState, queue_size=10)
-        self._pub_odom = rospy.Publisher("/mobile_base_controller/odom", Odometry, queue_size=10)
+        # the state the loop sends at 60 Hz: written from the loop itself (publish_yield.synchronous_publisher)
+        self._pub_clock = publish_yield.synchronous_publisher("/clock", Clock)
+        self._pub_js = publish_yield.synchronous_publisher("/joint_states", JointState)
+        self._pub_odom = publish_yield.synchronous_publisher("/mobile_base_controller/odom", Odometry)
+        self._pub_tf = publish_yield.synchronous_publisher("/tf", TFMessage)
         self._pub_scan = rospy.Publisher("/scan", LaserScan, queue_size=5)
         self._pub_images = [rospy.Publisher(topic, Image, queue_size=2) for topic in IMAGE_TOPICS]
         self._pub_info = rospy.Publisher("/xtion/rgb/camera_info", CameraInfo, queue_size=2)
@@ -303,12 +311,15 @@ class SimNode:
     def _pace(self) -> float:
         """The real-time factor to pace this step at (0 = as fast as possible): ``rtf``, capped at IDLE_RTF while
         nothing moves."""
-        drive = self.sim.drive
-        idle = (drive.v == 0.0 and drive.w == 0.0 and drive.target(self.sim.time) == (0.0, 0.0)
-                and not any(c.active for c in self.controllers))
+        idle = not self._base_driven() and not any(c.active for c in self.controllers)
         if not idle:
             return self.rtf
         return min(self.rtf, IDLE_RTF) if self.rtf > 0 else IDLE_RTF
+
+    def _base_driven(self) -> bool:
+        """Whether the base moves or has a command in force (its controllers then want a fine /clock)."""
+        drive = self.sim.drive
+        return drive.v != 0.0 or drive.w != 0.0 or drive.target(self.sim.time) != (0.0, 0.0)
 
     def _await_base_command(self) -> None:
         """Wait (wall time, bounded) for the base controller's next command when it is late (see CMD_LAG)."""
@@ -342,12 +353,13 @@ class SimNode:
         if self._own_time and step % STEPS_PER_OWN_TIME == 0:
             own_clock.set_time(now)
         if step % STEPS_PER_STATE == 0:
-            self._pub_clock.publish(Clock(clock=rospy.Time.from_sec(now)))
+            if step % STEPS_PER_IDLE_CLOCK == 0 or self._base_driven():
+                self._pub_clock.publish(Clock(clock=rospy.Time.from_sec(now)))
             names, q, qd, eff = sim.robot.joint_state()
             self._pub_js.publish(messages.joint_state(now, names, q, qd, eff))
             pose, twist = sim.odometry()
             self._pub_odom.publish(messages.odometry(now, pose, twist))
-            self._tf.sendTransform(messages.transform(now, "odom", "base_footprint", *pose))
+            self._pub_tf.publish(TFMessage([messages.transform(now, "odom", "base_footprint", *pose)]))
             self.profile.lap("publish state")
         for text in sim.pop_fault_events():
             rospy.logwarn("sim_node: %s", text)

@@ -1,4 +1,5 @@
 """Node B's /detection action: which tags one camera view shows, and whether the target is among them."""
+import contextlib
 from dataclasses import dataclass, field
 from typing import List
 
@@ -32,9 +33,11 @@ class TagView:
 
 
 class Detector:
-    """Sends Detection goals; Node B ends each after its own ``timeout``."""
+    """Sends Detection goals; Node B ends each after its own ``timeout``. ``hold``: a context kept around each goal
+    (Node A's TF buffer listening, so that the result's stamps can be looked up)."""
 
-    def __init__(self, settings, on_resend):
+    def __init__(self, settings, on_resend, hold=contextlib.nullcontext):
+        self.hold = hold
         self.client = ResilientClient("/detection", DetectionAction, settings.timeouts.server_wait_wall,
                                       settings.servers.max_resends, on_resend)
 
@@ -47,7 +50,8 @@ class Detector:
         hangs."""
         goal = DetectionGoal(target_id=object_id, timeout=float(timeout))
         try:
-            outcome = call(self.client, goal, "detection", 3.0 * float(timeout) + 10.0)
+            with self.hold():
+                outcome = call(self.client, goal, "detection", 3.0 * float(timeout) + 10.0)
         except GoalTimeout as err:
             return GoalOutcome(False, None, str(err))
         if outcome.ok:

@@ -5,6 +5,7 @@ import rospy
 import tf2_geometry_msgs  # noqa: F401  (registers PointStamped/PoseStamped with tf2's transform)
 import tf2_ros
 from geometry_msgs.msg import PointStamped, PoseStamped
+from ros_support.tf_on_demand import OnDemandBuffer
 from tf.transformations import euler_from_quaternion, quaternion_from_euler
 
 from node_a_mission.errors import FrameUnknown, MissionError
@@ -24,11 +25,16 @@ def map_pose(x, y, yaw, stamp=None):
 
 
 class Frames:
-    """A tf2 buffer and listener of Node A's own (30 s of history)."""
+    """A tf2 buffer of Node A's own (30 s of history) that listens to TF only around its uses (ros_support's
+    OnDemandBuffer): during a drive Node A reads no TF. A lookup at a detection's stamp needs the buffer to have
+    listened then: :meth:`held` around the detection goal."""
 
     def __init__(self):
-        self.buffer = tf2_ros.Buffer(rospy.Duration(30.0))
-        self._listener = tf2_ros.TransformListener(self.buffer)
+        self.buffer = OnDemandBuffer(cache_time=30.0)
+
+    def held(self):
+        """A context that keeps the buffer listening (a detection goal: its stamps are looked up after it)."""
+        return self.buffer.held()
 
     def to_base(self, x, y, z=0.0):
         """A map point in base_footprint with the robot where it is now (waiting for TF to get there), not with

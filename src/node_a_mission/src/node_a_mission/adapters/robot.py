@@ -31,5 +31,5 @@ def connect(settings, log):
     respawned server are counted in ``log`` (:class:`~node_a_mission.mission_log.MissionLog`)."""
     frames = Frames()
     return Robot(frames=frames, navigation=Navigation(frames, settings, log.on_resend), head=Head(settings),
-                 camera=Camera(), detector=Detector(settings, log.on_resend), manipulator=Manipulator(settings, log),
+                 camera=Camera(), detector=Detector(settings, log.on_resend, frames.held), manipulator=Manipulator(settings, log),
                  fingers=Fingers(), human=HumanNode(), topics=ReportTopics(settings.timeouts.report_truth_wall))
