@@ -18,7 +18,7 @@ from actionlib_msgs.msg import GoalStatus, GoalStatusArray
 STATE_NAMES = {v: k for k, v in GoalStatus.__dict__.items() if isinstance(v, int) and k.isupper()}
 TERMINAL = (GoalStatus.SUCCEEDED, GoalStatus.ABORTED, GoalStatus.PREEMPTED, GoalStatus.RECALLED,
             GoalStatus.REJECTED)
-POLL_WALL = 0.2          # s: how often a running goal is looked at
+POLL_WALL = 0.2          # s: how often a running goal is looked at (its result wakes the wait at once)
 MASTER_CHECK_WALL = 2.0  # s: how often the master is asked whether the server is still registered
 ACK_TIMEOUT_WALL = 10.0  # s: a goal still PENDING this long while the server publishes status was not received
 RESULT_TIMEOUT_WALL = 10.0   # s: a goal whose status is terminal but whose result does not come was lost
@@ -155,8 +155,15 @@ class ResilientClient:
             if rospy.Time.now() > deadline:
                 self.client.cancel_goal()
                 raise GoalTimeout("%s: no result within %.0f s (sim)" % (self.name, timeout))
-            time.sleep(POLL_WALL)
+            self._sleep_until_done(POLL_WALL)
         raise ServerLost("shut down while waiting for %s" % self.name)
+
+    def _sleep_until_done(self, seconds):
+        """Sleep up to ``seconds`` of wall time, woken as soon as the goal's result arrives (actionlib notifies its
+        client's ``done_condition`` then): the next step of the mission starts without a polling delay."""
+        with self.client.done_condition:
+            if self.client.simple_state != actionlib.SimpleGoalState.DONE:
+                self.client.done_condition.wait(seconds)
 
     def _judge_end(self, state):
         """A terminal state from a server that then vanished (its own shutdown ended the goal) is a loss."""
