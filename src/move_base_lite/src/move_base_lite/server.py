@@ -72,6 +72,7 @@ class MoveBaseLite:
         self._marks = None
         self._scan = None
         self._scan_used = None
+        self._front = (None, None)   # (scan, its points in the robot frame) of _front_blocked
         self.tf = OnDemandBuffer(cache_time=30.0)   # listens to TF while a goal runs
         self.cmd_pub = rospy.Publisher("/mobile_base_controller/cmd_vel", Twist, queue_size=1)
         self.plan_pub = rospy.Publisher("/move_base/NavfnROS/plan", Path, queue_size=1, latch=True)
@@ -180,14 +181,18 @@ class MoveBaseLite:
             return self._marks.add(pts)
 
     def _front_blocked(self, v):
+        """Whether the latest scan shows an obstacle within braking distance ahead at speed ``v``. The scan's points
+        in the robot frame (the laser is fixed on the base) are made once per scan: the controller runs twice as
+        often as scans come."""
         scan = self._scan
         if scan is None:
             return False
-        try:
-            pts = self._scan_in(self.s.robot_frame, scan)
-        except tf2_ros.TransformException:
-            return False
-        return obstacle_ahead(pts, v, self.cp.robot_radius, acc_lim_x=self.ctl.acc_lim_x)
+        if self._front[0] is not scan:
+            try:
+                self._front = (scan, self._scan_in(self.s.robot_frame, scan))
+            except tf2_ros.TransformException:
+                return False
+        return obstacle_ahead(self._front[1], v, self.cp.robot_radius, acc_lim_x=self.ctl.acc_lim_x)
 
     def _plan(self, start_xy, goal_xy):
         """Smoothed path (N, 2, m) from ``start_xy`` to ``goal_xy`` on the current costmap; raises GoalFailed."""

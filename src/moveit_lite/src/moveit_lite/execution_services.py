@@ -59,8 +59,7 @@ class ExecutionServices:
         for i, p in enumerate(traj.points):
             if len(p.positions) != len(traj.joint_names):
                 return "point %d has %d positions for %d joints" % (i, len(p.positions), len(traj.joint_names))
-        with self.node.lock:
-            current = dict(self.node.joint_state)
+        current = self.node.measured()[0]
         devs = [(abs(p - current.get(n, p)), n) for n, p in zip(traj.joint_names, traj.points[0].positions)]
         dev, joint = max(devs)
         if dev > self.allowed_start_tolerance:
@@ -70,7 +69,7 @@ class ExecutionServices:
 
     def run(self, traj, preempt_requested):
         """Execute a validated JointTrajectory: (error code, text)."""
-        with self._one_motion:
+        with self._one_motion, self.node.joint_states_read():
             code, message = self.executor.execute(traj, preempt_requested)
             if code == ErrorCode.SUCCESS:
                 code, message = self._settle(traj, message)
@@ -87,9 +86,9 @@ class ExecutionServices:
         deadline = rospy.get_rostime() + rospy.Duration(self.executor.goal_time_tolerance)
         rate = rospy.Rate(100)
         while not rospy.is_shutdown():
-            with self.node.lock:
-                err = {n: abs(self.node.joint_state.get(n, v) - v) for n, v in final.items()}
-                vel = max(abs(self.node.joint_velocity.get(n, 0.0)) for n in final)
+            positions, velocities = self.node.measured()
+            err = {n: abs(positions.get(n, v) - v) for n, v in final.items()}
+            vel = max(abs(velocities.get(n, 0.0)) for n in final)
             worst = max(err, key=err.get)
             if err[worst] <= self.executor.goal_tolerance and vel <= self.settle_velocity:
                 return ErrorCode.SUCCESS, message

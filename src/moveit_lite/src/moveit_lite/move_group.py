@@ -8,8 +8,10 @@ topics in ``/planning_scene`` (diffs), ``/collision_object``, ``/attached_collis
 ``/move_group/monitored_planning_scene``. Each capability is a module (motion_services, scene_services,
 execution_services); this one holds what they share: the current state from /joint_states, frames, the lock.
 """
+import contextlib
 import math
 import threading
+import time
 
 import numpy as np
 import rospy
@@ -23,7 +25,10 @@ from moveit_lite.errors import FrameError, StateError
 from moveit_lite.execution_services import ExecutionServices
 from moveit_lite.motion_services import MotionServices
 from moveit_lite.scene_services import SceneServices
+from ros_support.on_demand import Lingering
 from ros_support.tf_on_demand import OnDemandBuffer
+
+JOINT_STATE_WAIT = 2.0   # s of wall time a fresh /joint_states subscription may take to deliver a message
 
 
 class MoveGroupNode:
@@ -33,10 +38,18 @@ class MoveGroupNode:
         self.pipeline = pipeline
         self.model = pipeline.model
         self.lock = threading.RLock()           # one request at a time touches the collision world
+        # the measured state from /joint_states, under a lock of its own: a request that holds self.lock may wait
+        # for the first message of a new subscription
+        self._state_lock = threading.Lock()
         self.joint_state = {}
         self.joint_velocity = {}
+        self._state_stamp = 0.0                 # sim s of the latest message
         self.tf_buffer = OnDemandBuffer()   # frames beyond the robot's links are rare: listen to TF only then
-        rospy.Subscriber("/joint_states", JointState, self._on_joint_states, queue_size=5)
+        # /joint_states is read while requests are served (a pick's plans and executions come seconds apart), not
+        # between them: subscribed around those reads (joint_states_read)
+        self._joint_states = Lingering(
+            lambda: rospy.Subscriber("/joint_states", JointState, self._on_joint_states, queue_size=5),
+            lambda sub: sub.unregister(), name="move_group_joint_states")
         self.scene = SceneServices(self)
         self.motion = MotionServices(self)
         self.execution = ExecutionServices(self)
@@ -50,17 +63,35 @@ class MoveGroupNode:
 
     # ---- state
     def _on_joint_states(self, msg):
-        with self.lock:
+        with self._state_lock:
             self.joint_state.update(zip(msg.name, msg.position))
             if len(msg.velocity) == len(msg.name):
                 self.joint_velocity.update(zip(msg.name, msg.velocity))
+            self._state_stamp = msg.header.stamp.to_sec()
+
+    @contextlib.contextmanager
+    def joint_states_read(self):
+        """Keep /joint_states subscribed for the block; a block that subscribes anew first waits (up to
+        JOINT_STATE_WAIT s of wall time) for a message stamped after it began, so that it reads where the joints
+        are, not where they were when the last subscription ended."""
+        with self._joint_states.use() as (_, fresh):
+            if fresh:
+                since, deadline = rospy.get_time(), time.monotonic() + JOINT_STATE_WAIT
+                while self._state_stamp <= since and time.monotonic() < deadline and not rospy.is_shutdown():
+                    time.sleep(0.002)
+            yield
+
+    def measured(self):
+        """Copies of the latest joint positions and velocities ({joint: value}), read from /joint_states."""
+        with self.joint_states_read(), self._state_lock:
+            return dict(self.joint_state), dict(self.joint_velocity)
 
     def current_state(self, robot_state=None):
         """dict of the current joints, overridden where ``robot_state`` (moveit_msgs/RobotState) names joints.
 
         MoveIt reads a start state with ``is_diff`` as changes to the current one, and one without as complete;
         both come to the same here since the current state fills the joints a message leaves out."""
-        state = dict(self.joint_state)
+        state = self.measured()[0]
         if robot_state is None:
             return state
         js = robot_state.joint_state

@@ -22,6 +22,8 @@ from navigation_server.circles import CircleParams, average_scans, find_circles,
 from navigation_server.goal_check import goal_message_problem
 from ros_support.tf_on_demand import OnDemandBuffer
 
+# sim s between two forwarded navigation feedbacks (5 Hz: a progress display's rate; /move_base sends 20 Hz)
+FEEDBACK_PERIOD = rospy.Duration(0.2)
 _STATUS = {v: k for k, v in vars(GoalStatus).items() if isinstance(v, int) and k.isupper()}
 
 
@@ -65,8 +67,14 @@ class MoveDetectServer:
         if not self.move_base.wait_for_server(rospy.Duration(self.move_base_timeout)):
             return self._abort("/move_base is not available")
         feedback = MoveDetectFeedback(stage="navigating")
+        last_sent = [rospy.Time(0)]
 
         def on_feedback(fb):
+            # /move_base's feedback comes at its controller's rate; forwarded at FEEDBACK_PERIOD at most
+            now = rospy.Time.now()
+            if now - last_sent[0] < FEEDBACK_PERIOD:
+                return
+            last_sent[0] = now
             feedback.current_pose = fb.base_position
             p, q = fb.base_position.pose.position, target.pose.position
             feedback.distance_remaining = float(np.hypot(q.x - p.x, q.y - p.y))
