@@ -1,5 +1,4 @@
-"""Publishing from the sim loop without rospy's per-message yield of the GIL, and without writer threads for the
-loop's small, frequent messages.
+"""Publishing from the sim loop without rospy's per-message yield of the GIL.
 
 rospy hands every message of a publisher with a ``queue_size`` to one writer thread per subscriber connection
 (``rospy.impl.tcpros_pubsub.QueuedConnection``), and ``QueuedConnection.write_data`` ends with ``time.sleep(0)``
@@ -14,21 +13,11 @@ oldest message, exactly as before.
 
 :func:`install` replaces ``QueuedConnection.write_data`` in this process only (sim_node), with the same body
 minus the yield; it refuses (and says so) when rospy's method is not the one this was written against.
-
-Even without the yield, each queued message wakes one writer thread per connection, which must then take the GIL:
-~850 wake-ups per sim second for /clock, /joint_states, odometry and the odom TF, ~40 ms of the process's CPU.
-:func:`synchronous_publisher` makes those publishers write in the loop's own thread (rospy's publishing without a
-queue), a few microseconds per connection for messages of a few hundred bytes. A subscriber that stopped reading
-would block the loop only once its socket buffers (hundreds of kB on the loopback) were full: minutes of these
-topics. Camera images (0.9 MB) keep their queues.
 """
 from __future__ import annotations
 
 import inspect
 import sys
-import warnings
-
-import rospy
 
 import rospy.impl.tcpros_pubsub as tcpros_pubsub
 
@@ -69,11 +58,3 @@ def install() -> str:
     sys.setswitchinterval(SWITCH_INTERVAL)
     return "publishing without rospy's per-message yield (GIL switch interval %.1f ms)" % (SWITCH_INTERVAL * 1e3)
 
-
-def synchronous_publisher(topic: str, data_class, latch: bool = False) -> rospy.Publisher:
-    """A publisher that writes to its connections in the calling thread (no queue, no writer threads). rospy warns
-    about such a publisher, since a slow subscriber then delays the caller; for the loop's small messages that is
-    the intent (see the module's docstring), so the warning is not shown."""
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", SyntaxWarning)
-        return rospy.Publisher(topic, data_class, latch=latch)
