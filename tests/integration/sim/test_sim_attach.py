@@ -36,6 +36,15 @@ class TestSimAttach(unittest.TestCase):
         cls.tf_listener = tf2_ros.TransformListener(cls.tf)
         cls.logs = []
         rospy.Subscriber("/rosout", Log, cls.logs.append, queue_size=100)
+        rospy.wait_for_service("/sim/reset", timeout=60)
+        cls.reset = rospy.ServiceProxy("/sim/reset", Reset)
+
+    def setUp(self):
+        """Each case starts from the spawned world: robot at its spawn pose in the home configuration, the cube on
+        the table, nothing attached (a case that failed half-way leaves none of its state to the next)."""
+        resp = self.reset()
+        self.assertTrue(resp.success, resp.message)
+        self.sim.sleep_sim(0.5)                    # model and joint states published after the reset
 
     def grasp_point_world(self):
         """gripper_grasping_frame in the world frame (TF in base_footprint + the robot's ground-truth pose)."""
@@ -51,7 +60,7 @@ class TestSimAttach(unittest.TestCase):
         p = self.sim.model("cube")[0].position
         return np.array([p.x, p.y, p.z])
 
-    def test_1_attach_carries_and_detach_drops(self):
+    def test_attach_carries_the_object_and_detach_drops_it(self):
         self.sim.teleport("tiago", *OPEN_FLOOR)
         self.sim.command("arm_controller", EXTENDED, 3.0)
         g = self.grasp_point_world()
@@ -73,7 +82,7 @@ class TestSimAttach(unittest.TestCase):
         self.sim.command("arm_controller", EXTENDED, 3.0)
         self.assertGreater(np.linalg.norm(self.cube() - self.grasp_point_world()), 0.2)   # and left behind
 
-    def test_2_unknown_model_is_refused_with_a_logged_reason(self):
+    def test_unknown_model_is_refused_with_a_logged_reason(self):
         self.assertFalse(self.attach("tiago", "arm_7_link", "Teapot", "Teapot_link").ok)
         wait_for(lambda: [m for m in self.logs if m.name == "/sim_node" and "unknown model 'Teapot'" in m.msg],
                  what="the logged reason")
@@ -90,8 +99,7 @@ class TestSimAttach(unittest.TestCase):
         self.assertTrue(client.wait_for_result(rospy.Duration(60)))
         return client.get_state(), client.get_goal_status_text()
 
-    def test_3_gripper_closes_on_the_cube_then_attach_lifts_it(self):
-        self.assertTrue(rospy.ServiceProxy("/sim/reset", Reset)().success)     # cube back on the table
+    def test_gripper_closes_on_the_cube_then_attach_lifts_it(self):
         q, cost = top_grasp_ik(UrdfKinematics(), CUBE_GRASP_TARGET, CUBE_GRASP_TORSO)
         self.assertLess(cost, 1e-8)
         self.sim.teleport("tiago", *OPEN_FLOOR)                 # pose the arm in free space first

@@ -49,14 +49,17 @@ class TestSimBase(unittest.TestCase):
         rospy.Subscriber("/sim/contacts", Contact, cls.contacts.append, queue_size=100)
 
     def setUp(self):
+        """Each case starts at the spawn pose facing +x, at rest: the teleport stops the base, and the 0.5 s wait
+        outlasts the 0.25 s command timeout should a command of the previous case still be in flight."""
         self.sim.teleport("tiago", *SPAWN)
         self.sim.sleep_sim(0.5)
+        self.sim.teleport("tiago", *SPAWN)
 
     def speeds_since(self, t):
         return [(o.header.stamp.to_sec(), o.twist.twist.linear.x, o.twist.twist.angular.z)
                 for o in list(self.odom) if o.header.stamp.to_sec() >= t]
 
-    def test_1_commands_are_clipped(self):
+    def test_linear_speed_is_clipped_to_the_limit(self):
         t0 = self.sim.now()
         d = Driver(self.pub, 3.0, 0.0)              # the corridor ahead is 5 m long
         self.sim.sleep_sim(1.8)
@@ -64,8 +67,8 @@ class TestSimBase(unittest.TestCase):
         v = [s[1] for s in self.speeds_since(t0)]
         self.assertLessEqual(max(v), 1.0 + 1e-9)
         self.assertGreater(max(v), 0.99)            # reached the limit (1 m/s after 1 s at 1 m/s²)
-        self.sim.sleep_sim(1.5)
-        self.teleport_spawn_facing(0.0)
+
+    def test_angular_speed_is_clipped_to_the_limit(self):
         t0 = self.sim.now()
         d = Driver(self.pub, 0.0, -5.0)
         self.sim.sleep_sim(1.5)
@@ -77,7 +80,7 @@ class TestSimBase(unittest.TestCase):
     def teleport_spawn_facing(self, yaw):
         self.sim.teleport("tiago", *SPAWN, yaw=yaw)
 
-    def test_2_base_stops_after_the_timeout(self):
+    def test_base_stops_after_the_command_timeout(self):
         d = Driver(self.pub, 0.3, 0.0)
         self.sim.sleep_sim(0.8)
         d.stop()
@@ -89,7 +92,7 @@ class TestSimBase(unittest.TestCase):
         after = [v for t, v, _ in speeds if t > t_last + 0.25 + 0.3 + 0.05]
         self.assertTrue(after and all(v == 0.0 for v in after), after[:5])
 
-    def test_3_driving_into_a_wall_is_stopped_and_reported(self):
+    def test_driving_into_a_wall_is_stopped_and_reported(self):
         self.teleport_spawn_facing(math.pi)              # W3's face is at x = -7.309
         self.contacts.clear()
         d = Driver(self.pub, 1.0, 0.0)
@@ -104,7 +107,7 @@ class TestSimBase(unittest.TestCase):
         self.assertEqual(walls[0].header.frame_id, "world")
         self.assertAlmostEqual(walls[0].position.x, -7.309, delta=0.02)
 
-    def test_4_reset_puts_the_robot_back(self):
+    def test_reset_puts_the_robot_back_at_spawn(self):
         d = Driver(self.pub, 0.5, 0.5)
         self.sim.sleep_sim(1.0)
         d.stop()

@@ -17,6 +17,7 @@ from tf import transformations as tft
 from trajectory_msgs.msg import JointTrajectoryPoint
 
 from test_common.sim_client import OPEN_FLOOR, SimClient
+from tiago_pybullet.srv import Reset
 
 ARM = [f"arm_{i}_joint" for i in range(1, 8)]
 VEL = {"arm_1_joint": 1.95, "arm_2_joint": 1.95, "arm_3_joint": 2.35, "arm_4_joint": 2.35, "arm_5_joint": 1.95,
@@ -52,9 +53,18 @@ class TestSimControllers(unittest.TestCase):
                                              FollowJointTrajectoryAction)
             assert c.wait_for_server(rospy.Duration(60)), name
             cls.clients[name] = c
-        cls.sim.teleport("tiago", *OPEN_FLOOR)
+        rospy.wait_for_service("/sim/reset", timeout=60)
+        cls.reset = rospy.ServiceProxy("/sim/reset", Reset)
         cls.tf = tf2_ros.Buffer()
         cls.tf_listener = tf2_ros.TransformListener(cls.tf)
+
+    def setUp(self):
+        """Each case starts with the joints in the home configuration (the reset also ends any goal still running)
+        and the robot on open floor, where the arm moves freely."""
+        resp = self.reset()
+        self.assertTrue(resp.success, resp.message)
+        self.sim.teleport("tiago", *OPEN_FLOOR)
+        self.sim.sleep_sim(0.5)                     # joint states newer than the reset
 
     def run_goal(self, name, goal, timeout=60.0):
         c = self.clients[name]
@@ -62,7 +72,7 @@ class TestSimControllers(unittest.TestCase):
         self.assertTrue(c.wait_for_result(rospy.Duration(timeout)), f"{name}: no result")
         return c.get_state(), c.get_result(), c.get_goal_status_text()
 
-    def test_1_arm_reaches_target_within_velocity_limits(self):
+    def test_arm_reaches_the_target_within_velocity_limits(self):
         peaks = {n: 0.0 for n in ARM}
         heard = threading.Event()
 
@@ -87,7 +97,7 @@ class TestSimControllers(unittest.TestCase):
             self.assertLessEqual(peaks[n], VEL[n], n)
         self.assertGreater(max(peaks[n] / VEL[n] for n in ARM), 0.6)   # it did move near its planned speed
 
-    def test_2_invalid_goals_are_rejected_with_a_reason(self):
+    def test_invalid_goals_are_rejected_with_a_reason(self):
         q0 = self.sim.q()
         cases = []
         g, _ = min_jerk_goal(ARM, [q0[n] for n in ARM], UNFOLD)
@@ -112,7 +122,7 @@ class TestSimControllers(unittest.TestCase):
         for n in ARM:
             self.assertAlmostEqual(q[n], q0[n], delta=0.01, msg=f"{n} moved on a rejected goal")
 
-    def test_3_torso_and_gripper(self):
+    def test_torso_reaches_its_target(self):
         g = FollowJointTrajectoryGoal()
         g.trajectory.joint_names = ["torso_lift_joint"]
         g.trajectory.points = [JointTrajectoryPoint(positions=[0.30], time_from_start=rospy.Duration(3.0))]
@@ -120,6 +130,8 @@ class TestSimControllers(unittest.TestCase):
         self.assertEqual(state, GoalStatus.SUCCEEDED, text)
         self.sim.sleep_sim(0.3)                     # joint states newer than the result
         self.assertAlmostEqual(self.sim.q()["torso_lift_joint"], 0.30, delta=0.01)
+
+    def test_gripper_closes(self):
         g = FollowJointTrajectoryGoal()
         g.trajectory.joint_names = ["gripper_left_finger_joint", "gripper_right_finger_joint"]
         g.trajectory.points = [JointTrajectoryPoint(positions=[0.0, 0.0], time_from_start=rospy.Duration(1.0))]
@@ -128,9 +140,13 @@ class TestSimControllers(unittest.TestCase):
         self.sim.sleep_sim(0.3)
         self.assertLess(self.sim.q()["gripper_left_finger_joint"], 0.005)
 
-    def test_4_point_head_aims_the_camera(self):
+    def point_head_client(self):
         client = actionlib.SimpleActionClient("/head_controller/point_head_action", PointHeadAction)
         self.assertTrue(client.wait_for_server(rospy.Duration(30)))
+        return client
+
+    def test_point_head_aims_the_camera(self):
+        client = self.point_head_client()
         target = PointStamped()
         target.header.frame_id = "base_footprint"
         target.point.x, target.point.y, target.point.z = 1.2, -0.4, 0.7
@@ -146,14 +162,18 @@ class TestSimControllers(unittest.TestCase):
         d = np.array([1.2 - t.translation.x, -0.4 - t.translation.y, 0.7 - t.translation.z])
         angle = np.arccos(np.clip(R[:, 2] @ d / np.linalg.norm(d), -1, 1))
         self.assertLess(angle, 0.02)
+
+    def test_point_head_rejects_an_unknown_frame(self):
+        client = self.point_head_client()
+        target = PointStamped()
         target.header.frame_id = "nowhere"
+        target.point.x, target.point.y, target.point.z = 1.2, -0.4, 0.7
         client.send_goal(PointHeadGoal(target=target))
         self.assertTrue(client.wait_for_result(rospy.Duration(30)))
         self.assertEqual(client.get_state(), GoalStatus.ABORTED)
         self.assertIn("unknown frame 'nowhere'", client.get_goal_status_text())
 
-
-    def test_5_nan_goals_name_the_field_and_each_controller_serves_the_next_goal(self):
+    def test_nan_goals_name_the_field_and_each_controller_serves_the_next_goal(self):
         """A NaN or infinity anywhere in a goal (positions, velocities, accelerations, tolerances) ends it ABORTED
         with INVALID_GOAL and the field's path, nothing moves, and a goal to where the joints are succeeds next."""
         def nan_velocity(g):

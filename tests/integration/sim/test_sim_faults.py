@@ -42,7 +42,7 @@ class TestSimFaults(unittest.TestCase):
         cls.odom = None
         rospy.Subscriber("/mobile_base_controller/odom", Odometry, lambda m: setattr(cls, "odom", m), queue_size=1)
 
-    def test_1_camera_frames_dropped_at_the_rate(self):
+    def test_camera_frames_are_dropped_at_the_configured_rate(self):
         seqs, stamps = [], []
 
         def on_image(msg):
@@ -63,7 +63,7 @@ class TestSimFaults(unittest.TestCase):
         self.assertTrue(np.allclose(gaps, np.round(gaps), atol=0.05))
         self.assertGreater(np.max(gaps), 1.5)          # consecutive frames were dropped somewhere
 
-    def test_2_spurious_obstacle_in_the_scan_near_the_cylinders(self):
+    def test_spurious_obstacle_in_the_scan_near_the_cylinders(self):
         x, y, yaw = FACING_CYLINDERS
         self.sim.teleport("tiago", x, y, yaw=yaw)
         t = self.sim.now()
@@ -86,7 +86,7 @@ class TestSimFaults(unittest.TestCase):
         self.assertLess(np.max(np.hypot(*(extra - centre).T)), 0.1, f"extra returns are not one small object: "
                         f"{extra.tolist()}")
 
-    def test_3_odometry_drifts_from_ground_truth(self):
+    def test_odometry_drifts_from_ground_truth(self):
         x, y, yaw = OPEN_FLOOR
         self.sim.teleport("tiago", x, y, yaw=yaw)
         self.sim.sleep_sim(0.5)
@@ -142,12 +142,12 @@ class TestSimFaults(unittest.TestCase):
         self.assertEqual(len(fatal), 1, out)
         self.assertIn(reason, fatal[0])
 
-    def test_4_bad_parameters_end_sim_node_with_one_line(self):
+    def test_bad_parameters_end_sim_node_with_one_line(self):
         self.check_one_line_reason("bad_rtf", ["_rtf:=-1.0"], "~rtf must be >= 0")
         self.check_one_line_reason("bad_drop", ["_camera_drop_rate:=1.5"], "~camera_drop_rate must be within 0..1")
         self.check_one_line_reason("bad_sigma", ["_laser_noise:=-0.2"], "~laser_noise must be a finite number >= 0")
 
-    def test_5_malformed_world_file_ends_sim_node_with_one_line(self):
+    def test_malformed_world_file_ends_sim_node_with_one_line(self):
         data = yaml.safe_load(WORLD_PATH.read_text())
         del data["objects"][2]["mass"]
         with tempfile.NamedTemporaryFile("w", suffix=".yaml", delete=False) as f:

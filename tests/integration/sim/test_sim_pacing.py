@@ -31,7 +31,11 @@ class TestSimPacing(unittest.TestCase):
     def on_odom(cls, msg):
         cls.odom = msg
 
-    def test_1_idle_sim_time_runs_at_most_at_the_idle_rate(self):
+    def setUp(self):
+        """Each case starts with the base at rest (a command of another case has timed out), so the sim is idle."""
+        wait_for(lambda: abs(self.odom.twist.twist.linear.x) < 1e-6, 20.0, "the base at rest")
+
+    def test_idle_sim_time_runs_at_most_at_the_idle_rate(self):
         s0, w0 = sim_now(), time.monotonic()
         time.sleep(5.0)
         s1, w1 = sim_now(), time.monotonic()
@@ -39,7 +43,7 @@ class TestSimPacing(unittest.TestCase):
         self.assertGreater(rtf, 0.2, "sim time hardly advances (%.2fx)" % rtf)
         self.assertLess(rtf, IDLE_RTF * 1.15, "idle sim ran at %.2fx real time (cap %.1f)" % (rtf, IDLE_RTF))
 
-    def test_2_a_single_command_still_times_out(self):
+    def test_a_single_base_command_still_times_out(self):
         msg = Twist()
         msg.linear.x = 0.3
         self.pub.publish(msg)

@@ -16,6 +16,7 @@ from tf import transformations as tft
 from test_common.sim_client import OPEN_FLOOR, SimClient, wait_for
 from test_common.sim_geometry import ray_to_walls
 from test_common.tiago_facts_fk import facts_fk
+from tiago_pybullet.srv import Reset
 from tiago_sim.world_model import load_world
 
 SURFACE = 0.775
@@ -51,8 +52,17 @@ class TestSimSensors(unittest.TestCase):
         cls.tf_listener = tf2_ros.TransformListener(cls.tf)
         cls.frames = None
         rospy.Subscriber("/sim/camera_frames", UInt32, lambda m: setattr(cls, "frames", m.data))
+        rospy.wait_for_service("/sim/reset", timeout=60)
+        cls.reset = rospy.ServiceProxy("/sim/reset", Reset)
 
-    def test_1_rates_in_sim_time(self):
+    def setUp(self):
+        """Each case starts from the spawned world: the robot at its spawn pose in the home configuration, the
+        objects dropped from their spawn poses."""
+        resp = self.reset()
+        self.assertTrue(resp.success, resp.message)
+        self.sim.sleep_sim(0.5)                     # joint and model states newer than the reset
+
+    def test_joint_states_and_scan_rates_in_sim_time(self):
         js = Recorder("/joint_states", JointState)
         scan = Recorder("/scan", LaserScan)
         wait_for(lambda: js.stamps and scan.stamps, 60.0, "the first messages")   # connected (scans are on demand)
@@ -67,8 +77,9 @@ class TestSimSensors(unittest.TestCase):
         self.assertAlmostEqual(scan.last.angle_min, -1.9199, places=4)
         self.assertAlmostEqual(scan.last.angle_max, 1.9199, places=4)
 
-    def test_2_camera_renders_only_while_subscribed(self):
+    def test_camera_renders_only_while_subscribed(self):
         wait_for(lambda: self.frames is not None, what="/sim/camera_frames")
+        self.sim.sleep_sim(1.5)       # an image subscription another case ended has reached sim_node
         before = self.frames
         self.sim.sleep_sim(2.5)
         self.assertEqual(self.frames, before, "frames rendered with no subscriber")
@@ -87,7 +98,7 @@ class TestSimSensors(unittest.TestCase):
         self.sim.sleep_sim(2.5)
         self.assertEqual(self.frames, after, "frames rendered after the last subscriber left")
 
-    def test_3_laser_matches_analytic_wall_distance(self):
+    def test_laser_matches_the_analytic_wall_distance(self):
         for x, y, yaw in ((-6.58, 1.37, 0.0), (-6.6, 1.0, 2.0), (6.3, -2.5, -0.7)):
             self.sim.teleport("tiago", x, y, yaw=yaw)
             t = self.sim.now()
@@ -124,10 +135,13 @@ class TestSimSensors(unittest.TestCase):
             R = tft.quaternion_matrix([t.rotation.x, t.rotation.y, t.rotation.z, t.rotation.w])[:3, :3]
             self.assertTrue(np.allclose(R, T[:3, :3], atol=1e-3), link)
 
-    def test_4_tf_matches_facts_kinematics(self):
+    def test_tf_matches_facts_kinematics_in_the_home_configuration(self):
         self.sim.teleport("tiago", *OPEN_FLOOR)
         self.sim.sleep_sim(0.5)
-        self.check_tf_against_facts()                               # home configuration
+        self.check_tf_against_facts()
+
+    def test_tf_matches_facts_kinematics_with_arm_torso_and_head_moved(self):
+        self.sim.teleport("tiago", *OPEN_FLOOR)
         self.sim.command("arm_controller", {"arm_1_joint": 0.8, "arm_2_joint": -0.3, "arm_3_joint": -1.0,
                                             "arm_4_joint": 1.2, "arm_5_joint": 0.4, "arm_6_joint": -0.6,
                                             "arm_7_joint": 0.9}, 3.0)
@@ -137,12 +151,15 @@ class TestSimSensors(unittest.TestCase):
         self.assertAlmostEqual(q["torso_lift_joint"], 0.3, delta=0.01)
         self.check_tf_against_facts()
 
-    def test_5_objects_rest_and_tags_decode(self):
+    def test_objects_rest_on_the_table_where_spawned(self):
+        self.sim.sleep_sim(3.0)       # the objects the reset dropped from their spawn poses have come to rest
         for o in self.world.objects:
             pose, twist = self.sim.model(o.name)
             self.assertAlmostEqual(pose.position.z, SURFACE - o.shape.z_range()[0], delta=0.005, msg=o.name)
             self.assertLess(math.hypot(pose.position.x - o.x, pose.position.y - o.y), 0.01, o.name)
             self.assertLess(abs(twist.linear.z), 0.01, o.name)
+
+    def test_tags_on_the_objects_decode_in_the_camera_image(self):
         self.sim.teleport("tiago", *OPEN_FLOOR)
         self.sim.command("arm_controller", HOME_ARM, 3.0)            # tucked, so the teleport hits nothing
         self.sim.teleport("tiago", 1.245, -0.70, yaw=-math.pi / 2)   # north side of the pick table, facing it
@@ -155,7 +172,7 @@ class TestSimSensors(unittest.TestCase):
         ids = {d["id"] for d in det.detect(gray)}
         self.assertTrue({1, 4, 7} <= ids, f"decoded {sorted(ids)}")
 
-    def test_6_map(self):
+    def test_map_marks_table_cylinder_and_wall_occupied_and_spawn_free(self):
         grid = rospy.wait_for_message("/map", OccupancyGrid, timeout=30)
         self.assertEqual(grid.header.frame_id, "map")
         self.assertAlmostEqual(grid.info.resolution, 0.05, places=6)
