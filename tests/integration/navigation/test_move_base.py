@@ -1,13 +1,14 @@
 #!/usr/bin/env python3
-"""Integration: /move_base (move_base_lite) against the simulation, checked on ground truth.
+"""Integration: /move_base (move_base_lite) against the simulation, checked on ground truth. Each case starts
+from the spawned world (/sim/reset: the robot at the spawn pose, every object back where it spawned):
 
-1. spawn -> beside the pick table (the student's blue pick pose, through the corridor): SUCCEEDED, the
-   ground-truth pose within the goal tolerances (+2 cm / +0.03 rad for the last command's coast), and no
-   message on /sim/contacts during the drive;
-2. a goal in the middle of wall W6: ABORTED with a text naming the obstacle, within 5 s of sim time;
-3. a goal preempted while the base drives: PREEMPTED, and the base is still within 1 s of sim time;
-4. an obstacle the map does not know (a gold prism dropped 1.5 m ahead of the base in the corridor): the base
-   stops short of it, the corridor is then too narrow, the goal is ABORTED with a text saying so, no contact.
+- spawn -> beside the pick table (the student's blue pick pose, through the corridor): SUCCEEDED, the
+  ground-truth pose within the goal tolerances (+2 cm / +0.03 rad for the last command's coast), and no
+  message on /sim/contacts during the drive;
+- a goal in the middle of wall W6: ABORTED with a text naming the obstacle, within 5 s of sim time;
+- a goal preempted while the base drives: PREEMPTED, and the base is still within 1 s of sim time;
+- an obstacle the map does not know (a gold prism dropped 1.5 m ahead of the base in the corridor): the base
+  stops short of it, the corridor is then too narrow, the goal is ABORTED with a text saying so, no contact.
 """
 import math
 import unittest
@@ -20,10 +21,10 @@ from move_base_msgs.msg import MoveBaseAction, MoveBaseGoal
 from nav_msgs.msg import Odometry
 from tf.transformations import quaternion_from_euler
 from tiago_pybullet.msg import Contact
-from tiago_pybullet.srv import SetModelState
+from tiago_pybullet.srv import Reset, SetModelState
 from geometry_msgs.msg import Pose
 
-from test_common.perception_nav_truth import WORLD, map_to_world, model_states, place_robot_map, robot_map_pose, world_to_map
+from test_common.perception_nav_truth import map_to_world, model_states, robot_map_pose, world_to_map
 
 TABLE_GOAL = (8.18, -1.95, -math.pi / 2)          # map: beside the pick table, facing it
 WALL_GOAL = world_to_map(-3.020, 0.766) + (0.0,)  # centre of wall W6 (the corridor's south wall)
@@ -58,12 +59,18 @@ class TestMoveBase(unittest.TestCase):
         cls.client = actionlib.SimpleActionClient("/move_base", MoveBaseAction)
         assert cls.client.wait_for_server(rospy.Duration(60.0)), "/move_base not available"
         rospy.wait_for_message("/map", rospy.AnyMsg, timeout=30.0)
+        rospy.wait_for_service("/sim/reset", timeout=30.0)
+        cls.reset = rospy.ServiceProxy("/sim/reset", Reset)
 
-    def test_1_spawn_to_pick_table_without_contact(self):
-        sx, sy, syaw = WORLD.robot_spawn
-        place_robot_map(*world_to_map(sx, sy), syaw)
-        rospy.sleep(0.5)
+    def setUp(self):
+        """The spawned world: the robot at the spawn pose (the map origin) at rest, the prism another case dropped
+        into the corridor back on the table, no contact recorded yet."""
+        resp = self.reset()
+        self.assertTrue(resp.success, resp.message)
+        rospy.sleep(0.5)  # TF and model states catch up with the reset
         del self.contacts[:]
+
+    def test_spawn_to_pick_table_without_contact(self):
         self.client.send_goal(goal_msg(*TABLE_GOAL))
         self.assertTrue(self.client.wait_for_result(rospy.Duration(240.0)), "no result within 240 s (sim)")
         self.assertEqual(self.client.get_state(), GoalStatus.SUCCEEDED, self.client.get_goal_status_text())
@@ -73,7 +80,7 @@ class TestMoveBase(unittest.TestCase):
         self.assertLess(abs(math.remainder(yaw - TABLE_GOAL[2], 2 * math.pi)), YAW_TOL, yaw)
         self.assertEqual([], ["%s/%s - %s/%s" % (c.model_1, c.link_1, c.model_2, c.link_2) for c in self.contacts])
 
-    def test_2_goal_in_a_wall_is_aborted_quickly(self):
+    def test_goal_in_a_wall_is_aborted_quickly(self):
         t0 = rospy.Time.now()
         self.client.send_goal(goal_msg(*WALL_GOAL))
         self.assertTrue(self.client.wait_for_result(rospy.Duration(30.0)))
@@ -83,10 +90,7 @@ class TestMoveBase(unittest.TestCase):
         self.assertIn("obstacle", text)
         self.assertLess(elapsed, 5.0, "abort took %.1f s of sim time" % elapsed)
 
-    def test_3_preempted_goal_stops_the_base(self):
-        sx, sy, syaw = WORLD.robot_spawn
-        place_robot_map(*world_to_map(sx, sy), syaw)
-        rospy.sleep(0.5)  # TF catches up with the teleport
+    def test_preempted_goal_stops_the_base(self):
         self.client.send_goal(goal_msg(4.0, 0.0, 0.0))  # down the corridor
         deadline = rospy.Time.now() + rospy.Duration(30.0)
         while rospy.Time.now() < deadline:
@@ -104,13 +108,9 @@ class TestMoveBase(unittest.TestCase):
         self.assertLess(speed, 0.01, "base still moving at %.3f m/s 1 s after the preemption" % speed)
         self.assertLess(abs(v.angular.z), 0.01)
 
-    def test_4_obstacle_dropped_in_front_stops_the_base(self):
+    def test_obstacle_dropped_in_front_stops_the_base(self):
         """A gold prism (not in the map) appears 1.5 m ahead of the driving base in the corridor: the base stops
         short of it without contact and the goal is aborted (the 1.07 m corridor is then too narrow)."""
-        sx, sy, syaw = WORLD.robot_spawn
-        place_robot_map(*world_to_map(sx, sy), syaw)
-        rospy.sleep(0.5)
-        del self.contacts[:]
         self.client.send_goal(goal_msg(*TABLE_GOAL))
         deadline = rospy.Time.now() + rospy.Duration(60.0)
         x, y, yaw = robot_map_pose()

@@ -34,7 +34,7 @@ class TestMoveDetect(unittest.TestCase):
         cls.client = actionlib.SimpleActionClient("/move_detect", MoveDetectAction)
         assert cls.client.wait_for_server(rospy.Duration(60.0)), "/move_detect not available"
 
-    def test_2_bad_window_is_aborted(self):
+    def test_bad_angle_window_is_aborted(self):
         goal = MoveDetectGoal(detect=True, angle_min=1.0, angle_max=-1.0)
         goal.target_pose.header.frame_id = "map"
         goal.target_pose.pose.orientation.w = 1.0
@@ -43,7 +43,7 @@ class TestMoveDetect(unittest.TestCase):
         self.assertEqual(self.client.get_state(), GoalStatus.ABORTED)
         self.assertIn("angle_min < angle_max", self.client.get_goal_status_text())
 
-    def test_1_three_cylinders(self):
+    def test_docking_finds_exactly_the_three_cylinders(self):
         place_robot_map(*START)
         goal = MoveDetectGoal(detect=True, angle_min=-1.3, angle_max=1.3)
         goal.target_pose.header.frame_id = "map"
