@@ -5,8 +5,9 @@ For each view the robot is teleported beside the pick table, the torso raised an
 test then takes detections stamped after the head settled, transforms each pose to map with tf2 at the
 image stamp and compares it with the tag pose from the world file and /sim/model_states. "In view" = the
 tag's four corners project inside the image (10 px margin), it faces the camera (cos > 0.45) and is within
-0.9 m: all of those must be detected; no detected ID may be outside the image. test_0 checks that the
-detector reads the camera only while its outputs have a subscriber.
+0.9 m: all of those must be detected; no detected ID may be outside the image. Each view is its own case (the
+torso is raised once, in setUpClass; the case teleports the robot and moves the head). Another case checks that
+the detector reads the camera only while its outputs have a subscriber.
 
 A small tag seen obliquely has two poses that project its corners almost alike (the planar pose ambiguity: IPPE's
 two solutions). For the triangle's 2.6 cm tag on its 45 degree face the second one reprojects the true corners
@@ -154,7 +155,7 @@ class TestDetector(unittest.TestCase):
             time.sleep(0.1)
         return condition()
 
-    def test_0_camera_only_while_someone_listens(self):
+    def test_camera_read_only_while_someone_listens(self):
         self.assertTrue(self.wait_for(lambda: not self.detector_on_camera()),
                         "the detector reads the camera although nobody subscribes to its outputs")
         sub = rospy.Subscriber("/tag_detections_image", Image, lambda m: None, queue_size=1)
@@ -162,13 +163,13 @@ class TestDetector(unittest.TestCase):
         sub.unregister()
         self.assertTrue(self.wait_for(lambda: not self.detector_on_camera()), "camera kept after the last listener")
 
-    def test_1_north_side_left(self):
+    def test_tags_in_view_detected_from_the_north_side_looking_left(self):
         self.check_view(VIEWS[0])
 
-    def test_2_north_side_right(self):
+    def test_tags_in_view_detected_from_the_north_side_looking_right(self):
         self.check_view(VIEWS[1])
 
-    def test_3_south_side(self):
+    def test_tags_in_view_detected_from_the_south_side(self):
         self.check_view(VIEWS[2])
 
 

@@ -29,6 +29,9 @@ class TestNodeB(unittest.TestCase):
         # the test's own TF must be flowing before the first look: in CI its first transform arrived 0.18 s (sim)
         # after the frame Node B detected in, and the detection could not be brought into map
         assert cls.tf.can_transform("map", "base_footprint", rospy.Time(0), rospy.Duration(30.0)), "no map TF"
+
+    def setUp(self):
+        """Each case looks from node_a's first table waypoint with the head at node_a's table view."""
         place_robot_map(*T0)
         move_joints("head_controller", ["head_1_joint", "head_2_joint"], HEAD_TABLE, duration=1.5)
         rospy.sleep(1.0)
@@ -42,7 +45,7 @@ class TestNodeB(unittest.TestCase):
     def to_map(self, pose):
         return self.tf.transform(pose, "map", rospy.Duration(5.0)).pose.position
 
-    def test_1_target_found_within_1cm_of_truth(self):
+    def test_target_found_within_1cm_of_truth(self):
         r = self.detect(1)
         self.assertTrue(r.found, "ID 1 not found among %s" % list(r.ids))
         self.assertEqual(r.ids[r.target_index], 1)
@@ -66,11 +69,9 @@ class TestNodeB(unittest.TestCase):
         # the target is where the mission expects it: ahead of the robot, within the arm's reach
         t = r.poses[r.target_index].pose.position
         self.assertTrue(0.5 < t.x < 0.8 and abs(t.y) < 0.1, (t.x, t.y))
-        type(self).first_ids = list(r.ids)
 
-    def test_2_target_not_in_view_returns_the_others(self):
-        first = getattr(self, "first_ids", None)
-        self.assertIsNotNone(first, "test_1 did not run")
+    def test_target_not_in_view_returns_the_others(self):
+        first = list(self.detect(1).ids)     # the tags in view from T0, to pick a target that is not among them
         missing = [i for i in (2, 3, 1, 8) if i not in first][0]
         r = self.detect(missing)
         self.assertFalse(r.found)
@@ -80,15 +81,12 @@ class TestNodeB(unittest.TestCase):
             self.assertIn(tag_id, first)
             self.assertIn(tag_id, r.ids)
 
-    def test_3_no_tag_in_view_aborts_with_a_text(self):
+    def test_no_tag_in_view_aborts_with_a_text(self):
         move_joints("head_controller", ["head_1_joint", "head_2_joint"], (0.0, 0.5), duration=1.0)   # look up
-        try:
-            self.client.send_goal(DetectionGoal(target_id=1, timeout=3.0))
-            self.assertTrue(self.client.wait_for_result(rospy.Duration(60.0)))
-            self.assertEqual(self.client.get_state(), GoalStatus.ABORTED)
-            self.assertIn("no tag in view", self.client.get_goal_status_text())
-        finally:
-            move_joints("head_controller", ["head_1_joint", "head_2_joint"], HEAD_TABLE, duration=1.0)
+        self.client.send_goal(DetectionGoal(target_id=1, timeout=3.0))
+        self.assertTrue(self.client.wait_for_result(rospy.Duration(60.0)))
+        self.assertEqual(self.client.get_state(), GoalStatus.ABORTED)
+        self.assertIn("no tag in view", self.client.get_goal_status_text())
 
 
 if __name__ == "__main__":
