@@ -1,22 +1,24 @@
 #!/usr/bin/env python3
 """Integration: the course's four bring-up commands (course_bringup.test) and a client written against the course
-stack, each step checked on an outcome it can see (TF, /joint_states, the images, ground truth for the checks):
+stack, each case checked on an outcome it can see (TF, /joint_states, the images, ground truth for the checks):
 
-1. tuck_arm: /tuck_arm/done latches true before this client moves the arm, with the arm at play_motion's "home";
-2. the human node answers /human_objects_srv;
-3. a move_base goal in map: SUCCEEDED, TF map -> base_footprint and the ground truth at the goal, no contact;
-4. a FollowJointTrajectory goal on the arm: the joints reach it;
-5. play_motion: unfold_arm then home reach their joint values without contact; an unknown motion is refused with
-   MOTION_NOT_FOUND and the known names; a goal cancelled mid-motion stops the arm short of the motion's end;
-6. beside the pick table: the head pointed at a point in base_link aims the camera there (TF),
-   /xtion/rgb/image_rect_color delivers the frames of image_raw (and image_color), /tag_detections finds the
-   table's tags where the ground truth has them;
-7. with nobody subscribed the camera renders nothing; a subscriber to image_color alone switches it on;
-8. PointHead targets in the camera's own frame and in map (a frame only TF knows here); an unknown frame and a NaN
-   are refused with a text naming them;
-9. start_simulation.launch with an unknown world_name ends with one line listing the known worlds.
-The robot is teleported (/sim/set_model_state, a test hook) to open floor for the arm and beside the table for
-the camera; the client's own steps use only the course's interfaces.
+- tuck_arm: /tuck_arm/done latches true before this client moves the arm, with the arm at play_motion's "home"
+  (setUpClass waits for it and records the joints then, before any case moves the arm);
+- the human node answers /human_objects_srv;
+- a move_base goal in map: SUCCEEDED, TF map -> base_footprint and the ground truth at the goal, no contact;
+- a FollowJointTrajectory goal on the arm: the joints reach it;
+- play_motion: unfold_arm then home reach their joint values without contact; an unknown motion is refused with
+  MOTION_NOT_FOUND and the known names; a goal cancelled mid-motion stops the arm short of the motion's end;
+- beside the pick table: the head pointed at a point in base_link aims the camera there (TF),
+  /xtion/rgb/image_rect_color delivers the frames of image_raw (and image_color), /tag_detections finds the
+  table's tags where the ground truth has them;
+- with nobody subscribed the camera renders nothing; a subscriber to image_color alone switches it on;
+- PointHead targets in the camera's own frame and in map (a frame only TF knows here); an unknown frame and a NaN
+  are refused with a text naming them;
+- start_simulation.launch with an unknown world_name ends with one line listing the known worlds.
+Each case starts from the spawned world (/sim/reset, a test hook: the robot at the spawn pose in the home
+configuration); the robot is teleported (/sim/set_model_state, a test hook) to open floor for the arm and beside
+the table for the camera; the client's own steps use only the course's interfaces.
 """
 import math
 import os
@@ -39,6 +41,7 @@ from std_msgs.msg import Bool, UInt32
 from tf.transformations import euler_from_quaternion, quaternion_from_euler, quaternion_matrix
 from tiago_iaslab_simulation.srv import Objs
 from tiago_pybullet.msg import Contact
+from tiago_pybullet.srv import Reset
 from trajectory_msgs.msg import JointTrajectoryPoint
 from apriltag_ros.msg import AprilTagDetectionArray
 
@@ -83,8 +86,18 @@ class TestCourseBringup(unittest.TestCase):
         cls.tf_listener = tf2_ros.TransformListener(cls.tf)
         cls.play_motion = actionlib.SimpleActionClient("/play_motion", PlayMotionAction)
         cls.head = actionlib.SimpleActionClient("/head_controller/point_head_action", PointHeadAction)
+        # tuck_arm's outcome, taken before any case moves the arm (its own case asserts it)
+        cls.tuck_done = rospy.wait_for_message("/tuck_arm/done", Bool, timeout=300.0)
+        cls.q_after_tuck = cls.sim.q()
+        rospy.wait_for_service("/sim/reset", timeout=60.0)
+        cls.reset = rospy.ServiceProxy("/sim/reset", Reset)
 
     def setUp(self):
+        """The spawned world: the robot at the spawn pose (the map origin, where odometry and the localiser start)
+        in the home configuration, the objects where they spawned; no contact recorded yet."""
+        resp = self.reset()
+        self.assertTrue(resp.success, resp.message)
+        self.sim.sleep_sim(1.0)
         del self.contacts[:]
 
     # ------------------------------------------------------------------ helpers
@@ -119,13 +132,18 @@ class TestCourseBringup(unittest.TestCase):
         self.sim.teleport("tiago", wx, wy, 0.0, yaw)
         self.sim.sleep_sim(1.0)
 
-    # ------------------------------------------------------------------ the client, step by step
-    def test_1_tuck_arm_is_done_before_the_arm_moves(self):
-        done = rospy.wait_for_message("/tuck_arm/done", Bool, timeout=300.0)
-        self.assertTrue(done.data, "tuck_arm gave up")
-        self.assertEqual(at(self.sim.q(), ARM_TORSO, HOME), [])
+    def look_at_the_table(self):
+        """Beside the pick table, the camera aimed at the objects on its top (PointHead in base_link)."""
+        self.teleport_map(*PICK_POSE)
+        state, text = self.point_head("base_link", *TABLE_POINT)
+        self.assertEqual(state, GoalStatus.SUCCEEDED, text)
 
-    def test_2_human_node_gives_the_objects(self):
+    # ------------------------------------------------------------------ the client's cases
+    def test_tuck_arm_is_done_before_the_arm_moves(self):
+        self.assertTrue(self.tuck_done.data, "tuck_arm gave up")
+        self.assertEqual(at(self.q_after_tuck, ARM_TORSO, HOME), [])
+
+    def test_human_node_gives_the_objects(self):
         rospy.wait_for_service("/human_objects_srv", timeout=60.0)
         ask = rospy.ServiceProxy("/human_objects_srv", Objs)
         self.assertEqual(sorted(ask(ready=True, all_objs=True).ids), [1, 2, 3])
@@ -133,7 +151,7 @@ class TestCourseBringup(unittest.TestCase):
         self.assertEqual(len(one), 1)
         self.assertIn(one[0], (1, 2, 3))
 
-    def test_3_move_base_goal_reaches_the_pose(self):
+    def test_move_base_goal_reaches_the_pose(self):
         client = actionlib.SimpleActionClient("/move_base", MoveBaseAction)
         self.assertTrue(client.wait_for_server(rospy.Duration(120)), "/move_base is not up")
         goal = MoveBaseGoal()
@@ -155,7 +173,7 @@ class TestCourseBringup(unittest.TestCase):
         self.assertLess(math.hypot(truth_map[0] - NAV_GOAL[0], truth_map[1] - NAV_GOAL[1]), XY_TOL + 0.05)
         self.assertEqual(self.contacts, [])
 
-    def test_4_follow_joint_trajectory_moves_the_arm(self):
+    def test_follow_joint_trajectory_moves_the_arm(self):
         self.sim.teleport("tiago", *OPEN_FLOOR)
         client = actionlib.SimpleActionClient("/arm_controller/follow_joint_trajectory", FollowJointTrajectoryAction)
         self.assertTrue(client.wait_for_server(rospy.Duration(60)))
@@ -169,7 +187,7 @@ class TestCourseBringup(unittest.TestCase):
         self.sim.sleep_sim(0.3)
         self.assertEqual(at(self.sim.q(), ARM_TORSO[1:], target, 0.01), [])
 
-    def test_5_play_motion_unfold_then_home(self):
+    def test_play_motion_unfold_then_home_reach_their_joints_without_contact(self):
         self.sim.teleport("tiago", *OPEN_FLOOR)
         for name, values in (("unfold_arm", UNFOLD), ("home", HOME)):
             state, result, text = self.play(name)
@@ -178,13 +196,15 @@ class TestCourseBringup(unittest.TestCase):
             self.sim.sleep_sim(0.3)
             self.assertEqual(at(self.sim.q(), ARM_TORSO, values), [], name)
         self.assertEqual(self.contacts, [])
+
+    def test_play_motion_refuses_an_unknown_motion_naming_the_known_ones(self):
         state, result, text = self.play("no_such_motion")
         self.assertEqual(state, GoalStatus.ABORTED)
         self.assertEqual(result.error_code, PlayMotionResult.MOTION_NOT_FOUND)
         self.assertIn("no_such_motion", text)
         self.assertIn("home", text)
 
-    def test_5b_play_motion_cancelled_stops_the_arm(self):
+    def test_play_motion_cancelled_stops_the_arm(self):
         self.sim.teleport("tiago", *OPEN_FLOOR)
         start = self.sim.q()
         self.play_motion.send_goal(PlayMotionGoal(motion_name="unfold_arm"))
@@ -200,12 +220,13 @@ class TestCourseBringup(unittest.TestCase):
         state, _, text = self.play("home")
         self.assertEqual(state, GoalStatus.SUCCEEDED, text)
 
-    def test_6_head_camera_and_tags_at_the_table(self):
-        self.teleport_map(*PICK_POSE)
-        state, text = self.point_head("base_link", *TABLE_POINT)
-        self.assertEqual(state, GoalStatus.SUCCEEDED, text)
+    def test_point_head_in_base_link_aims_the_camera_at_the_table(self):
+        self.look_at_the_table()
         self.assertLess(self.aim_error("base_link", TABLE_POINT), AIM_TOL)
-        # the camera: image_rect_color carries the frames of image_raw (and image_color), one message per frame
+
+    def test_image_rect_color_carries_the_frames_of_image_raw_and_image_color(self):
+        """One message per frame on each topic, the same pixels, and not a blank frame (the table is in view)."""
+        self.look_at_the_table()
         seen = {topic: {} for topic in IMAGE_TOPICS}
         subs = [rospy.Subscriber(topic, Image, lambda m, t=topic: seen[t].__setitem__(m.header.stamp, m),
                                  queue_size=5) for topic in IMAGE_TOPICS]
@@ -220,7 +241,11 @@ class TestCourseBringup(unittest.TestCase):
         self.assertTrue(rect.data == raw.data == colour.data)
         pixels = np.frombuffer(rect.data, np.uint8)
         self.assertGreater(pixels.std(), 10.0, "a blank frame")
-        # the tags on the table, where the ground truth has them (in base_footprint: TF of the camera at the stamp)
+
+    def test_tag_detections_find_the_table_tags_where_the_truth_has_them(self):
+        """Compared in base_footprint: the detection through TF of the camera at its stamp, the truth from
+        /sim/model_states."""
+        self.look_at_the_table()
         found = {}
 
         def detections():
@@ -240,7 +265,7 @@ class TestCourseBringup(unittest.TestCase):
             truth_base = np.linalg.inv(T_world_base) @ truth_world[:, 3]
             self.assertLess(np.linalg.norm(seen_base[:3] - truth_base[:3]), 0.03, f"tag {tag_id}")
 
-    def test_7_camera_renders_only_for_subscribers(self):
+    def test_camera_renders_only_for_subscribers(self):
         def count_after(sim_seconds):
             self.sim.sleep_sim(sim_seconds + 1.0)     # /sim/camera_frames comes at 1 Hz of sim time
             return self.frames
@@ -256,7 +281,7 @@ class TestCourseBringup(unittest.TestCase):
         finally:
             sub.unregister()
 
-    def test_8_point_head_frames(self):
+    def test_point_head_in_the_cameras_own_frame(self):
         self.teleport_map(*PICK_POSE)
         # PAL's look-to-point: a point on a pixel's ray, in the camera's own frame
         ray = (0.15, 0.1, 1.0)
@@ -265,11 +290,17 @@ class TestCourseBringup(unittest.TestCase):
         state, text = self.point_head("xtion_rgb_optical_frame", *ray)
         self.assertEqual(state, GoalStatus.SUCCEEDED, text)
         self.assertLess(self.aim_error("base_footprint", p[:3]), AIM_TOL)
-        # a point in map (the pick table's centre, on its top): map -> odom is the localiser's, on TF only
+
+    def test_point_head_in_map_a_frame_only_tf_knows(self):
+        """The pick table's centre, on its top, in map: map -> odom is the localiser's, on TF only."""
+        self.teleport_map(*PICK_POSE)
         table = tuple(world_to_map_matrix()[:2, 3] + np.array([1.24514, -1.61317])) + (0.78,)
         state, text = self.point_head("map", *table)
         self.assertEqual(state, GoalStatus.SUCCEEDED, text)
         self.assertLess(self.aim_error("map", table), AIM_TOL)
+
+    def test_point_head_refuses_an_unknown_frame_and_a_nan_naming_them(self):
+        self.teleport_map(*PICK_POSE)
         state, text = self.point_head("no_such_frame", 1.0, 0.0, 1.0)
         self.assertEqual(state, GoalStatus.ABORTED)
         self.assertIn("unknown frame 'no_such_frame'", text)
@@ -277,7 +308,7 @@ class TestCourseBringup(unittest.TestCase):
         self.assertEqual(state, GoalStatus.ABORTED)
         self.assertIn("target.point.y", text)
 
-    def test_9_unknown_world_name_is_one_line(self):
+    def test_unknown_world_name_is_one_line_listing_the_known_worlds(self):
         with socket.socket() as s:                 # a free port for a master of its own
             s.bind(("localhost", 0))
             port = s.getsockname()[1]
