@@ -1,6 +1,9 @@
 #!/usr/bin/env python3
 """Integration: malformed goals to /detection, /move_detect and /move_base end in a terminal state with a reason,
-quickly (a non-finite number named by its field), and each server serves a good goal after them."""
+quickly (a non-finite number named by its field), and each server serves a good goal after them.
+
+Each case starts with the robot at T0 and the head looking at the table (setUpClass points the head, setUp puts the
+robot back); a case that checks a server still serves a good goal sends that server's bad goals itself first."""
 import math
 import time
 import unittest
@@ -40,9 +43,11 @@ class TestBadGoals(unittest.TestCase):
         assert cls.detection.wait_for_server(rospy.Duration(120.0)), "/detection not available"
         assert cls.move_detect.wait_for_server(rospy.Duration(120.0)), "/move_detect not available"
         assert cls.move_base.wait_for_server(rospy.Duration(120.0)), "/move_base not available"
-        place_robot_map(*T0)
         move_joints("head_controller", ["head_1_joint", "head_2_joint"], (0.0, -0.55), duration=1.5)
-        rospy.sleep(1.0)
+
+    def setUp(self):
+        place_robot_map(*T0)
+        rospy.sleep(1.0)   # sim time: TF and the camera catch up with the teleport
 
     def run_goal(self, client, goal):
         """(state, text, wall seconds) of one goal, bounded by QUICK_WALL."""
@@ -62,14 +67,29 @@ class TestBadGoals(unittest.TestCase):
         self.assertLess(took, QUICK_WALL)
         rospy.loginfo("test_bad_goals: refused in %.2f s: %s", took, text)
 
-    def test_1_detection_unknown_id(self):
+    # the bad goals of one server, as its refusal cases send them (a good goal must be served after them)
+    def refuse_bad_detection_goals(self):
+        self.test_detection_refuses_an_unknown_id()
+        self.test_detection_refuses_a_negative_or_nan_timeout()
+
+    def refuse_bad_move_detect_goals(self):
+        self.test_move_detect_refuses_nan_and_inf_poses()
+        self.test_move_detect_refuses_an_unknown_frame()
+        self.test_move_detect_refuses_bad_windows()
+
+    def here(self):
+        """The robot's pose in map, from TF."""
+        t = self.tf.lookup_transform("map", "base_footprint", rospy.Time(0), rospy.Duration(5.0)).transform
+        return pose(t.translation.x, t.translation.y, (t.rotation.x, t.rotation.y, t.rotation.z, t.rotation.w))
+
+    def test_detection_refuses_an_unknown_id(self):
         self.assert_refused(self.detection, DetectionGoal(target_id=42, timeout=5.0), "ID 42 is not a known tag")
 
-    def test_2_detection_negative_or_nan_timeout(self):
+    def test_detection_refuses_a_negative_or_nan_timeout(self):
         self.assert_refused(self.detection, DetectionGoal(target_id=1, timeout=-3.0), "timeout")
         self.assert_refused(self.detection, DetectionGoal(target_id=1, timeout=math.nan), "timeout must be a finite")
 
-    def test_3_move_detect_nan_and_inf_poses(self):
+    def test_move_detect_refuses_nan_and_inf_poses(self):
         self.assert_refused(self.move_detect, MoveDetectGoal(target_pose=pose(math.nan, 0.0)),
                             "goal field target_pose.pose.position.x is nan")
         self.assert_refused(self.move_detect, MoveDetectGoal(target_pose=pose(1.0, math.inf)),
@@ -77,33 +97,38 @@ class TestBadGoals(unittest.TestCase):
         self.assert_refused(self.move_detect, MoveDetectGoal(target_pose=pose(1.0, 1.0, (0, 0, 0, 0))),
                             "unit quaternion")
 
-    def test_4_move_detect_unknown_frame(self):
+    def test_move_detect_refuses_an_unknown_frame(self):
         self.assert_refused(self.move_detect, MoveDetectGoal(target_pose=pose(1.0, 1.0, frame="no_such_frame")),
                             "unknown frame 'no_such_frame'")
 
-    def test_5_move_detect_bad_windows(self):
+    def test_move_detect_refuses_bad_windows(self):
         here = pose(*T0[:2], q=(0.0, 0.0, -math.sqrt(0.5), math.sqrt(0.5)))
         self.assert_refused(self.move_detect, MoveDetectGoal(target_pose=here, detect=True, angle_min=0.5,
                                                              angle_max=-0.5), "angle_min < angle_max")
         self.assert_refused(self.move_detect, MoveDetectGoal(target_pose=here, detect=True, angle_min=math.nan,
                                                              angle_max=0.5), "goal field angle_min is nan")
 
-    def test_6_move_base_nan_and_inf_poses(self):
+    def test_move_base_refuses_nan_and_inf_poses(self):
         self.assert_refused(self.move_base, MoveBaseGoal(target_pose=pose(math.nan, 0.0)),
                             "goal field target_pose.pose.position.x is nan; every number must be finite")
         self.assert_refused(self.move_base, MoveBaseGoal(target_pose=pose(1.0, 1.0, (0.0, 0.0, -math.inf, 1.0))),
                             "goal field target_pose.pose.orientation.z is -inf")
 
-    def test_7_servers_still_serve_good_goals(self):
+    def test_detection_serves_a_good_goal_after_bad_ones(self):
+        self.refuse_bad_detection_goals()
         state, text, _ = self.run_goal(self.detection, DetectionGoal(target_id=1, timeout=10.0))
         self.assertEqual(state, GoalStatus.SUCCEEDED, text)
         self.assertTrue(self.detection.get_result().found, text)
-        t = self.tf.lookup_transform("map", "base_footprint", rospy.Time(0), rospy.Duration(5.0)).transform
-        here = pose(t.translation.x, t.translation.y, (t.rotation.x, t.rotation.y, t.rotation.z, t.rotation.w))
-        self.move_detect.send_goal(MoveDetectGoal(target_pose=here))
+
+    def test_move_detect_serves_a_good_goal_after_bad_ones(self):
+        self.refuse_bad_move_detect_goals()
+        self.move_detect.send_goal(MoveDetectGoal(target_pose=self.here()))
         self.assertTrue(self.move_detect.wait_for_result(rospy.Duration(120.0)), "no /move_detect result")
         self.assertEqual(self.move_detect.get_state(), GoalStatus.SUCCEEDED, self.move_detect.get_goal_status_text())
-        self.move_base.send_goal(MoveBaseGoal(target_pose=here))
+
+    def test_move_base_serves_a_good_goal_after_bad_ones(self):
+        self.test_move_base_refuses_nan_and_inf_poses()
+        self.move_base.send_goal(MoveBaseGoal(target_pose=self.here()))
         self.assertTrue(self.move_base.wait_for_result(rospy.Duration(120.0)), "no /move_base result")
         self.assertEqual(self.move_base.get_state(), GoalStatus.SUCCEEDED, self.move_base.get_goal_status_text())
 
