@@ -10,6 +10,7 @@ from visualization_msgs.msg import MarkerArray
 
 import moveit_commander
 from test_common.sim_client import OPEN_FLOOR, SimClient, wait_for
+from tiago_pybullet.srv import Reset
 
 
 class TestMoveItExecution(unittest.TestCase):
@@ -18,11 +19,25 @@ class TestMoveItExecution(unittest.TestCase):
         rospy.init_node("test_moveit_execution")
         moveit_commander.roscpp_initialize([])
         cls.sim = SimClient()
-        cls.sim.teleport("tiago", *OPEN_FLOOR)
+        rospy.wait_for_service("/sim/reset", timeout=60.0)
+        cls.reset = rospy.ServiceProxy("/sim/reset", Reset)
         cls.robot = moveit_commander.RobotCommander()
         cls.group = moveit_commander.MoveGroupCommander("arm_torso", wait_for_servers=60.0)
         cls.scene = moveit_commander.PlanningSceneInterface(synchronous=True)
-        cls.scene.clear()
+
+    def setUp(self):
+        """Each case starts with the robot on open floor in the home configuration (the reset also ends any motion
+        still running), an empty planning scene and the commander's defaults (full speed, 5 s planning time, no
+        pose target)."""
+        resp = self.reset()
+        self.assertTrue(resp.success, resp.message)
+        self.sim.teleport("tiago", *OPEN_FLOOR)
+        self.sim.sleep_sim(1.0)
+        self.fresh_q()
+        self.scene.clear()
+        self.group.set_max_velocity_scaling_factor(1.0)
+        self.group.set_planning_time(5.0)
+        self.group.clear_pose_targets()
 
     def joints_near(self, target, tol):
         q = self.sim.q()
@@ -34,7 +49,7 @@ class TestMoveItExecution(unittest.TestCase):
         wait_for(lambda: self.sim.joints.header.stamp > t, 30.0, "fresh joint states")
         return self.sim.q()
 
-    def test_1_go_to_named_targets(self):
+    def test_go_reaches_named_targets(self):
         g = self.group
         for name in ("unfold_arm", "home"):
             g.set_named_target(name)
@@ -44,7 +59,7 @@ class TestMoveItExecution(unittest.TestCase):
             for n, v in target.items():
                 self.assertLess(abs(q[n] - v), 0.01, "%s: %s at %.4f, target %.4f" % (name, n, q[n], v))
 
-    def test_2_plan_shape_and_limits(self):
+    def test_plan_has_the_commander_shape_and_scaled_velocity_limits(self):
         g = self.group
         g.set_max_velocity_scaling_factor(0.5)
         g.set_named_target("prepare_grasp")
@@ -61,9 +76,8 @@ class TestMoveItExecution(unittest.TestCase):
         for pt in jt.points:
             for n, v in zip(jt.joint_names, pt.velocities):
                 self.assertLessEqual(abs(v), 0.5 * limits[n] + 1e-9)
-        g.set_max_velocity_scaling_factor(1.0)
 
-    def test_3_stop_halts_motion(self):
+    def test_stop_halts_the_motion(self):
         g = self.group
         g.set_named_target("home")
         self.assertTrue(g.go(wait=True))
@@ -83,7 +97,7 @@ class TestMoveItExecution(unittest.TestCase):
         self.assertFalse(self.joints_near(g.get_named_target_values("unfold_arm"), 0.01), "stop() did not stop")
         self.assertLess(self.sim.now() - start, 60.0)
 
-    def test_4_scene_is_synchronous(self):
+    def test_planning_scene_calls_are_synchronous(self):
         s = self.scene
         box = PoseStamped()
         box.header.frame_id = "base_footprint"
@@ -111,7 +125,7 @@ class TestMoveItExecution(unittest.TestCase):
         s.clear()
         self.assertEqual(s.get_known_object_names(), [])
 
-    def test_5_pose_target_and_cartesian(self):
+    def test_pose_target_path_marker_and_cartesian_path(self):
         g = self.group
         g.set_named_target("prepare_grasp")
         self.assertTrue(g.go(wait=True))
@@ -146,7 +160,7 @@ class TestMoveItExecution(unittest.TestCase):
         self.assertEqual(fraction, 1.0)
         self.assertTrue(g.execute(traj, wait=True))
 
-    def test_6_gripper_group(self):
+    def test_gripper_group_closes_and_opens(self):
         gripper = moveit_commander.MoveGroupCommander("gripper", wait_for_servers=30.0)
         for name, value in (("close", 0.0), ("open", 0.044)):
             gripper.set_named_target(name)
@@ -155,7 +169,7 @@ class TestMoveItExecution(unittest.TestCase):
             for joint in ("gripper_left_finger_joint", "gripper_right_finger_joint"):
                 self.assertLess(abs(q[joint] - value), 0.005, "%s: %s at %.4f" % (name, joint, q[joint]))
 
-    def test_7_errors(self):
+    def test_bad_arguments_raise_moveit_commander_exception(self):
         g = self.group
         with self.assertRaises(moveit_commander.MoveItCommanderException):
             g.set_max_velocity_scaling_factor(1.5)
@@ -165,14 +179,15 @@ class TestMoveItExecution(unittest.TestCase):
             g.set_pose_target([1, 2, 3])
         with self.assertRaises(moveit_commander.MoveItCommanderException):
             moveit_commander.MoveGroupCommander("no_such_group")
+
+    def test_unreachable_pose_fails_with_no_ik_solution(self):
+        g = self.group
         g.set_pose_target([3.0, 0.0, 1.0, 0.0, 0.0, 0.0])       # 3 m away: unreachable
         g.set_planning_time(1.0)
         success, traj, _, error_code = g.plan()
         self.assertFalse(success)
         self.assertEqual(error_code.val, -31)                     # NO_IK_SOLUTION
         self.assertFalse(g.go(wait=True))
-        g.clear_pose_targets()
-        g.set_planning_time(5.0)
 
 
 if __name__ == "__main__":

@@ -3,8 +3,9 @@
 
 ``TutorialUser`` is the script a MoveIt user writes, in the tutorial's shape, for the ``arm_torso`` group:
 basic information, a joint goal, a pose goal, a Cartesian path (planned, displayed, executed), a box added to
-the scene, attached to the gripper, detached and removed, a named target. The test cases run its steps and
-check each outcome on what the commander does not report itself: /joint_states (stamped after the step), TF
+the scene, attached to the gripper, detached and removed, a named target. Each test case runs one of its steps
+from a known start (the robot on open floor in the home configuration, no box in the scene; the Cartesian path
+from the pose goal's pose, the named target from the joint goal's configuration) and checks its outcome on what the commander does not report itself: /joint_states (stamped after the step), TF
 (arm_tool_link in base_footprint), move_group's scene as its /get_planning_scene service returns it, and the
 facts' forward kinematics (tiago_facts_fk).
 """
@@ -25,9 +26,12 @@ import moveit_commander
 from moveit_commander.conversions import pose_to_list
 from test_common.sim_client import OPEN_FLOOR, SimClient, wait_for
 from test_common.tiago_facts_fk import facts_fk
+from tiago_pybullet.srv import Reset
 
 GROUP = "arm_torso"
 BOX = "box"
+JOINT_GOAL = [0.25, 0.3, -0.6, -1.8, 1.6, -1.2, 0.6, 0.4]     # torso m, arm_1..7 rad
+POSE_GOAL = ((0.55, -0.2, 0.95), (0.0, 0.0, 0.0))            # arm_tool_link in base_footprint: xyz m, rpy rad
 
 
 class TutorialUser(object):
@@ -149,13 +153,27 @@ class TestMoveItTutorial(unittest.TestCase):
     def setUpClass(cls):
         rospy.init_node("test_moveit_tutorial")
         cls.sim = SimClient()
-        cls.sim.teleport("tiago", *OPEN_FLOOR)
+        rospy.wait_for_service("/sim/reset", timeout=60.0)
+        cls.reset = rospy.ServiceProxy("/sim/reset", Reset)
         cls.tf = tf2_ros.Buffer()
         cls.tf_listener = tf2_ros.TransformListener(cls.tf)
         rospy.wait_for_service("/get_planning_scene", timeout=60.0)
         cls.get_scene = rospy.ServiceProxy("/get_planning_scene", GetPlanningScene)
         cls.user = TutorialUser()
         cls.joints = cls.user.move_group.get_active_joints()
+
+    def setUp(self):
+        """The robot on open floor in the home configuration (the reset also ends any motion still running), and no
+        box in move_group's scene."""
+        resp = self.reset()
+        self.assertTrue(resp.success, resp.message)
+        self.sim.teleport("tiago", *OPEN_FLOOR)
+        self.sim.sleep_sim(1.0)
+        self.fresh_q()
+        u = self.user
+        u.scene.remove_attached_object(u.eef_link, name=BOX)
+        u.scene.remove_world_object(BOX)
+        self.assertTrue(u.wait_for_state_update(box_is_known=False, box_is_attached=False), "a box left in the scene")
 
     # ---- ground truth
     def fresh_q(self):
@@ -193,7 +211,7 @@ class TestMoveItTutorial(unittest.TestCase):
             self.assertLess(abs(q[name] - value), tol, "%s: %s at %.4f, goal %.4f" % (what, name, q[name], value))
 
     # ---- the tutorial's steps
-    def test_1_basic_info(self):
+    def test_basic_info_matches_joint_states_and_tf(self):
         u = self.user
         u.print_basic_info()
         self.assertEqual(u.planning_frame, "base_footprint")
@@ -208,22 +226,23 @@ class TestMoveItTutorial(unittest.TestCase):
         self.assertEqual(link_pose.header.frame_id, "base_footprint")
         self.assertLess(np.linalg.norm(np.array(pose_to_list(link_pose.pose)[:3]) - xyz), 0.01)
 
-    def test_2_joint_goal(self):
-        goal = [0.25, 0.3, -0.6, -1.8, 1.6, -1.2, 0.6, 0.4]      # torso m, arm_1..7 rad
+    def test_joint_goal_is_reached(self):
+        goal = JOINT_GOAL
         before = self.fresh_q()
         self.assertTrue(self.user.go_to_joint_state(goal))
         self.assertGreater(max(abs(before[n] - v) for n, v in zip(self.joints, goal)), 0.1, "the goal was too near")
         self.assert_joints_at(dict(zip(self.joints, goal)), 0.01, "joint goal")
 
-    def test_3_pose_goal(self):
-        xyz, rpy = (0.55, -0.2, 0.95), (0.0, 0.0, 0.0)
+    def test_pose_goal_is_reached(self):
+        xyz, rpy = POSE_GOAL
         self.assertTrue(self.user.go_to_pose_goal(xyz, rpy))
         reached, quat = self.tool_in_base()
         self.assertLess(np.linalg.norm(reached - np.array(xyz)), 0.01, "arm_tool_link at %s, goal %s" % (reached, xyz))
         self.assertLess(angle_between(quat, np.array(tft.quaternion_from_euler(*rpy))), 0.03)
 
-    def test_4_cartesian_path(self):
+    def test_cartesian_path_is_planned_displayed_and_executed(self):
         u = self.user
+        self.assertTrue(u.go_to_pose_goal(*POSE_GOAL), "the pose goal the path starts from")
         start, _ = self.tool_in_base()
         plan, fraction, waypoints = u.plan_cartesian_path()
         self.assertEqual(fraction, 1.0, "only %.2f of the Cartesian path" % fraction)
@@ -250,7 +269,7 @@ class TestMoveItTutorial(unittest.TestCase):
         self.assertLess(np.linalg.norm(reached - end), 0.01, "arm_tool_link at %s, last waypoint %s" % (reached, end))
         self.assertLess(np.linalg.norm(reached - (start + [0.05, -0.05, -0.05])), 0.012)
 
-    def test_5_box_add_attach_detach_remove(self):
+    def test_box_is_added_attached_detached_and_removed(self):
         u = self.user
         grasp_xyz, _ = self.tool_in_base("gripper_grasping_frame")
         self.assertTrue(u.add_box(), "the box did not appear in the scene")
@@ -281,7 +300,8 @@ class TestMoveItTutorial(unittest.TestCase):
         self.assertNotIn(BOX, world)
         self.assertNotIn(BOX, attached)
 
-    def test_6_named_target(self):
+    def test_named_target_home_is_reached(self):
+        self.assertTrue(self.user.go_to_joint_state(JOINT_GOAL), "the joint goal the arm starts from")
         self.assertTrue(self.user.go_to_named_target("home"))
         home = self.user.move_group.get_named_target_values("home")
         self.assertEqual(set(home), set(self.joints))
