@@ -5,8 +5,9 @@
 basic information, a joint goal, a pose goal, a Cartesian path (planned, displayed, executed), a box added to
 the scene, attached to the gripper, detached and removed, a named target. Each test case runs one of its steps
 from a known start (the robot on open floor in the home configuration, no box in the scene; the Cartesian path
-from the pose goal's pose, the named target from the joint goal's configuration) and checks its outcome on what the commander does not report itself: /joint_states (stamped after the step), TF
-(arm_tool_link in base_footprint), move_group's scene as its /get_planning_scene service returns it, and the
+from the pose goal's pose, the named target from the joint goal's configuration) and checks its outcome on what
+the commander does not report itself: /joint_states (stamped after the step), TF (arm_tool_link in
+base_footprint), move_group's scene as its /get_planning_scene service returns it, and the
 facts' forward kinematics (tiago_facts_fk).
 """
 import math
