@@ -6,6 +6,10 @@ Bad goals (unknown mode, unknown ID, target not in view, NaN/inf poses and sizes
 different lengths, a frame TF cannot transform, PLACE with nothing / another object held) are each aborted at stage
 ``goal`` within seconds, with the planning scene unchanged; while an object is held it stays held (ground truth: it
 moves with the gripper, above the table) and stays attached in the scene; a cancel of a place keeps it held too.
+
+Two scenarios, each set up once in its class's setUpClass from the spawned world: Node C holding nothing (the tag
+yaw offset, the bad goals), and Node C holding the hexagon after a pick (the bad goals, the cancelled place). Each
+case records what it compares against at its start, so the cases of a scenario pass in any order.
 """
 import math
 import time
@@ -19,6 +23,7 @@ from geometry_msgs.msg import PoseStamped
 from moveit_commander import PlanningSceneInterface
 from pick_place_msgs.msg import ManipulationGoal
 from sensor_msgs.msg import JointState
+from tiago_pybullet.srv import Reset
 
 from test_common import manipulation_truth as mt
 
@@ -29,11 +34,27 @@ def joint_state():
     return rospy.wait_for_message("/joint_states", JointState, timeout=10.0)
 
 
-class TestNodeCGoals(unittest.TestCase):
+class NodeCGoalsCase(unittest.TestCase):
+    """What both scenarios share: the clients (connected once for the test node) and the bad goals."""
+
     @classmethod
-    def setUpClass(cls):
-        mt.connect(cls, "test_node_c_goals")
-        cls.scene = PlanningSceneInterface(synchronous=True)
+    def fresh_start(cls):
+        """The spawned world (/sim/reset: robot at spawn, objects on the table, nothing attached) with Node C holding
+        nothing, then the view of ID 1 from its table side as ``cls.view``.
+
+        Node C still holds an object of the other scenario when that ran first: the fingers are then closed on the
+        empty space the reset left and a PICK it refuses is sent, before whose check Node C lets go of a held
+        object its fingers show has slipped out."""
+        if not hasattr(NodeCGoalsCase, "man"):
+            mt.connect(NodeCGoalsCase, "test_node_c_goals")
+            NodeCGoalsCase.scene = PlanningSceneInterface(synchronous=True)
+        rospy.wait_for_service("/sim/reset", timeout=60.0)
+        assert rospy.ServiceProxy("/sim/reset", Reset)().success, "/sim/reset failed"
+        if cls.scene.get_attached_objects():
+            mt.command_fingers([0.0, 0.0], 1.0)
+            cls.man.send_goal(ManipulationGoal(mode=ManipulationGoal.PICK, target_id=9))
+            assert mt.wait_wall(cls.man, 30.0), "no result for the refused pick"
+            assert not cls.scene.get_attached_objects(), "Node C still holds %s" % cls.scene.get_attached_objects()
         mt.go_to_table_side(1)
         cls.view = mt.detect(cls.det, 1)
         assert cls.view.found, "ID 1 not seen from its table side: %s" % list(cls.view.ids)
@@ -55,10 +76,11 @@ class TestNodeCGoals(unittest.TestCase):
         self.assertFalse(r.success)
         self.assertEqual(self.scene_state(), before, "the planning scene changed on a refused goal")
 
-    def view_goal(self, mode=ManipulationGoal.PICK, target=1, ids=None, sizes=None, poses=None):
-        return ManipulationGoal(mode=mode, target_id=target, ids=list(self.view.ids if ids is None else ids),
-                                sizes=list(self.view.sizes if sizes is None else sizes),
-                                poses=list(self.view.poses if poses is None else poses))
+    @classmethod
+    def view_goal(cls, mode=ManipulationGoal.PICK, target=1, ids=None, sizes=None, poses=None):
+        return ManipulationGoal(mode=mode, target_id=target, ids=list(cls.view.ids if ids is None else ids),
+                                sizes=list(cls.view.sizes if sizes is None else sizes),
+                                poses=list(cls.view.poses if poses is None else poses))
 
     def bad_goals(self, held):
         """The bad goals, sent with ID ``held`` held (or None)."""
@@ -104,7 +126,13 @@ class TestNodeCGoals(unittest.TestCase):
         self.assertLess(np.linalg.norm(np.subtract(held, self.held_at)), 0.01, "ID %d moved in the gripper: %s -> %s"
                         % (tag_id, self.held_at, held))
 
-    def test_1_tag_yaw_offset_matches_the_ground_truth(self):
+
+class TestNodeCGoalsNothingHeld(NodeCGoalsCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.fresh_start()
+
+    def test_tag_yaw_offset_matches_the_ground_truth(self):
         offset = rospy.get_param("/node_c/tag_yaw_offset_deg")      # the value Node C runs with
         for tag_id in (1, 2, 3):
             mt.go_to_table_side(tag_id)
@@ -115,23 +143,30 @@ class TestNodeCGoals(unittest.TestCase):
                 self.assertLess(abs(err), 5.0, "tag %d: detected yaw - %.0f deg is %.1f deg off the object's yaw"
                                 % (k, offset, err))
 
-    def test_2_bad_goals_with_nothing_held(self):
+    def test_bad_goals_are_refused_with_nothing_held(self):
         self.bad_goals(None)
 
-    def test_3_bad_goals_while_holding_keep_the_object(self):
-        mt.go_to_table_side(1)
-        self.view = mt.detect(self.det, 1)
-        self.man.send_goal(self.view_goal())
-        self.assertTrue(mt.wait_wall(self.man, 400.0), "no pick result within 400 s")
-        self.assertEqual(self.man.get_state(), GoalStatus.SUCCEEDED, self.man.get_goal_status_text())
+
+class TestNodeCGoalsWhileHolding(NodeCGoalsCase):
+    @classmethod
+    def setUpClass(cls):
+        """The hexagon picked from its table side by Node C, as the mission's pick leaves it."""
+        cls.fresh_start()
+        cls.man.send_goal(cls.view_goal())
+        assert mt.wait_wall(cls.man, 400.0), "no pick result within 400 s"
+        assert cls.man.get_state() == GoalStatus.SUCCEEDED, "the pick: %s" % cls.man.get_goal_status_text()
         rospy.sleep(1.0)
-        TestNodeCGoals.held_at = mt.held_in_tool(self.tf, 1)
+
+    def setUp(self):
+        self.assertTrue(self.scene.get_attached_objects(), "the pick of setUpClass left nothing held")
+        self.held_at = mt.held_in_tool(self.tf, 1)      # where this case finds the object in the gripper
+
+    def test_bad_goals_while_holding_keep_the_object(self):
         self.assert_holding(1)
         self.bad_goals(1)
         self.assert_holding(1)
 
-    def test_4_cancel_stops_the_arm_ends_preempted_with_the_stage_and_keeps_the_object(self):
-        self.assertTrue(self.scene.get_attached_objects(), "test 3 left nothing held")
+    def test_cancelled_place_ends_preempted_with_the_stage_stops_the_arm_and_keeps_the_object(self):
         goal = mt.dock_and_place_goal(self.tf, 1)
         self.held_at = mt.held_in_tool(self.tf, 1)
         stages = []
@@ -157,5 +192,12 @@ class TestNodeCGoals(unittest.TestCase):
         self.assert_holding(1)
 
 
+def suite():
+    """Both scenarios; each sets up its own from the spawned world, so either may run first."""
+    loader = unittest.TestLoader()
+    return unittest.TestSuite([loader.loadTestsFromTestCase(TestNodeCGoalsNothingHeld),
+                               loader.loadTestsFromTestCase(TestNodeCGoalsWhileHolding)])
+
+
 if __name__ == "__main__":
-    rostest.rosrun("integration_tests", "node_c_goals", TestNodeCGoals)
+    rostest.rosrun("integration_tests", "node_c_goals", "__main__.suite")
