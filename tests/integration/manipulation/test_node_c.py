@@ -8,9 +8,11 @@ the side-grasped hexagon on the top (within the radius minus its half-width). Th
 0-4 cm (it is released 2.5-3.5 cm above the top, the lowest pose IK reaches, and moved up to 4.6 cm in the gripper
 across this test's teleport of the robot), so a 2 cm bound on it would make this test fail at random.
 
-The last test puts the cube back and picks it from a detection whose tag is 1.5 cm high (as tag jitter can make
-it): Node C then holds it as a taller box, which a release at the nominal height would plan into the cylinder's
-over-estimated top (every IK solution in collision; the faults bench, "all" seed 6).
+Each case starts from the spawned world (/sim/reset: every object on the table where it spawned, the robot at the
+spawn pose in the home configuration, nothing attached), so an object's pick does not depend on which others were
+taken before it. The last case puts the cube back and picks it from a detection whose tag is 1.5 cm high (as tag
+jitter can make it): Node C then holds it as a taller box, which a release at the nominal height would plan into
+the cylinder's over-estimated top (every IK solution in collision; the faults bench, "all" seed 6).
 """
 import math
 import unittest
@@ -20,6 +22,7 @@ import rostest
 from actionlib_msgs.msg import GoalStatus
 
 from test_common import manipulation_truth as mt
+from tiago_pybullet.srv import Reset
 
 # m, object axis from the cylinder's axis after the place
 LANDING_TOLERANCE = {1: mt.CYL_R - mt.HALF_WIDTH[1], 2: 0.02, 3: 0.02}
@@ -31,6 +34,15 @@ class TestNodeC(unittest.TestCase):
         mt.connect(cls, "test_node_c")
         cls.spawn = {i: mt.pose_of(m)[0] for i, m in mt.MODEL.items()}
         cls.rest = {i: p.position.z for i, p in cls.spawn.items()}   # resting height on the table
+        rospy.wait_for_service("/sim/reset", timeout=60.0)
+        cls.reset = rospy.ServiceProxy("/sim/reset", Reset)
+
+    def setUp(self):
+        resp = self.reset()
+        self.assertTrue(resp.success, resp.message)
+        rospy.sleep(2.0)      # sim time: the objects the reset dropped from their spawn poses come to rest
+        for tag_id in mt.MODEL:
+            self.assertTrue(mt.on_table(tag_id), "ID %d is not on the table after the reset" % tag_id)
 
     def manipulate(self, goal, timeout=400.0, on_feedback=None):
         stages = []
@@ -85,16 +97,16 @@ class TestNodeC(unittest.TestCase):
                         "ID %d at z %.3f, not on the top" % (tag_id, p.position.z))
         self.assertLess(math.sqrt(tw.linear.x ** 2 + tw.linear.y ** 2 + tw.linear.z ** 2), 0.02)
 
-    def test_1_hexagon_side_grasp(self):
+    def test_hexagon_is_side_grasped_and_placed_on_its_cylinder(self):
         self.pick_and_place(1)
 
-    def test_2_triangle_top_grasp(self):
+    def test_triangle_is_top_grasped_and_placed_on_its_cylinder(self):
         self.pick_and_place(2)
 
-    def test_3_cube_top_grasp(self):
+    def test_cube_is_top_grasped_and_placed_on_its_cylinder(self):
         self.pick_and_place(3)
 
-    def test_4_cube_estimated_taller_is_placed(self):
+    def test_cube_estimated_taller_is_placed(self):
         mt.put(3, self.spawn[3])
         self.assertTrue(mt.on_table(3), "the cube was not put back on the table")
         self.pick_and_place(3, tag_dz=0.015)
