@@ -28,7 +28,7 @@ class TestCylindersSpurious(unittest.TestCase):
         cls.client = actionlib.SimpleActionClient("/move_detect", MoveDetectAction)
         assert cls.client.wait_for_server(rospy.Duration(60.0)), "/move_detect not available"
 
-    def test_1_the_three_cylinders_are_chosen(self):
+    def test_the_three_cylinders_are_chosen_among_the_spurious_circles(self):
         x, y, yaw_deg = self.cfg["cylinder_landmark"]
         place_robot_map(x + 0.3, y, math.radians(yaw_deg))     # just east of the landmark: a short drive
         half = math.radians(float(self.cfg["laser_half_window_deg"]))

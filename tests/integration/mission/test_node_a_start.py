@@ -61,7 +61,7 @@ class TestNodeAStart(unittest.TestCase):
         self.assertIn(words, data["reason"])
         self.assertTrue(os.path.getsize(report + ".png") > 1000)
 
-    def test_1_launch_override_is_used(self):
+    def test_launch_override_is_used(self):
         """The launched node_a waited the overridden 6 s for the absent human node, not the YAML's 120 s."""
         report = rospy.get_param("~report")
         deadline = time.time() + 150.0
@@ -75,15 +75,15 @@ class TestNodeAStart(unittest.TestCase):
         self.assertTrue(os.path.getsize(report + ".png") > 1000)
         self.assertEqual(rospy.get_param("/node_a/timeouts/human_wait_wall"), HUMAN_WAIT)
 
-    def test_2_bad_place_mode(self):
+    def test_bad_place_mode_is_one_fatal_line(self):
         res, report = self.run_node_a("node_a_badmode", "_place_mode:=foo")
         self.check_failure(res, report, "bad setting: ~place_mode must be one of 'fixed', 'laser', got 'foo'")
 
-    def test_3_out_of_range_setting(self):
+    def test_out_of_range_setting_is_one_fatal_line(self):
         res, report = self.run_node_a("node_a_badtimeout", "_timeouts/detection:=0")
         self.check_failure(res, report, "bad setting: ~timeouts/detection must be > 0.0 s, got 0")
 
-    def test_4_unknown_setting(self):
+    def test_unknown_setting_is_one_fatal_line(self):
         res, report = self.run_node_a("node_a_typo", "_max_pick_atempts:=2")
         self.check_failure(res, report, "bad setting: ~max_pick_atempts is not a setting of MissionSettings")
 

@@ -34,6 +34,17 @@ class TestResilientClient(unittest.TestCase):
         cls.client.wait_for_server()
 
     def setUp(self):
+        """The server up and registered (a case that killed it leaves its respawn to finish), no resend counted."""
+        deadline = time.time() + 30.0
+        while True:
+            try:
+                server_pid()
+                break
+            except (OSError, TypeError, xmlrpc.client.Error, rosnode.ROSNodeIOException):
+                if time.time() > deadline:
+                    raise
+                time.sleep(0.2)
+        self.client.wait_for_server("test set-up")      # raises ServerLost when it stays away
         del self.resends[:]
 
     def kill_after(self, seconds, how):
@@ -45,7 +56,7 @@ class TestResilientClient(unittest.TestCase):
                 os.kill(server_pid(), signal.SIGKILL)
         threading.Thread(target=run, daemon=True).start()
 
-    def test_1_a_goal_on_a_live_server_is_answered_once(self):
+    def test_a_goal_on_a_live_server_is_answered_once(self):
         pid = server_pid()
         state, result, _ = self.client.call(DetectionGoal(target_id=1), timeout=60.0)
         self.assertEqual(state, GoalStatus.SUCCEEDED)
@@ -64,17 +75,17 @@ class TestResilientClient(unittest.TestCase):
         rospy.loginfo("test_resilient_client: %s kill: resent once (%s), answered after %.1f s", how,
                       self.resends[0][2], time.time() - start)
 
-    def test_2_rosnode_kill_mid_goal_resends_to_the_respawned_server(self):
+    def test_rosnode_kill_mid_goal_resends_to_the_respawned_server(self):
         self.check_resent_after_kill("rosnode")
 
-    def test_3_sigkill_mid_goal_resends_to_the_respawned_server(self):
+    def test_sigkill_mid_goal_resends_to_the_respawned_server(self):
         self.check_resent_after_kill("sigkill")
 
-    def test_4_timeout_is_a_goal_timeout(self):
+    def test_timeout_is_a_goal_timeout(self):
         with self.assertRaises(GoalTimeout):
             self.client.call(DetectionGoal(target_id=3), timeout=1.0)
 
-    def test_5_a_server_that_stays_away_is_server_lost(self):
+    def test_a_server_that_stays_away_is_server_lost(self):
         gone = ResilientClient("/no_such_action", DetectionAction, wait_wall=3.0, max_resends=1)
         start = time.time()
         with self.assertRaises(ServerLost) as ctx:
