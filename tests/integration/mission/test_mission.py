@@ -1,6 +1,10 @@
 #!/usr/bin/env python3
 """Integration: the whole mission, judged from ground truth the test reads (/sim/model_states, /sim/contacts,
-the human node's own log line on /rosout); the mission's report is only checked for being written and honest."""
+the human node's own log line on /rosout); the mission's report is only checked for being written and honest.
+
+The mission runs once, in setUpClass, which records what the test sees meanwhile (contacts, the time each object
+reached its cylinder, the last model states); each case asserts one outcome of that run and reads nothing another
+case leaves, so the cases pass in any order."""
 import glob
 import json
 import math
@@ -77,10 +81,10 @@ class TestMission(unittest.TestCase):
         return (math.hypot(obj.x - cyl.x, obj.y - cyl.y) < RADIUS - HALF_WIDTH[tag_id]
                 and TOP < obj.z < TOP + 0.08)
 
-    def test_1_mission_finished(self):
+    def test_node_a_finished_within_the_wait(self):
         self.assertTrue(self.finished, "node_a did not finish within the wait (%.0f s)" % self.wall)
 
-    def test_2_every_object_rests_on_its_cylinder(self):
+    def test_every_object_rests_on_its_cylinder(self):
         with self.lock:
             poses = self.models
         for tag_id in MODEL:
@@ -103,7 +107,7 @@ class TestMission(unittest.TestCase):
                         break
         return cls.human_ids
 
-    def test_3_in_the_human_nodes_order(self):
+    def test_objects_placed_in_the_human_nodes_order(self):
         self.assertIsNotNone(self.human_answer(), "the human node's answer was not found on /rosout nor in its log")
         self.assertEqual(sorted(self.human_ids), [1, 2, 3])
         with self.lock:
@@ -111,14 +115,14 @@ class TestMission(unittest.TestCase):
         self.assertEqual(sorted(placed), [1, 2, 3], "placed: %s" % placed)
         self.assertEqual(sorted(placed, key=placed.get), self.human_ids)
 
-    def test_4_no_forbidden_contact(self):
+    def test_no_forbidden_robot_contact(self):
         with self.lock:
             bad = [c for c in self.contacts if c.model_1 == "tiago" and FORBIDDEN.match(c.model_2)
                    or c.model_2 == "tiago" and FORBIDDEN.match(c.model_1)]
         self.assertEqual(bad, [], "robot contacts: %s" % ["%s/%s-%s/%s at %.1f s" % (
             c.model_1, c.link_1, c.model_2, c.link_2, c.header.stamp.to_sec()) for c in bad[:10]])
 
-    def test_5_report_written_and_consistent(self):
+    def test_report_written_and_consistent(self):
         path = self.report + ".json"
         self.assertTrue(os.path.exists(path), "no report at %s" % path)
         self.assertTrue(os.path.getsize(self.report + ".png") > 10000)

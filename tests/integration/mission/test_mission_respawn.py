@@ -2,7 +2,7 @@
 """Integration: the whole mission with Node B and Node C killed mid-goal (``rosnode kill``).
 
 The test kills /node_b as soon as a Detection goal is active and /node_c as soon as a pick is in its approach
-stage (Node C's feedback), once each. Every check of test_mission then applies (ground truth from /sim/*), plus:
+stage (Node C's feedback), once each. Every case of test_mission then applies (ground truth from /sim/*), plus:
 both nodes were killed and respawned (a new process), and Node A's report counts the goals it resent.
 """
 import json
@@ -67,7 +67,7 @@ class TestMissionRespawn(TestMission):
         if msg.feedback.stage.startswith("approach:") and "/node_b" in cls.kills:
             cls.kill_once("/node_c", "a pick (Node C feedback %r)" % msg.feedback.stage)
 
-    def test_6_both_nodes_were_killed_and_respawned(self):
+    def test_both_nodes_were_killed_and_respawned(self):
         for name in ("/node_b", "/node_c"):
             self.assertIn(name, self.kills, "%s was never killed (no goal seen?)" % name)
             _, old_pid, what = self.kills[name]
@@ -77,7 +77,7 @@ class TestMissionRespawn(TestMission):
             rospy.loginfo("test_mission_respawn: %s killed during %s, respawned (pid %s -> %s)", name, what,
                           old_pid, new_pid)
 
-    def test_7_report_counts_the_resent_goals(self):
+    def test_report_counts_the_resent_goals(self):
         report = json.load(open(self.report + ".json"))
         retries = {o["object_id"]: o["retries"] for o in report["objects"]}
         rospy.loginfo("test_mission_respawn: retries per object %s", retries)
