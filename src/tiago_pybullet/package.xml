@@ -24,6 +24,7 @@
   <exec_depend>tf</exec_depend>
   <exec_depend>gazebo_ros_link_attacher</exec_depend>
   <exec_depend>robot_state_publisher</exec_depend>
+  <exec_depend>topic_tools</exec_depend>
   <!-- tiago_sim (sim/: the simulator, a plain Python package that catkin_ws_setup.sh installs into the venv) has
        no key: the keys below include those of what the imported tiago_sim modules import -->
   <exec_depend>python3-numpy</exec_depend>

@@ -43,7 +43,12 @@
     <param name="laser_spurious" value="$(arg laser_spurious)"/>
     <param name="grasp_slip_prob" value="$(arg grasp_slip_prob)"/>
     <param name="odom_drift" value="$(arg odom_drift)"/>
+    <param name="clock_topic" value="/sim/clock"/>
   </node>
+  <!-- /clock for every node: sim_node writes each tick from its loop to one subscriber, this relay (C++), which
+       sends it on to the dozen nodes that use sim time (a loopback write costs ~70 µs: a dozen per tick on the
+       loop's path was a fifth of its time) -->
+  <node name="clock_relay" pkg="topic_tools" type="relay" args="/sim/clock /clock"/>
   <!-- publish_frequency (Hz of sim time) of the arm's, head's and torso's TF. Debian's robot_state_publisher asks
        the master for tf_prefix with every TF message it publishes (two XML-RPC calls), and six nodes parse each
        message: 20 Hz keeps the master's CPU small. The TF users (Node B's camera -> base at an image's stamp, with

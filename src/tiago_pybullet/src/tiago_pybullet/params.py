@@ -32,6 +32,7 @@ class NodeParams:
     faults: FaultConfig
     spawn: SpawnPose | None = None   # ~gzpose; None: the world file's robot_spawn
     layout: str = "course"           # ~layout: the world file's layout (course) or one drawn from ~seed (random)
+    clock_topic: str = "/clock"      # ~clock_topic: where the clock goes (a relay's input fans it out to /clock)
 
 
 def _number(get, name, default) -> float:
@@ -89,7 +90,11 @@ def read_params(get) -> NodeParams:
     layout = get("layout", "course")
     if layout not in LAYOUTS:
         raise ParamError(f"~layout must be one of {', '.join(LAYOUTS)}, got {layout!r}")
-    return NodeParams(rtf, _boolean(get, "gui", False), seed, camera_rate, world_file, faults, spawn, layout)
+    clock_topic = get("clock_topic", "/clock")
+    if not isinstance(clock_topic, str) or not clock_topic.startswith("/"):
+        raise ParamError(f"~clock_topic must be a global topic name, got {clock_topic!r}")
+    return NodeParams(rtf, _boolean(get, "gui", False), seed, camera_rate, world_file, faults, spawn, layout,
+                      clock_topic)
 
 
 def _world_file(get) -> str:

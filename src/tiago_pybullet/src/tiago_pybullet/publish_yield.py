@@ -1,4 +1,5 @@
-"""Publishing from the sim loop without rospy's per-message yield of the GIL.
+"""Publishing from the sim loop without rospy's per-message yield of the GIL, and its 60 Hz state without writer
+threads.
 
 rospy hands every message of a publisher with a ``queue_size`` to one writer thread per subscriber connection
 (``rospy.impl.tcpros_pubsub.QueuedConnection``), and ``QueuedConnection.write_data`` ends with ``time.sleep(0)``
@@ -13,11 +14,23 @@ oldest message, exactly as before.
 
 :func:`install` replaces ``QueuedConnection.write_data`` in this process only (sim_node), with the same body
 minus the yield; it refuses (and says so) when rospy's method is not the one this was written against.
+
+Even without the yield, each queued message wakes one writer thread per connection, which must then take the GIL
+from the loop. The loop's 60 Hz state (/joint_states, odometry, the odom TF, the clock) goes through publishers
+without a queue instead (:func:`synchronous_publisher`): the loop writes each message to each connection itself.
+A write to a loopback socket costs ~70 µs on the VM, so the fan-out is kept small: the clock goes to one subscriber,
+the relay that republishes it on /clock to every node (see simulation.launch). Handing the writes to a thread of
+their own instead left them waiting for the GIL: they fell up to 8 ticks behind, and the base's controllers, fed
+late, were late in turn. A subscriber that stopped reading would block the loop only once its socket buffers
+(hundreds of kB on the loopback) were full: minutes of these topics.
 """
 from __future__ import annotations
 
 import inspect
 import sys
+import warnings
+
+import rospy
 
 import rospy.impl.tcpros_pubsub as tcpros_pubsub
 
@@ -58,3 +71,11 @@ def install() -> str:
     sys.setswitchinterval(SWITCH_INTERVAL)
     return "publishing without rospy's per-message yield (GIL switch interval %.1f ms)" % (SWITCH_INTERVAL * 1e3)
 
+
+def synchronous_publisher(topic: str, data_class) -> rospy.Publisher:
+    """A publisher that writes to its connections in the calling thread (no queue, no writer threads). rospy warns
+    about such a publisher, since a slow subscriber then delays the caller; for the loop's small messages to a few
+    subscribers that is the intent (see the module's docstring), so the warning is not shown."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", SyntaxWarning)
+        return rospy.Publisher(topic, data_class)

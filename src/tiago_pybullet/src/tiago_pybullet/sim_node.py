@@ -24,8 +24,8 @@ exists only around such goals (:mod:`~tiago_pybullet.tf_points`).
 Faults (:mod:`tiago_sim.faults`) are applied by the simulation; a dropped camera frame is neither
 rendered nor published, and fault events (grasp slips) go to this node's log only.
 
-Speed (rtf 0): the loop hands its 60 Hz state to one writer thread (:mod:`~tiago_pybullet.state_writer`) and
-publishes the rest without rospy's per-message GIL yield (:mod:`~tiago_pybullet.publish_yield`),
+Speed (rtf 0): the loop writes its 60 Hz state itself and publishes the rest without rospy's per-message GIL yield
+(:mod:`~tiago_pybullet.publish_yield`; the clock goes to ``clock_topic``, which simulation.launch relays to /clock),
 sets rospy's time in this process itself instead of receiving its own /clock (:mod:`~tiago_pybullet.own_clock`),
 the simulation re-casts the laser and re-renders the camera only when something they see moved, the loop waits
 for a base controller that is late (:data:`CMD_LAG`) and paces idle phases at :data:`IDLE_RTF`, and every
@@ -63,7 +63,6 @@ from . import head_frames, messages, own_clock, preview, publish_yield
 from .controllers import JointGroupController
 from .loop_profile import LoopProfile
 from .requests import RequestQueue, RequestTimeout
-from .state_writer import StateWriter, synchronous_publisher
 from .tf_points import TfPoints
 from .trajectory import Limit
 
@@ -111,11 +110,12 @@ class SimNode:
     description (default: tiago_sim's world.yaml; raises WorldFileError if malformed); ``faults``: injected
     faults (default: none; ``laser_noise`` is a shorthand used when ``faults`` is None); ``spawn``: the robot's
     spawn pose (default: the world file's; raises SpawnPoseError for one the base cannot stand at); ``layout``:
-    ``course`` (the file's, perturbed by ``seed`` > 0) or ``random`` (drawn from ``seed``, tiago_sim.layout)."""
+    ``course`` (the file's, perturbed by ``seed`` > 0) or ``random`` (drawn from ``seed``, tiago_sim.layout);
+    ``clock_topic``: where the clock goes (/clock, or a relay's input that fans it out to /clock)."""
 
     def __init__(self, rtf: float = 0.0, gui: bool = False, seed: int = 0, laser_noise: float = 0.0,
                  camera_rate: float = 6.0, world_file: str | None = None, faults: FaultConfig | None = None,
-                 spawn: SpawnPose | None = None, layout: str = "course"):
+                 spawn: SpawnPose | None = None, layout: str = "course", clock_topic: str = "/clock"):
         if rtf < 0 or camera_rate <= 0:
             raise ValueError(f"rtf must be >= 0 and camera_rate > 0 (got {rtf}, {camera_rate})")
         self.rtf = rtf
@@ -128,7 +128,7 @@ class SimNode:
         self._waited_for = None                   # command_time of the command the loop last waited after
         self.command_waits = 0                    # waits made (for the loop profile)
         self.kin = UrdfKinematics()
-        self._advertise()
+        self._advertise(clock_topic)
         self._links = head_frames.robot_links(self.kin)
         self._tf_points = TfPoints(target=head_frames.ODOM)
         self.controllers = self._make_controllers()
@@ -141,8 +141,7 @@ class SimNode:
         self.frames_rendered = 0
         self._own_time = False                    # spin() takes rospy's time over from /clock (own_clock)
         self.profile = LoopProfile(PROFILE_PERIOD)
-        # laser casts / reuses, camera renders / reuses, cmd_vel waits, state ticks dropped: so far
-        self._counted = (0, 0, 0, 0, 0, 0)
+        self._counted = (0, 0, 0, 0, 0)  # laser casts / reuses, camera renders / reuses, cmd_vel waits so far
         for c in self.controllers:
             c.start()
 
@@ -168,14 +167,14 @@ class SimNode:
                           SPURIOUS_RADIUS, ", ".join(f"({x:.3f}, {y:.3f})" for x, y in sim.spurious))
         return sim
 
-    def _advertise(self) -> None:
+    def _advertise(self, clock_topic: str) -> None:
         """The node's publishers (the topics of the DESIGN's contract)."""
-        # the state the loop sends at 60 Hz, written by the StateWriter's thread (see state_writer)
-        self._pub_clock = synchronous_publisher("/clock", Clock)
-        self._pub_js = synchronous_publisher("/joint_states", JointState)
-        self._pub_odom = synchronous_publisher("/mobile_base_controller/odom", Odometry)
-        self._pub_tf = synchronous_publisher("/tf", TFMessage)
-        self._state_writer = StateWriter()
+        # the state the loop sends at 60 Hz, written from the loop itself (publish_yield.synchronous_publisher); the
+        # clock to clock_topic (/clock, or the relay's input)
+        self._pub_clock = publish_yield.synchronous_publisher(clock_topic, Clock)
+        self._pub_js = publish_yield.synchronous_publisher("/joint_states", JointState)
+        self._pub_odom = publish_yield.synchronous_publisher("/mobile_base_controller/odom", Odometry)
+        self._pub_tf = publish_yield.synchronous_publisher("/tf", TFMessage)
         self._pub_scan = rospy.Publisher("/scan", LaserScan, queue_size=5)
         self._pub_images = [rospy.Publisher(topic, Image, queue_size=2) for topic in IMAGE_TOPICS]
         self._pub_info = rospy.Publisher("/xtion/rgb/camera_info", CameraInfo, queue_size=2)
@@ -346,9 +345,7 @@ class SimNode:
         prof.count("frames rendered", sim.camera.renders - self._counted[2])
         prof.count("frames reused", sim.camera.reused - self._counted[3])
         prof.count("cmd_vel waits", self.command_waits - self._counted[4])
-        prof.count("state ticks dropped", self._state_writer.dropped - self._counted[5])
-        self._counted = (sim.laser.casts, sim.laser.reused, sim.camera.renders, sim.camera.reused, self.command_waits,
-                         self._state_writer.dropped)
+        self._counted = (sim.laser.casts, sim.laser.reused, sim.camera.renders, sim.camera.reused, self.command_waits)
         line = prof.report(sim.time)
         if line:
             rospy.loginfo("sim_node: %s", line)
@@ -359,15 +356,13 @@ class SimNode:
         if self._own_time and step % STEPS_PER_OWN_TIME == 0:
             own_clock.set_time(now)
         if step % STEPS_PER_STATE == 0:
-            batch = []
             if step % STEPS_PER_IDLE_CLOCK == 0 or self._base_driven():
-                batch.append((self._pub_clock, Clock(clock=rospy.Time.from_sec(now))))
+                self._pub_clock.publish(Clock(clock=rospy.Time.from_sec(now)))
             names, q, qd, eff = sim.robot.joint_state()
+            self._pub_js.publish(messages.joint_state(now, names, q, qd, eff))
             pose, twist = sim.odometry()
-            batch += [(self._pub_js, messages.joint_state(now, names, q, qd, eff)),
-                      (self._pub_odom, messages.odometry(now, pose, twist)),
-                      (self._pub_tf, TFMessage([messages.transform(now, "odom", "base_footprint", *pose)]))]
-            self._state_writer.post(batch)
+            self._pub_odom.publish(messages.odometry(now, pose, twist))
+            self._pub_tf.publish(TFMessage([messages.transform(now, "odom", "base_footprint", *pose)]))
             self.profile.lap("publish state")
         for text in sim.pop_fault_events():
             rospy.logwarn("sim_node: %s", text)
