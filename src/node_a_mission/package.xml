@@ -20,6 +20,11 @@
   <exec_depend>trajectory_msgs</exec_depend>
   <exec_depend>pick_place_msgs</exec_depend>
   <exec_depend>tiago_iaslab_simulation</exec_depend>
+  <!-- reach_map_build only: the map computed from the kinematics and the grasps Node C uses -->
+  <exec_depend>moveit_lite</exec_depend>
+  <exec_depend>node_c_manipulation</exec_depend>
+  <exec_depend>tiago_moveit_config</exec_depend>
+  <exec_depend>tiago_pybullet</exec_depend>
   <exec_depend>visualization_msgs</exec_depend>
   <exec_depend>std_msgs</exec_depend>
   <exec_depend>actionlib_msgs</exec_depend>

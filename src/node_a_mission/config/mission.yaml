@@ -46,11 +46,20 @@ head_move_time: 1.0
 # Head [pan, tilt] (rad) at the cylinder landmark: the three cylinders across the frame.
 head_cylinders: [0.0, -0.35]
 
-# A detected target inside this box of base_footprint (m) is pickable from where the robot stands. A target seen
-# beside the box (at most max_side_step to the side: the table's corners are 0.46 m from a side's middle) or beyond
-# it (at most max_forward_step deeper) is brought into it, straight ahead, by a step of the base first. A forward
-# step leaves the base >= 0.13 m from the table's edge (T0 and T2 stand 0.5 m from it, the base's radius is 0.27).
-reach: {min_x: 0.30, max_x: 0.80, max_abs_y: 0.20, max_side_step: 0.35, max_forward_step: 0.1}
+# The arm's reach: a detected target is pickable from where the robot stands when it lies `margin` inside the reach
+# map's reachable set for its grasp kind (map_file, inside this package: cells of base_footprint where Node C's IK
+# and straight descent succeed, written by `rosrun node_a_mission reach_map_build` from the URDF's kinematics).
+# Standing objects of top_grasp_ids are picked with the top grasp, the others with the side grasp unless they lie on
+# their side (their tag below lying_tag_z above the floor: the table's 0.775 + Node C's lying hexagon's 0.066), which
+# Node C picks with the top grasp. A target out of reach is brought into it by the shortest step of the base (on a
+# grid of step_resolution) along the side (at most max_side_step: the table's corners are 0.46 m from a side's
+# middle), towards the table (max_forward_step: it leaves the base >= 0.13 m from the table's edge at T0/T2, which
+# stand 0.5 m from it, the base's radius being 0.27) or away from it (max_back_step: T3's lane by the west wall
+# leaves 0.21 m each side of the base).
+reach: {map_file: config/reach_map.yaml, top_grasp_ids: [2, 3], lying_tag_z: 0.841, margin: 0.03, max_side_step: 0.35,
+        max_forward_step: 0.1, max_back_step: 0.1, step_resolution: 0.025}
+# The pick table's top in map [x, y] (m), its two corners: where an object lies that no side can reach (the report).
+table: {min: [7.369, -3.440], max: [8.281, -2.527]}
 
 # Where the robot looks at the cylinders [x, y, yaw]: north of them facing south, 1.95 m from their axes, so the
 # image's sectors left to right are the cylinders by decreasing map x.

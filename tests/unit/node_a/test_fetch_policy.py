@@ -2,13 +2,14 @@
 picked, the sides passed for an object seen before, and the second round that picks an object where an earlier
 view saw it when its tag faces away from the side that can reach it."""
 import pytest
-from test_common.node_a_fakes import (FakeFingers, FakeFrames, FakeHead, FakeManipulator, FakeNavigation, WorldDetector, log_for,
-                          settings, stamped)
+from test_common.node_a_fakes import (STANDING_TAG_Z, FakeFingers, FakeFrames, FakeHead, FakeManipulator, FakeNavigation,
+                                     WorldDetector, log_for, settings, stamped)
 
 from node_a_mission import waypoints
 from node_a_mission.errors import ObjectFailed
 from node_a_mission.fetch import Fetch
 from node_a_mission.pick import Picker
+from node_a_mission.reach import Reach
 from node_a_mission.route import Route
 from node_a_mission.side_order import SideOrder
 from node_a_mission.table_memory import TableMemory
@@ -16,6 +17,7 @@ from node_a_mission.table_views import TableViews
 
 CFG = settings()
 HEXAGON, TRIANGLE = (8.10, -2.65), (7.77, -3.34)     # 0.70 m ahead of T0, 0.64 m ahead of T2
+LYING_TAG_Z = 0.80                                   # m above the floor: the hexagon's tag when it lies on its side
 
 
 class Bench:
@@ -56,7 +58,8 @@ def test_an_object_seen_before_within_reach_of_a_later_side_is_fetched_straight_
 
 
 def test_an_object_only_seen_out_of_reach_is_picked_in_a_second_round_where_it_was_seen():
-    b = Bench({1: HEXAGON, 2: TRIANGLE}, hidden={1: {"T0"}})    # lying on its side, its tag facing away from T0
+    lying = HEXAGON + (LYING_TAG_Z,)                            # lying on its side, its tag facing away from T0
+    b = Bench({1: lying, 2: TRIANGLE}, hidden={1: {"T0"}})
     assert b.fetch.fetch(1) == 0
     assert b.log.outcome(1).picked_at == "T0"
     assert b.log.outcome(1).retries["detection"] >= 1           # the look at T0 that did not see it
@@ -73,24 +76,48 @@ def test_an_object_no_side_sees_fails_after_one_round():
     assert b.sides_looked_at() == ["T0", "T1", "T2"] and b.route.side == 3   # T3 is reached by a cmd_vel turn
 
 
-def test_an_object_beside_the_reach_box_is_picked_after_a_step_along_the_side():
-    t0 = FakeFrames(waypoints.from_settings(CFG).pose("T0"))
-    beside = tuple(float(v) for v in t0.base_to_map(0.65, -0.32))   # near T0's corner, 0.32 m to its right
-    b = Bench({1: beside})
-    assert b.fetch.fetch(1) == 0
-    assert "T0 (stepped beside)" in b.navigation.names()
-    assert b.manipulator.labels() == ["pick at T0 (attempt 1/3)"]
-    bx, by = b.frames.map_to_base(*beside)                           # picked from straight ahead
-    assert abs(by) < 0.01 and bx == pytest.approx(0.65)
-    assert any(p.stage == "step beside T0" for p in b.log.report.phases)
+def deep_at_t1():
+    """A map point 0.85 m ahead of T1 (0.22 m in from the table's east edge): beyond the top grasp's reach from the
+    waypoint, within it after a step towards the table."""
+    t1 = FakeFrames(waypoints.from_settings(CFG).pose("T1"))
+    return tuple(float(v) for v in t1.base_to_map(0.85, 0.0))
 
 
-def test_an_object_only_an_earlier_view_saw_beside_the_box_is_picked_after_a_step():
-    t0 = FakeFrames(waypoints.from_settings(CFG).pose("T0"))
-    beside = tuple(float(v) for v in t0.base_to_map(0.65, 0.33))
+def test_an_object_out_of_reach_from_its_best_sides_waypoint_is_picked_after_a_step():
+    deep = deep_at_t1()
+    b = Bench({2: deep})
+    assert b.fetch.fetch(2) == 1
+    assert "T1 (stepped beside)" in b.navigation.names()
+    assert b.manipulator.labels() == ["collision objects at T0", "pick at T1 (attempt 1/3)"]
+    bx, by = b.frames.map_to_base(*deep)                             # picked from a pose whose map holds it
+    reach = Reach.from_settings(CFG.reach)
+    assert reach.in_reach("top", (bx, by)) and not reach.in_reach("top", (0.85, 0.0))
+    assert bx == pytest.approx(0.75) and by == pytest.approx(0.0, abs=1e-6)   # 0.1 m towards the table
+    assert any(p.stage == "step beside T1" for p in b.log.report.phases)
+
+
+def test_an_object_only_an_earlier_view_saw_out_of_reach_is_picked_after_a_step():
+    deep = deep_at_t1()
     memory = TableMemory([1, 2, 3])
-    memory.remember(1, stamped(*beside, frame="map"), 0.04)    # seen by the glance, not by the table view
-    b = Bench({1: beside}, hidden={1: {"T0"}}, memory=memory)
-    assert b.fetch.fetch(1) == 0
-    assert "T0 (stepped beside)" in b.navigation.names()
-    assert b.manipulator.labels() == ["pick at T0 (attempt 1/3)"]
+    memory.remember(2, stamped(*deep, STANDING_TAG_Z, frame="map"), 0.04)    # seen from another side
+    b = Bench({2: deep}, hidden={2: {"T1"}}, memory=memory)
+    assert b.fetch.fetch(2) == 1
+    assert "T1 (stepped beside)" in b.navigation.names()
+    assert b.manipulator.labels() == ["pick at T1 (attempt 1/3)"]
+
+
+def test_an_object_no_side_can_reach_is_given_up_as_unreachable_once_seen():
+    b = Bench({1: HEXAGON, 3: (7.935, -2.965)})                  # the cube between the reach of T1 and of T3
+    with pytest.raises(ObjectFailed, match=r"ID 3 unreachable: seen at \(7.93, -2.96\), 0.35 m from the nearest "
+                                           r"table edge, beyond the arm's top grasp from every side"):
+        b.fetch.fetch(3)
+    assert b.sides_looked_at() == ["T0"]                         # given up at the first look that saw it
+
+
+def test_an_object_seen_unreachable_before_is_given_up_without_going_round():
+    memory = TableMemory([1, 2, 3])
+    memory.remember(3, stamped(7.935, -2.965, frame="map"), 0.04)
+    b = Bench({3: (7.935, -2.965)}, memory=memory)
+    with pytest.raises(ObjectFailed, match="ID 3 unreachable"):
+        b.fetch.fetch(3)
+    assert b.sides_looked_at() == [] and b.navigation.names() == []

@@ -13,13 +13,13 @@ from node_a_mission.table_memory import TableMemory
 from node_a_mission.table_views import Look, TableViews
 
 CFG = settings()
-IN_REACH = view([(1, 0.6, 0.0)], 1)
+IN_REACH = view([(1, 0.7, 0.0)], 1)
 
 
 class Bench:
-    """A Picker at the map origin facing +x, the target 0.6 m ahead, with scripted looks after each failure."""
+    """A Picker at the map origin facing +x, the target 0.7 m ahead, with scripted looks after each failure."""
 
-    def __init__(self, picks=(), gaps=(), looks=(), frames=None, target=(0.6, 0.0)):
+    def __init__(self, picks=(), gaps=(), looks=(), frames=None, target=(0.7, 0.0)):
         self.log, self.memory = log_for(1), TableMemory([1, 2, 3])
         self.frames = frames or FakeFrames()
         self.memory.remember(1, stamped(*target, frame="map"), 0.04)
@@ -108,4 +108,4 @@ def test_the_pick_goal_adds_tags_earlier_views_saw_within_the_arms_sweep_but_not
 def test_a_pick_forgets_where_the_object_was_seen_but_keeps_its_estimate():
     b = Bench()
     assert b.pick() is True
-    assert b.memory.last(1) is None and b.memory.estimate(1).xy == (0.6, 0.0)
+    assert b.memory.last(1) is None and b.memory.estimate(1).xy == (0.7, 0.0)

@@ -59,9 +59,9 @@ def test_a_cmd_vel_failure_ends_the_mission_with_the_leg_named():
         route.moves(1, ["S3", "T3"])
 
 
-def test_the_first_side_worth_a_look_is_the_first_that_can_reach_where_the_object_was_seen():
+def test_the_first_side_worth_a_look_is_the_best_side_for_where_the_object_was_seen():
     sides = SideOrder(WP, CFG.reach, True, 2)
-    assert sides.first_side(None) == 0
-    assert sides.first_side(ObjectEstimate(7.52, -2.655)) == 3                  # the cube, ahead of T3
-    assert SideOrder(WP, CFG.reach, False, 2).first_side(ObjectEstimate(7.52, -2.655)) == 0
+    assert sides.first_side(3, None) == 0
+    assert sides.first_side(3, ObjectEstimate(7.52, -2.655)) == 3               # the cube, ahead of T3
+    assert SideOrder(WP, CFG.reach, False, 2).first_side(3, ObjectEstimate(7.52, -2.655)) == 0
     assert sides.legs_to("S0", 0) == ["S0"] and sides.legs_to("T1", 2) == ["T1", "S2"]

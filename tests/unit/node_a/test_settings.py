@@ -19,7 +19,7 @@ def test_the_package_yaml_is_complete():
     (lambda d: d["straight_legs"][0].__setitem__("end", "T9"), "~straight_legs[0]: 'T9' is not a waypoint"),
     (lambda d: d.__setitem__("fixed_cylinders", d["fixed_cylinders"][:2]), "~fixed_cylinders must hold the three"),
     (lambda d: d["object_half_heights"].pop("2"), "~object_half_heights and ~object_colours must name the same"),
-    (lambda d: d["reach"].__setitem__("min_x", 0.9), "~reach/min_x must be < ~reach/max_x"),
+    (lambda d: d["table"].__setitem__("min", [8.3, -3.44]), "~table/min must be below ~table/max"),
     (lambda d: d["base_motion"].__setitem__("linear_speed", -0.4), "~base_motion/linear_speed must be > 0.0 m/s"),
     (lambda d: d["base_motion"].__setitem__("linear_speed", 1.5), "~base_motion/linear_speed must be <= 1.0 m/s"),
 ])

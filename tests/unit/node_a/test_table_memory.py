@@ -70,5 +70,5 @@ def test_a_mission_objects_estimate_outlives_its_pick_obstacles_have_none():
     memory.remember(1, seen_at(8.1, -2.65), 0.026)
     memory.remember(7, seen_at(8.4, -2.6), 0.04)
     memory.forget(1)
-    assert memory.estimate(1) == ObjectEstimate(8.1, -2.65) and memory.estimate(1).xy == (8.1, -2.65)
+    assert memory.estimate(1) == ObjectEstimate(8.1, -2.65, 0.0) and memory.estimate(1).xy == (8.1, -2.65)
     assert memory.estimate(7) is None and memory.estimate(2) is None

@@ -16,7 +16,7 @@ def views_with(detections, memory=None, log=None):
 
 
 def test_a_target_seen_in_reach_at_the_first_look_needs_no_sweep():
-    views, head, detector, log = views_with([view([(7, 0.5, 0.3)], 1), view([(1, 0.6, 0.0)], 1)])
+    views, head, detector, log = views_with([view([(7, 0.5, 0.3)], 1), view([(1, 0.7, 0.0)], 1)])
     look = views.look(1, "T0")
     assert look.seen and look.reachable
     assert head.points == [GLANCE, TABLE]                       # the glance first (first visit), then the table
@@ -25,7 +25,7 @@ def test_a_target_seen_in_reach_at_the_first_look_needs_no_sweep():
 
 
 def test_the_glance_is_only_on_a_sides_first_visit():
-    views, head, _, _ = views_with([None, view([(1, 0.6, 0.0)], 1), view([(1, 0.6, 0.0)], 1)])
+    views, head, _, _ = views_with([None, view([(1, 0.7, 0.0)], 1), view([(1, 0.7, 0.0)], 1)])
     views.look(1, "T0")
     views.look(1, "T0")
     assert head.points == [GLANCE, TABLE, TABLE]
@@ -33,7 +33,7 @@ def test_the_glance_is_only_on_a_sides_first_visit():
 
 def test_the_sweep_tries_the_views_in_order_and_stops_at_the_first_that_sees_the_target():
     other = view([(7, 0.5, 0.3)], 1)
-    views, head, detector, log = views_with([other, other, other, view([(1, 0.6, 0.1)], 1), view([], 1)])
+    views, head, detector, log = views_with([other, other, other, view([(1, 0.7, 0.1)], 1), view([], 1)])
     look = views.look(1, "T3", last_side=True)                  # the last side: the last chance to find it
     assert look.seen and look.reachable
     assert head.points == [GLANCE, TABLE, (0.0, -0.55), (0.25, -0.55)]
@@ -60,15 +60,15 @@ def test_a_target_never_seen_at_a_middle_side_is_not_swept_for():
 
 def test_a_target_seen_before_within_reach_of_this_side_is_swept_for():
     memory = TableMemory([1, 2, 3])
-    memory.remember(1, stamped(0.6, 0.0, frame="map"), 0.04)   # the robot stands at the map origin
-    views, head, _, log = views_with([None, view([(7, 0.5, 0.3)], 1), view([(1, 0.6, 0.0)], 1)], memory)
+    memory.remember(1, stamped(0.7, 0.0, 0.88, frame="map"), 0.04)   # the robot stands at the map origin
+    views, head, _, log = views_with([None, view([(7, 0.5, 0.3)], 1), view([(1, 0.7, 0.0)], 1)], memory)
     assert views.look(1, "T1").reachable
     assert log.outcome(1).retries["detection"] == 1
 
 
 def test_no_tag_at_all_is_swept_for_unless_the_side_showed_only_objects_picked_since():
     log = log_for(1, 2)
-    views, head, _, _ = views_with([None, view([(1, 0.6, 0.0)], 1), None], log=log)
+    views, head, _, _ = views_with([None, view([(1, 0.7, 0.0)], 1), None], log=log)
     views.look(1, "T0")
     log.outcome(1).picked_at = "T0"
     log.current = 2

@@ -1,12 +1,14 @@
-"""Fetching one object: round the table side by side until it is picked, and a second round for an object that
-only an unreachable side saw (it is then picked where that view saw it)."""
+"""Fetching one object: round the table side by side until it is picked, a second round for an object that only
+an unreachable side saw (it is then picked where that view saw it), and the end of it for an object seen where no
+side's standing pose reaches it."""
 import rospy
 
 from node_a_mission import waypoints
 from node_a_mission.adapters.detection import TagView
 from node_a_mission.adapters.manipulation import collisions_goal
 from node_a_mission.errors import FrameUnknown, ObjectFailed
-from node_a_mission.reach import in_reach
+from node_a_mission.reach import Reach, table_edge_distance
+from node_a_mission.table_memory import ObjectEstimate
 from node_a_mission.table_views import Look
 
 
@@ -21,6 +23,7 @@ class Fetch:
         self.views, self.picker = views, picker
         self.manipulator, self.frames = manipulator, frames
         self.memory, self.log, self.cfg = memory, log, cfg
+        self.reach = Reach.from_settings(cfg.reach)
 
     def fetch(self, object_id, from_memory=False):
         """Go round the table from S0 until the object is picked; return the table side index (the robot is there).
@@ -30,10 +33,12 @@ class Fetch:
         (:meth:`~node_a_mission.side_order.SideOrder.first_side`). When no side had it in view within reach but a
         view saw it (its tag facing away from the side that can reach it), the robot goes round once more
         (``from_memory``) and picks it where it was last seen, if it is still not in view there; the fingers say
-        whether it was there (test_fetch_policy).
-        :raises ObjectFailed: not picked at any side.
+        whether it was there. An object seen where no side's standing pose reaches it is given up as soon as that is
+        known (test_fetch_policy).
+        :raises ObjectFailed: not picked at any side, or unreachable.
         """
         at, n = "S0", self.sides.n_sides
+        self._check_reachable(object_id)
         first = self._first_side(object_id)
         for side in range(n):
             names = self.sides.legs_to(at, side)
@@ -44,8 +49,9 @@ class Fetch:
             at = waypoints.table_name(side)
             self.route.moves(object_id, names + [at])
             self.route.side = side
-            if self._at_side(object_id, at, side == n - 1, from_memory):
+            if self._at_side(object_id, at, side, from_memory):
                 return side
+            self._check_reachable(object_id)
         if not from_memory and self._reaching_side_of_memory(object_id) is not None:
             rospy.logwarn("node_a: [ID %d] not seen within reach at any of the %d table sides, but seen from one of "
                           "them: going round once more to pick it where it was seen", object_id, n)
@@ -54,18 +60,32 @@ class Fetch:
         raise ObjectFailed("ID %d was not seen within reach at any of the %d table sides%s"
                            % (object_id, n, " (twice round)" if from_memory else ""))
 
+    def _check_reachable(self, object_id):
+        """:raises ObjectFailed: the object was seen where no table side's standing pose brings it within the arm's
+        reach (even with a seen estimate's slack), with how far it lies inside the table."""
+        estimate = self.memory.estimate(object_id)
+        if estimate is None or self.sides.best_side(object_id, estimate) is not None:
+            return
+        t = self.cfg.table
+        raise ObjectFailed("ID %d unreachable: seen at (%.2f, %.2f), %.2f m from the nearest table edge, beyond the "
+                           "arm's %s grasp from every side (steps of up to %.2f m along a side, %.2f m towards it)"
+                           % (object_id, estimate.x, estimate.y, table_edge_distance(estimate.xy, t.min, t.max),
+                              self.reach.kind(object_id, estimate.z), self.cfg.reach.max_side_step,
+                              self.cfg.reach.max_forward_step))
+
     def _first_side(self, object_id):
-        first = self.sides.first_side(self.memory.estimate(object_id))
+        first = self.sides.first_side(object_id, self.memory.estimate(object_id))
         if first:
             rospy.loginfo("node_a: [ID %d] seen before within reach of %s: passing %s without a look", object_id,
                           waypoints.table_name(first), ", ".join(waypoints.table_name(i) for i in range(first)))
         return first
 
-    def _at_side(self, object_id, where, last_side, from_memory):
-        """Look at table side ``where`` (stepping along it to a target seen beside the reach box) and pick the
-        target when it is within reach; True when it is held."""
-        look = self.views.look(object_id, where, last_side=last_side)
-        if not look.reachable:
+    def _at_side(self, object_id, where, side, from_memory):
+        """Look at table side ``where`` (index ``side``; stepping beside it to a target out of reach from the
+        waypoint when this is the target's best side) and pick the target when it is within reach; True when it is
+        held."""
+        look = self.views.look(object_id, where, last_side=side == self.sides.n_sides - 1)
+        if not look.reachable and self._best_side(object_id) == side:
             look = self.picker.step_into_reach(object_id, where, look)
         if from_memory and not look.reachable and not look.seen and self._remembered_in_reach(object_id):
             self.log.retry("detection", "ID %d not in view at %s, but an earlier view saw it within reach of here: "
@@ -78,6 +98,12 @@ class Fetch:
                                         "collision objects at %s" % where)
         return False
 
+    def _best_side(self, object_id):
+        """The table side whose standing pose for the target is nearest its waypoint, from where the target was last
+        seen (None: never seen, or no side reaches it)."""
+        estimate = self.memory.estimate(object_id)
+        return None if estimate is None else self.sides.best_side(object_id, estimate)
+
     def _remembered_in_reach(self, object_id):
         """Is the target's last remembered tag pose (from any earlier view) within reach of where the robot is?"""
         last = self.memory.last(object_id)
@@ -88,13 +114,12 @@ class Fetch:
         except FrameUnknown as err:
             rospy.logwarn("node_a: [ID %d] cannot bring its remembered pose into base_footprint (%s)", object_id, err)
             return False
-        r = self.cfg.reach
-        return in_reach(p.x, p.y, r.min_x, r.max_x, r.max_abs_y)
+        return self.reach.in_reach(self.reach.kind(object_id, p.z), (p.x, p.y))
 
     def _reaching_side_of_memory(self, object_id):
-        """Index of the first table side whose reach box holds the target's last remembered pose, or None."""
+        """The best table side for the target's last remembered pose, or None."""
         last = self.memory.last(object_id)
         if last is None:
             return None
         p = last.pose.pose.position
-        return self.sides.reaching_side((p.x, p.y), margin=0.0)
+        return self.sides.best_side(object_id, ObjectEstimate(p.x, p.y, p.z))

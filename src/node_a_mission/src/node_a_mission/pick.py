@@ -8,7 +8,7 @@ from node_a_mission import recovery
 from node_a_mission.adapters.manipulation import pick_goal
 from node_a_mission.errors import FrameUnknown, MissionError, ObjectFailed, Slipped
 from node_a_mission.holding import check_holding
-from node_a_mission.reach import reposition_pose, side_step
+from node_a_mission.reach import Reach, reposition_pose, step_pose
 
 REMEMBERED_RANGE = 1.3   # m from the robot: remembered tags farther than this are beyond the arm's sweep
 
@@ -23,6 +23,7 @@ class Picker:
         self.manipulator, self.fingers, self.frames = manipulator, fingers, frames
         self.views, self.route = views, route
         self.memory, self.log, self.cfg = memory, log, cfg
+        self.reach = Reach.from_settings(cfg.reach)
 
     def pick_here(self, object_id, where, look):
         """Pick the object seen within reach at table side ``where`` (``look``), retrying as the config allows.
@@ -51,14 +52,13 @@ class Picker:
         raise ObjectFailed("pick of ID %d at %s: %d attempts used" % (object_id, where, max_attempts))
 
     def step_into_reach(self, object_id, where, look):
-        """A target within the reach box's depth but beside it, seen by this look or by an earlier view (the
-        glance to the arm's side sees the table's corners, the table view may not): step the base along the side (at
-        most ``reach.max_side_step``) to have it straight ahead, and look again (test_fetch_policy). The waypoint
-        stands at the side's middle while objects lie anywhere along it.
+        """A target out of the arm's reach from here, seen by this look or by an earlier view (the glance to the
+        arm's side sees the table's corners, the table view may not): step the base beside the side to the nearest
+        standing pose whose reach map holds it (:meth:`~node_a_mission.reach.Reach.stance`), and look again
+        (test_fetch_policy). The waypoint stands at the side's middle while objects lie anywhere along it.
 
         :returns: the look after the step, or ``look`` when no step applies or the drive failed.
         """
-        r = self.cfg.reach
         try:
             base = self.frames.base_pose()
             p = self._target_in_base(object_id, look)
@@ -67,11 +67,13 @@ class Picker:
             return look
         if p is None:
             return look
-        pose = side_step(base, (p.x, p.y), r.min_x, r.max_x, r.max_abs_y, r.max_side_step, r.max_forward_step)
-        if pose is None:
+        step = self.reach.stance(self.reach.kind(object_id, p.z), (p.x, p.y))
+        if step is None:
             return look
-        rospy.loginfo("node_a: [ID %d] seen at (%.2f, %.2f) from %s, off the reach box: stepping the base to "
-                      "(%.3f, %.3f)", object_id, p.x, p.y, where, pose[0], pose[1])
+        pose = step_pose(base, step)
+        rospy.loginfo("node_a: [ID %d] seen at (%.2f, %.2f) from %s, out of the arm's reach: stepping the base "
+                      "%.2f m forward, %.2f m left to (%.3f, %.3f)", object_id, p.x, p.y, where, step.forward,
+                      step.lateral, pose[0], pose[1])
         if not self._drive(object_id, pose, "step beside %s" % where, "%s (stepped beside)" % where):
             return look
         return self.views.look(object_id, where)
@@ -82,7 +84,7 @@ class Picker:
         if look.seen:
             return look.view.target_pose.pose.position
         estimate = self.memory.estimate(object_id)
-        return None if estimate is None else self.frames.to_base(estimate.x, estimate.y).pose.position
+        return None if estimate is None else self.frames.to_base(estimate.x, estimate.y, estimate.z).pose.position
 
     def _attempt(self, object_id, where, look, attempt):
         """One pick; None when the object is held, else Node C's failed stage ("" after a slip) when another
@@ -139,8 +141,8 @@ class Picker:
 
     def _reposition(self, object_id, where):
         """Step the base so that the target lies where the arm picks best (``reposition.spot``,
-        :func:`~node_a_mission.reach.reposition_pose`), as a person steps closer: the reach box is only a box, and
-        an object near its far edge can be outside the arm's workspace from the waypoint. Once per side visit; a
+        :func:`~node_a_mission.reach.reposition_pose`), as a person steps closer: the reach map is computed for an
+        empty table and from a seen pose, and a plan among the neighbours' collision objects can still fail. Once per side visit; a
         drive that fails leaves the robot where it stopped, and the pick goes on from there.
 
         :returns: True when the base was driven to the new pose.

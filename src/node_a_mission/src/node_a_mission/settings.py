@@ -27,12 +27,22 @@ class StraightLeg:
 
 @dataclass(frozen=True)
 class Reach:
-    """The box in base_footprint (m) where a detected target counts as pickable from where the robot stands."""
-    min_x: float = setting(above=0.0, unit="m")
-    max_x: float = setting(above=0.0, unit="m")
-    max_abs_y: float = setting(above=0.0, unit="m")
-    max_side_step: float = setting(minimum=0.0, unit="m")   # a target beside the box: step along the side (0: never)
-    max_forward_step: float = setting(minimum=0.0, unit="m")  # a target beyond the box: step towards it (0: never)
+    """The arm's reach (its map, by grasp kind) and the base's steps beside a table side that bring a target in it."""
+    map_file: str                # the reach map, a path inside the node_a_mission package
+    top_grasp_ids: List[int]     # standing objects Node C picks with the top grasp (the others: the side grasp)
+    lying_tag_z: float = setting(above=0.0, unit="m")         # a tag lower than this above the floor: lying
+    margin: float = setting(minimum=0.0, unit="m")            # a target this far inside the map's reachable set
+    max_side_step: float = setting(minimum=0.0, unit="m")     # along the side (0: never)
+    max_forward_step: float = setting(minimum=0.0, unit="m")  # towards the table (0: never)
+    max_back_step: float = setting(minimum=0.0, unit="m")     # away from the table (0: never)
+    step_resolution: float = setting(above=0.0, unit="m")     # the steps tried lie on a grid this fine
+
+
+@dataclass(frozen=True)
+class Table:
+    """The pick table's top, axis-aligned in map: its corners (m). For the report's reasons."""
+    min: Point2D
+    max: Point2D
 
 
 @dataclass(frozen=True)
@@ -85,6 +95,7 @@ class MissionSettings:
     head_move_time: float = setting(above=0.0, unit="s")
     head_cylinders: HeadAngles = setting()
     reach: Reach = setting()
+    table: Table = setting()
     cylinder_landmark: Pose2D = setting()
     fixed_cylinders: List[Point2D] = setting()
     laser_half_window_deg: float = setting(above=0.0, maximum=180.0, unit="deg")
@@ -134,10 +145,9 @@ class MissionSettings:
         if self.reverse_sides > len(self.table_waypoints):
             raise SettingsError("~reverse_sides must be <= the %d table sides, got %d"
                                 % (len(self.table_waypoints), self.reverse_sides))
-        if self.reach.min_x >= self.reach.max_x:
-            raise SettingsError("~reach/min_x must be < ~reach/max_x, got %s >= %s"
-                                % (self.reach.min_x, self.reach.max_x))
-
+        if not (self.table.min[0] < self.table.max[0] and self.table.min[1] < self.table.max[1]):
+            raise SettingsError("~table/min must be below ~table/max in x and y, got %s and %s"
+                                % (list(self.table.min), list(self.table.max)))
 
 def load():
     """node_a's settings from its private parameters; raises SettingsError."""

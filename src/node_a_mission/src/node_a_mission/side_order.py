@@ -1,21 +1,21 @@
 """Which table sides to visit for an object, in which order, and the way back (pure: names and map poses).
 
 The report's loop visits T0, T1, ... in turn and returns by its return-path rule
-(:func:`~node_a_mission.waypoints.return_path`). With ``skip_known_sides`` an object seen before within reach of a
-later side (plus :data:`~node_a_mission.reach.SEEN_MARGIN`) is fetched along the safe waypoints straight to that
-side; the sides before it are passed without a look (test_fetch_policy).
+(:func:`~node_a_mission.waypoints.return_path`). With ``skip_known_sides`` an object seen before whose best side (the
+one whose standing pose for it is nearest its waypoint) is a later one is fetched along the safe waypoints straight
+to that side; the sides before it are passed without a look (test_fetch_policy).
 """
 from node_a_mission import waypoints
-from node_a_mission.reach import SEEN_MARGIN, reaching_side
+from node_a_mission.reach import Reach
 
 
 class SideOrder:
-    """:param wp: :class:`~node_a_mission.waypoints.Waypoints`. :param reach: the reach box
+    """:param wp: :class:`~node_a_mission.waypoints.Waypoints`. :param reach: the ``reach`` settings
     (:class:`~node_a_mission.settings.Reach`)."""
 
     def __init__(self, wp, reach, skip_known_sides, reverse_sides):
         self.wp = wp
-        self.reach = reach
+        self.reach = Reach.from_settings(reach)
         self.skip_known_sides = skip_known_sides
         self.reverse_sides = reverse_sides
 
@@ -23,21 +23,23 @@ class SideOrder:
     def n_sides(self):
         return self.wp.n_sides
 
-    def reaching_side(self, point, margin=SEEN_MARGIN):
-        """Index of the first table side whose reach box (grown by ``margin``) holds map point ``point``, or None.
-        The box is as wide and deep as a step of the base reaches (``reach.max_side_step``,
-        ``reach.max_forward_step``: the step brings the target straight ahead)."""
-        r = self.reach
-        return reaching_side(point, [self.wp.pose(waypoints.table_name(i)) for i in range(self.n_sides)],
-                             r.min_x, r.max_x + r.max_forward_step, max(r.max_abs_y, r.max_side_step), margin)
+    def table_poses(self):
+        """The table waypoints (x, y, yaw in map, yaw in rad) in side order."""
+        return [self.wp.pose(waypoints.table_name(i)) for i in range(self.n_sides)]
 
-    def first_side(self, estimate):
-        """The first side worth a look for an object last seen at ``estimate``
-        (:class:`~node_a_mission.table_memory.ObjectEstimate` or None): 0 unless ``skip_known_sides`` and it was
-        seen within reach of a later side."""
+    def best_side(self, object_id, estimate):
+        """Index of the table side from which the shortest step of the base brings object ``object_id``, last seen
+        at ``estimate`` (:class:`~node_a_mission.table_memory.ObjectEstimate`), within the arm's reach
+        (:meth:`~node_a_mission.reach.Reach.best_side`), or None when no side's does."""
+        return self.reach.best_side(self.reach.kind(object_id, estimate.z), estimate.xy, self.table_poses())
+
+    def first_side(self, object_id, estimate):
+        """The first side worth a look for object ``object_id`` last seen at ``estimate``
+        (:class:`~node_a_mission.table_memory.ObjectEstimate` or None): 0 unless ``skip_known_sides`` and its best side
+        is a later one."""
         if not self.skip_known_sides or estimate is None:
             return 0
-        return self.reaching_side(estimate.xy) or 0
+        return self.best_side(object_id, estimate) or 0
 
     @staticmethod
     def legs_to(at, side):

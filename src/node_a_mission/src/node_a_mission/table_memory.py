@@ -12,9 +12,10 @@ from typing import Any, Optional
 
 @dataclass(frozen=True)
 class ObjectEstimate:
-    """Where a mission object's tag was last seen (map, m)."""
+    """Where a mission object's tag was last seen (map, m; ``z`` above the floor, None when unknown)."""
     x: float
     y: float
+    z: Optional[float] = None
 
     @property
     def xy(self):
@@ -52,7 +53,7 @@ class TableMemory:
         self._last[tag_id] = TagSighting(tag_id, pose_in_map, float(size), viewpoint)
         if tag_id in self._object_ids:
             p = pose_in_map.pose.position
-            self._objects[tag_id] = ObjectEstimate(float(p.x), float(p.y))
+            self._objects[tag_id] = ObjectEstimate(float(p.x), float(p.y), float(p.z))
 
     def forget(self, tag_id):
         """A pick has moved this object: where it was last seen no longer says where it is (its estimate stays)."""

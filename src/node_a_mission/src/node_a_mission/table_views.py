@@ -8,7 +8,7 @@ import rospy
 
 from node_a_mission.adapters.detection import TagView
 from node_a_mission.errors import FrameUnknown
-from node_a_mission.reach import SEEN_MARGIN, in_reach
+from node_a_mission.reach import SEEN_MARGIN, Reach
 from node_a_mission.recovery import sweep_reason
 
 
@@ -32,6 +32,7 @@ class TableViews:
     def __init__(self, head, detector, frames, memory, log, cfg):
         self.head, self.detector, self.frames = head, detector, frames
         self.memory, self.log, self.cfg = memory, log, cfg
+        self.reach = Reach.from_settings(cfg.reach)
         self._glanced = set()      # table sides where the head has glanced at the arm's side of the table
         self._side_tags = {}       # table side -> tag IDs its table view has shown (first look of each visit)
 
@@ -75,7 +76,6 @@ class TableViews:
 
     def _detect_once(self, object_id, label):
         """One Detection goal as a phase: :class:`Look`."""
-        r = self.cfg.reach
         with self.log.phase(object_id, label, "detection") as ph:
             outcome = self.detector.detect(object_id, self.cfg.timeouts.detection)
             if not outcome.ok:
@@ -87,7 +87,7 @@ class TableViews:
             reachable = False
             if view.found:
                 p = view.target_pose.pose.position
-                reachable = in_reach(p.x, p.y, r.min_x, r.max_x, r.max_abs_y)
+                reachable = self.reach.in_reach(self.reach.kind(object_id, p.z), (p.x, p.y))
             ph.detail = "tags %s; target %s" % (list(view.ids), "in reach" if reachable else (
                 "seen out of reach" if view.found else "not seen"))
             return Look(view, reachable)
@@ -107,13 +107,13 @@ class TableViews:
             ph.detail = "tags %s" % list(outcome.result.ids) if outcome.ok else "no tag (%s)" % outcome.text
 
     def _expected_here(self, object_id):
-        """Was the target seen before at a place within reach (plus a margin) of where the robot is now?"""
+        """Was the target seen before at a place that a step of the base beside this side brings within reach (with
+        a seen estimate's slack)?"""
         estimate = self.memory.estimate(object_id)
         if estimate is None:
             return False
         p = self.frames.to_base(estimate.x, estimate.y).pose.position
-        r = self.cfg.reach
-        return in_reach(p.x, p.y, r.min_x, r.max_x, r.max_abs_y, SEEN_MARGIN)
+        return self.reach.step_for(self.reach.kind(object_id, estimate.z), (p.x, p.y), -SEEN_MARGIN) is not None
 
     def remember(self, view):
         """Keep every tag of a view in map, with where the camera saw it from. The poses of a view are all at its

@@ -15,7 +15,7 @@ from node_a_mission.settings import package_defaults
 def mission_for(object_id, adapters, **reach):
     """A fixed-mode Mission working on ``object_id``, once ``adapters`` (attribute names of its
     :class:`~node_a_mission.adapters.robot.Robot`, e.g. ``["detector"]``) and the head controller are up.
-    ``reach``: changed fields of the settings' reach box (e.g. ``max_side_step=0.0``)."""
+    ``reach``: changed fields of the settings' reach (e.g. ``max_side_step=0.0``)."""
     cfg = package_defaults(place_mode="fixed", report=os.path.join(tempfile.mkdtemp(), "report"))
     m = Mission(dataclasses.replace(cfg, reach=dataclasses.replace(cfg.reach, **reach)))
     for name in adapters:

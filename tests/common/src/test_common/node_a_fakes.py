@@ -43,10 +43,14 @@ def stamped(x, y, z=0.0, frame="base_footprint"):
     return ps
 
 
+STANDING_TAG_Z = 0.88     # m above the floor: a standing hexagon's tag on the table
+
+
 def view(tags, target_id):
-    """A TagView of ``tags`` [(id, x, y) in base_footprint]; the target is ``target_id`` when among them."""
+    """A TagView of ``tags`` [(id, x, y) or (id, x, y, z) in base_footprint; z by default a standing object's tag];
+    the target is ``target_id`` when among them."""
     ids = [t[0] for t in tags]
-    return TagView(ids, [0.04] * len(ids), [stamped(x, y) for _, x, y in tags],
+    return TagView(ids, [0.04] * len(ids), [stamped(*(tuple(t[1:]) + (STANDING_TAG_Z,))[:3]) for t in tags],
                    ids.index(target_id) if target_id in ids else -1)
 
 
@@ -168,7 +172,7 @@ class ScriptedDetector:
 
 
 class WorldDetector:
-    """Node B in a world of ``objects`` {id: (x, y) map}: a view shows the objects in VIEW_RANGE of the robot,
+    """Node B in a world of ``objects`` {id: (x, y) or (x, y, tag z) map}: a view shows the objects in VIEW_RANGE of the robot,
     except those whose tag ``hidden`` {id: set of waypoint names} faces away from where the robot stands."""
 
     def __init__(self, frames, objects, hidden=None):
@@ -178,11 +182,11 @@ class WorldDetector:
     def detect(self, object_id, timeout):
         self.calls.append((object_id, self.frames.at))
         tags = []
-        for tag_id, (x, y) in sorted(self.objects.items()):
-            bx, by = self.frames.map_to_base(x, y)
+        for tag_id, place in sorted(self.objects.items()):
+            bx, by = self.frames.map_to_base(*place[:2])
             if (VIEW_RANGE[0] <= bx <= VIEW_RANGE[1] and abs(by) <= VIEW_RANGE[2]
                     and self.frames.at not in self.hidden.get(tag_id, ())):
-                tags.append((tag_id, float(bx), float(by)))
+                tags.append((tag_id, float(bx), float(by)) + tuple(place[2:]))
         if not tags:
             return GoalOutcome(False, None, "ABORTED (no tag)")
         return GoalOutcome(True, view(tags, object_id), "SUCCEEDED ()")
