@@ -53,6 +53,8 @@ def test_the_steps_tried_are_within_the_limits_shortest_first():
     assert sorted({round(s.forward, 6) for s in steps}) == [-0.05, 0.0, 0.05, 0.1]
     assert max(abs(s.lateral) for s in steps) == pytest.approx(0.1) and len(steps) == 4 * 5
     assert [round(s.length, 6) for s in steps] == sorted(round(s.length, 6) for s in steps)
+    short = step_candidates(0.1, 0.1, 0.1, 0.025, min_step=0.05)
+    assert short[0] == Step(0.0, 0.0) and min(s.length for s in short[1:]) == pytest.approx(0.05)
 
 
 def test_a_step_pose_moves_the_base_in_its_own_frame():
@@ -63,7 +65,7 @@ def test_a_step_pose_moves_the_base_in_its_own_frame():
 
 def reach_of(m, **limits):
     cfg = dataclasses.replace(CFG.reach, **dict(dict(margin=0.0, max_side_step=0.35, max_forward_step=0.1,
-                                                     max_back_step=0.1, step_resolution=0.05), **limits))
+                                                     max_back_step=0.1, step_resolution=0.05, min_step=0.0), **limits))
     return Reach(m, cfg)
 
 
@@ -109,11 +111,22 @@ def test_known_reachable_and_unreachable_points_of_the_shipped_map(kind, xy, ok)
     assert r.map.reachable(kind, xy[0], xy[1]) is ok
 
 
+def world_objects(name):
+    """{object name: map (x, y)} of the mission rostests' world file ``name``."""
+    world = yaml.safe_load(package_file("integration_tests", "mission", "worlds", name).read_text())
+    return {o["name"]: (o["pose"]["x"] + WORLD_TO_MAP[0], o["pose"]["y"] + WORLD_TO_MAP[1]) for o in world["objects"]}
+
+
+def test_the_objects_in_the_obstacle_places_each_have_a_side_that_reaches_them():
+    r = Reach.from_settings(CFG.reach)
+    objects = world_objects("objects_in_obstacle_places.yaml")
+    for object_id, name in ((1, "Hexagon"), (2, "Triangle"), (3, "cube")):
+        assert r.best_side(r.kind(object_id), objects[name], TABLE_POSES) is not None, name
+
+
 def test_the_table_centre_region_is_beyond_every_side_and_the_reason_says_how_deep_it_lies():
     r = Reach.from_settings(CFG.reach)
-    world = yaml.safe_load(package_file("integration_tests", "mission", "worlds", "unreachable_cube.yaml").read_text())
-    cube = next(o["pose"] for o in world["objects"] if o["name"] == "cube")
-    point = (cube["x"] + WORLD_TO_MAP[0], cube["y"] + WORLD_TO_MAP[1])
+    point = world_objects("unreachable_cube.yaml")["cube"]
     assert r.best_side("top", point, TABLE_POSES) is None
     for other in (1, 2):                   # the test world's other objects stay where the course has them
         assert r.best_side(r.kind(other), COURSE[other][0], TABLE_POSES) == COURSE[other][1]

@@ -30,12 +30,14 @@ class Step:
         return math.hypot(self.forward, self.lateral)
 
 
-def step_candidates(max_forward, max_back, max_side, resolution):
-    """Every step on a grid of ``resolution`` (m) within the limits (forward <= ``max_forward``, back <=
-    ``max_back``, |lateral| <= ``max_side``), shortest first (no step first)."""
+def step_candidates(max_forward, max_back, max_side, resolution, min_step=0.0):
+    """No step, then every step on a grid of ``resolution`` (m) within the limits (forward <= ``max_forward``, back
+    <= ``max_back``, |lateral| <= ``max_side``) and at least ``min_step`` long (a shorter one is within the
+    navigation's tolerance), shortest first."""
     def axis(low, high):
         return [k * resolution for k in range(-int(round(low / resolution)), int(round(high / resolution)) + 1)]
     steps = [Step(f, s) for f in axis(max_back, max_forward) for s in axis(max_side, max_side)]
+    steps = [st for st in steps if st.length == 0.0 or st.length >= min_step - 1e-9]
     return sorted(steps, key=lambda st: (round(st.length, 9), abs(st.lateral)))
 
 
@@ -62,7 +64,8 @@ class Reach:
 
     def __init__(self, reach_map, cfg):
         self.map, self.cfg = reach_map, cfg
-        self.steps = step_candidates(cfg.max_forward_step, cfg.max_back_step, cfg.max_side_step, cfg.step_resolution)
+        self.steps = step_candidates(cfg.max_forward_step, cfg.max_back_step, cfg.max_side_step, cfg.step_resolution,
+                                     cfg.min_step)
 
     @classmethod
     def from_settings(cls, cfg):
