@@ -124,10 +124,11 @@ def test_the_objects_in_the_obstacle_places_each_have_a_side_that_reaches_them()
         assert r.best_side(r.kind(object_id), objects[name], TABLE_POSES) is not None, name
 
 
-def test_the_table_centre_region_is_beyond_every_side_and_the_reason_says_how_deep_it_lies():
+def test_the_unreachable_test_worlds_cube_is_beyond_every_side_and_the_reason_says_how_deep_it_lies():
     r = Reach.from_settings(CFG.reach)
     point = world_objects("unreachable_cube.yaml")["cube"]
-    assert r.best_side("top", point, TABLE_POSES) is None
+    assert r.best_side("top", point, TABLE_POSES, slack=False) is None
+    assert r.best_side("top", point, TABLE_POSES) == 0          # near T0's reach: where a look is worth it
     for other in (1, 2):                   # the test world's other objects stay where the course has them
         assert r.best_side(r.kind(other), COURSE[other][0], TABLE_POSES) == COURSE[other][1]
     assert table_edge_distance(point, CFG.table.min, CFG.table.max) == pytest.approx(0.346, abs=0.01)

@@ -62,9 +62,9 @@ class Fetch:
 
     def _check_reachable(self, object_id):
         """:raises ObjectFailed: the object was seen where no table side's standing pose brings it within the arm's
-        reach (even with a seen estimate's slack), with how far it lies inside the table."""
+        reach, with how far it lies inside the table."""
         estimate = self.memory.estimate(object_id)
-        if estimate is None or self.sides.best_side(object_id, estimate) is not None:
+        if estimate is None or self.sides.best_side(object_id, estimate, slack=False) is not None:
             return
         t = self.cfg.table
         raise ObjectFailed("ID %d unreachable: seen at (%.2f, %.2f), %.2f m from the nearest table edge, beyond the "

@@ -102,12 +102,12 @@ class Reach:
             step = self.step_for(kind, target, margin=0.0)
         return None if step is None or step.length == 0.0 else step
 
-    def best_side(self, kind, point, table_poses):
+    def best_side(self, kind, point, table_poses, slack=True):
         """Index of the table waypoint (x, y, yaw in map) from which the shortest step brings map point ``point``
         within reach, or None when none does: where an object seen earlier is picked (the sides before it are not
-        worth a look, and the others do not step for it). The margin is the settings', else 0, else a seen
-        estimate's slack (:data:`SEEN_MARGIN`); ties go to the first side."""
-        for margin in (self.cfg.margin, 0.0, -SEEN_MARGIN):
+        worth a look, and the others do not step for it). The margin is the settings', else 0, else (with
+        ``slack``) a seen estimate's slack (:data:`SEEN_MARGIN`); ties go to the first side."""
+        for margin in (self.cfg.margin, 0.0) + ((-SEEN_MARGIN,) if slack else ()):
             lengths = []
             for i, pose in enumerate(table_poses):
                 step = self.step_for(kind, in_base(pose, point), margin)

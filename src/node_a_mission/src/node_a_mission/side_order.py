@@ -27,11 +27,11 @@ class SideOrder:
         """The table waypoints (x, y, yaw in map, yaw in rad) in side order."""
         return [self.wp.pose(waypoints.table_name(i)) for i in range(self.n_sides)]
 
-    def best_side(self, object_id, estimate):
+    def best_side(self, object_id, estimate, slack=True):
         """Index of the table side from which the shortest step of the base brings object ``object_id``, last seen
         at ``estimate`` (:class:`~node_a_mission.table_memory.ObjectEstimate`), within the arm's reach
-        (:meth:`~node_a_mission.reach.Reach.best_side`), or None when no side's does."""
-        return self.reach.best_side(self.reach.kind(object_id, estimate.z), estimate.xy, self.table_poses())
+        (:meth:`~node_a_mission.reach.Reach.best_side`; ``slack``: or near it), or None when no side's does."""
+        return self.reach.best_side(self.reach.kind(object_id, estimate.z), estimate.xy, self.table_poses(), slack)
 
     def first_side(self, object_id, estimate):
         """The first side worth a look for object ``object_id`` last seen at ``estimate``

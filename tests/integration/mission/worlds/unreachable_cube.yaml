@@ -1,6 +1,7 @@
 # The course world with the red cube (ID 3) moved off its place to where no table side's standing pose can
-# reach it: map (7.935, -2.965), 0.35 m in from the table's nearest (east) edge, between the reach of T3 (west, the
-# nearest waypoint to the table) and of T1 (east). Everything else as in the course world, whose header follows.
+# reach it: map (7.935, -2.88), 0.35 m in from the table's nearest (east and north) edges, 0.93 m ahead of T0, whose
+# table view sees it (the arm's top grasp reaches 0.78 m ahead, 0.88 after a step), between the reach of T3 and of
+# T1. Everything else as in the course world, whose header follows.
 #
 # The course world `ias_lab_room_full_tables` (Intelligent Robotics 2023/24, Assignment 2), from
 # the course facts on its world. All poses in the Gazebo world frame (metres, radians); map = world + (6.58, -1.37).
@@ -91,7 +92,7 @@ objects:
     rgba: [0.85, 0.1, 0.1, 1.0]
     mass: 0.7
     shape: {type: box, size: [0.05, 0.05, 0.05]}
-    pose: {x: 1.355, y: -1.595, z: 0.825, yaw: -0.0135}
+    pose: {x: 1.355, y: -1.51, z: 0.825, yaw: -0.0135}
     tag: {id: 3, size: 0.026, xyz: [0, 0, 0.025], rpy: [0, 0, 0]}
   - name: Obstacle0
     link: Obstacle0_link
