@@ -1,6 +1,9 @@
 #!/usr/bin/env python3
 """Integration: the whole mission, judged from ground truth the test reads (/sim/model_states, /sim/contacts,
-the human node's own log line on /rosout); the mission's report is only checked for being written and honest."""
+the human node's own log line on /rosout); the mission's report is only checked for being written and honest.
+
+``~unreachable``: tag IDs laid where no table side can reach them (default none): those must stay on the table,
+the others be placed, and the report must fail naming each as unreachable."""
 import glob
 import json
 import math
@@ -33,6 +36,7 @@ class TestMission(unittest.TestCase):
         rospy.init_node("test_mission")
         cls.report = rospy.get_param("~report")
         cls.place_mode = rospy.get_param("~place_mode")
+        cls.unreachable = [int(v) for v in rospy.get_param("~unreachable", [])]
         cls.lock = threading.Lock()
         cls.contacts, cls.human_ids, cls.placed_at, cls.models = [], None, {}, None
         rospy.Subscriber("/sim/contacts", Contact, cls.on_contact, queue_size=100)
@@ -80,12 +84,15 @@ class TestMission(unittest.TestCase):
     def test_1_mission_finished(self):
         self.assertTrue(self.finished, "node_a did not finish within the wait (%.0f s)" % self.wall)
 
-    def test_2_every_object_rests_on_its_cylinder(self):
+    def test_2_every_reachable_object_rests_on_its_cylinder(self):
         with self.lock:
             poses = self.models
         for tag_id in MODEL:
             p = poses[MODEL[tag_id]].position
             mx, my = world_to_map(p.x, p.y)
+            if tag_id in self.unreachable:
+                self.assertFalse(self._on_cylinder(poses, tag_id), "unreachable %s is on its cylinder" % MODEL[tag_id])
+                continue
             self.assertTrue(self._on_cylinder(poses, tag_id), "%s ends at map (%.3f, %.3f, z %.3f), not on %s"
                             % (MODEL[tag_id], mx, my, p.z, CYLINDER[tag_id]))
 
@@ -108,8 +115,9 @@ class TestMission(unittest.TestCase):
         self.assertEqual(sorted(self.human_ids), [1, 2, 3])
         with self.lock:
             placed = dict(self.placed_at)
-        self.assertEqual(sorted(placed), [1, 2, 3], "placed: %s" % placed)
-        self.assertEqual(sorted(placed, key=placed.get), self.human_ids)
+        expected = [i for i in self.human_ids if i not in self.unreachable]
+        self.assertEqual(sorted(placed), sorted(expected), "placed: %s" % placed)
+        self.assertEqual(sorted(placed, key=placed.get), expected)
 
     def test_4_no_forbidden_contact(self):
         with self.lock:
@@ -123,7 +131,12 @@ class TestMission(unittest.TestCase):
         self.assertTrue(os.path.exists(path), "no report at %s" % path)
         self.assertTrue(os.path.getsize(self.report + ".png") > 10000)
         report = json.load(open(path))
-        self.assertTrue(report["success"], report.get("reason"))
+        if self.unreachable:
+            self.assertFalse(report["success"])
+            for tag_id in self.unreachable:
+                self.assertIn("ID %d unreachable" % tag_id, report["reason"])
+        else:
+            self.assertTrue(report["success"], report.get("reason"))
         self.assertEqual(report["place_mode"], self.place_mode)
         self.assertEqual(report["ids"], self.human_answer())
         kinds = {p["kind"] for p in report["phases"]}
