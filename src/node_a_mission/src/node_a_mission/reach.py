@@ -87,8 +87,8 @@ class Reach:
 
     def step_for(self, kind, target, margin=None):
         """The shortest :class:`Step` after which ``target`` (base_footprint) is in reach of grasp ``kind`` with
-        ``margin``, or None
-        when no step within the limits brings it there. Step(0, 0) when it is in reach already."""
+        ``margin`` (default: the settings'), or None when no step within the limits brings it there. Step(0, 0)
+        when it is in reach already."""
         for step in self.steps:
             if self.in_reach(kind, (target[0] - step.forward, target[1] - step.lateral), margin):
                 return step
@@ -120,6 +120,7 @@ class Reach:
 
 @functools.lru_cache(maxsize=4)
 def _package_map(relative_path):
+    """The package's reach map at ``relative_path``, read once per process (every part of Node A shares it)."""
     return load_package_map(relative_path)
 
 
