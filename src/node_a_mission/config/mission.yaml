@@ -55,9 +55,10 @@ head_cylinders: [0.0, -0.35]
 # grid of step_resolution) along the side (at most max_side_step: the table's corners are 0.46 m from a side's
 # middle), towards the table (max_forward_step: it leaves the base >= 0.13 m from the table's edge at T0/T2, which
 # stand 0.5 m from it, the base's radius being 0.27) or away from it (max_back_step: T3's lane by the west wall
-# leaves 0.21 m each side of the base), and at least min_step long (move_base_lite's xy tolerance).
+# leaves 0.21 m each side of the base), and at least min_step long (twice the cmd_vel manoeuvre's position_tolerance,
+# which drives the step).
 reach: {map_file: config/reach_map.yaml, top_grasp_ids: [2, 3], lying_tag_z: 0.841, margin: 0.03, max_side_step: 0.35,
-        max_forward_step: 0.1, max_back_step: 0.1, step_resolution: 0.025, min_step: 0.05}
+        max_forward_step: 0.1, max_back_step: 0.1, step_resolution: 0.025, min_step: 0.04}
 # The pick table's top in map [x, y] (m), its two corners: where an object lies that no side can reach (the report).
 table: {min: [7.369, -3.440], max: [8.281, -2.527]}
 

@@ -87,7 +87,7 @@ def test_an_object_out_of_reach_from_its_best_sides_waypoint_is_picked_after_a_s
     deep = deep_at_t1()
     b = Bench({2: deep})
     assert b.fetch.fetch(2) == 1
-    assert "T1 (stepped beside)" in b.navigation.names()
+    assert [c[0] for c in b.navigation.cmd_vel] == ["straight", "turn"]      # the step, by the cmd_vel manoeuvre
     assert b.manipulator.labels() == ["collision objects at T0", "pick at T1 (attempt 1/3)"]
     bx, by = b.frames.map_to_base(*deep)                             # picked from a pose whose map holds it
     reach = Reach.from_settings(CFG.reach)
@@ -102,7 +102,7 @@ def test_an_object_only_an_earlier_view_saw_out_of_reach_is_picked_after_a_step(
     memory.remember(2, stamped(*deep, STANDING_TAG_Z, frame="map"), 0.04)    # seen from another side
     b = Bench({2: deep}, hidden={2: {"T1"}}, memory=memory)
     assert b.fetch.fetch(2) == 1
-    assert "T1 (stepped beside)" in b.navigation.names()
+    assert [c[0] for c in b.navigation.cmd_vel] == ["straight", "turn"]
     assert b.manipulator.labels() == ["pick at T1 (attempt 1/3)"]
 
 

@@ -57,7 +57,8 @@ class Picker:
         standing pose whose reach map holds it (:meth:`~node_a_mission.reach.Reach.stance`), and look again
         (test_fetch_policy). The waypoint stands at the side's middle while objects lie anywhere along it.
 
-        :returns: the look after the step, or ``look`` when no step applies or the drive failed.
+        :returns: the look after the step (from where the base stopped when the step failed), or ``look`` when no
+            step applies.
         """
         try:
             base = self.frames.base_pose()
@@ -74,8 +75,11 @@ class Picker:
         rospy.loginfo("node_a: [ID %d] seen at (%.2f, %.2f) from %s, out of the arm's reach: stepping the base "
                       "%.2f m forward, %.2f m left to (%.3f, %.3f)", object_id, p.x, p.y, where, step.forward,
                       step.lateral, pose[0], pose[1])
-        if not self._drive(object_id, pose, "step beside %s" % where, "%s (stepped beside)" % where):
-            return look
+        try:
+            self.route.step_to(object_id, pose, "step beside %s" % where)
+        except MissionError as err:
+            rospy.logwarn("node_a: [ID %d] the step beside %s failed (%s): looking from where the base stopped",
+                          object_id, where, err)
         return self.views.look(object_id, where)
 
     def _target_in_base(self, object_id, look):

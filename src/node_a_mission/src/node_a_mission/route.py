@@ -51,6 +51,18 @@ class Route:
                 except MotionError as err:
                     raise MissionError("%s: %s" % (label, err))
 
+    def step_to(self, object_id, pose, phase):
+        """A step of the base beside the table to map ``pose`` (x, y, yaw) by the cmd_vel manoeuvre (straight there,
+        then turn to ``yaw``), as navigation phase ``phase``: it ends within base_motion's position tolerance
+        (0.02 m), where a /move_detect goal a few cm away ends at once within move_base's (0.05 m). The round base
+        turns in place beside the table. :raises MissionError: the manoeuvre failed."""
+        with self.log.phase(object_id, phase, "navigation"):
+            try:
+                self.navigation.straight_to(pose[0], pose[1])
+                self.navigation.turn_to(pose[2])
+            except MotionError as err:
+                raise MissionError("%s: %s" % (phase, err))
+
     def leave_table(self, object_id):
         """From the table side the robot stands at back to S0 by the return-path rule (the legs known free);
         nothing when it is not at the table."""

@@ -36,7 +36,7 @@ class Reach:
     max_forward_step: float = setting(minimum=0.0, unit="m")  # towards the table (0: never)
     max_back_step: float = setting(minimum=0.0, unit="m")     # away from the table (0: never)
     step_resolution: float = setting(above=0.0, unit="m")     # the steps tried lie on a grid this fine
-    min_step: float = setting(minimum=0.0, unit="m")          # no step is shorter (the navigation's tolerance)
+    min_step: float = setting(minimum=0.0, unit="m")          # no step is shorter (the drive's tolerance)
 
 
 @dataclass(frozen=True)
