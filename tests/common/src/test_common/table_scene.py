@@ -9,6 +9,7 @@ from moveit_lite.collision import BOX, CYLINDER
 from moveit_lite.config_loader import from_config_dir, package_config_dir
 from moveit_lite.planning_pipeline import PlanningPipeline
 from moveit_lite.robot_model import RobotModel
+from node_a_mission.reach_map_build import named_state  # noqa: F401  (the SRDF named states, for the tests)
 from tiago_sim.paths import URDF_PATH
 
 TABLE_SURFACE = 0.775
@@ -41,14 +42,6 @@ def make_pipeline(with_objects=True, config=None):
         for name, (shape, dims, xyz) in OBJECTS.items():
             pipeline.scene.add(name, shape, dims, tft.translation_matrix(xyz))
     return pipeline
-
-
-def named_state(model, name, gripper=0.044):
-    group = model.group("arm_torso")
-    state = dict(zip(group.joints, group.named_targets[name]))
-    state.update(gripper_left_finger_joint=gripper, gripper_right_finger_joint=gripper, head_1_joint=0.0,
-                 head_2_joint=0.0)
-    return state
 
 
 def tool_pose_top_down(xyz, yaw=0.0):
