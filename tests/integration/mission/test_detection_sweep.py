@@ -11,9 +11,13 @@ import rospy
 import rostest
 
 from test_common.mission_under_test import mission_for
+from test_common.packages import package_yaml
 from test_common.perception_nav_truth import place_robot_map
 
-T0 = (8.10, -2.01, -math.pi / 2)      # Node A's first table waypoint, facing the hexagon (ID 1)
+# Node A's first table waypoint (x, y m; yaw) from its configuration, facing the hexagon (ID 1): where the mission
+# looks from, and where the arm reaches the hexagon without a step
+_x, _y, _yaw_deg = package_yaml("node_a_mission", "config", "mission.yaml")["table_waypoints"][0]
+T0 = (_x, _y, math.radians(_yaw_deg))
 
 
 class TestDetectionSweep(unittest.TestCase):

@@ -24,7 +24,6 @@ from move_base_lite.goal_check import goal_problem
 from move_base_lite.grid import GridFrame, crop_to_obstacles
 from move_base_lite.laser_marks import LaserMarks, scan_points
 from move_base_lite.planner import NoPathError, path_length, plan_cells, smooth_path
-from ros_support.tf_on_demand import OnDemandBuffer
 
 
 def transform_matrix(tf_msg):
@@ -73,7 +72,11 @@ class MoveBaseLite:
         self._scan = None
         self._scan_used = None
         self._front = (None, None)   # (scan, its points in the robot frame) of _front_blocked
-        self.tf = OnDemandBuffer(cache_time=30.0)   # listens to TF while a goal runs
+        # a listener for the node's life (not ros_support's on-demand buffer): the controller reads TF at 20 Hz
+        # through every goal, goals follow each other closely, and the first poses of a goal must not depend on a
+        # history that has only just begun
+        self.tf = tf2_ros.Buffer(cache_time=rospy.Duration(30.0))
+        self._listener = tf2_ros.TransformListener(self.tf)
         self.cmd_pub = rospy.Publisher("/mobile_base_controller/cmd_vel", Twist, queue_size=1)
         self.plan_pub = rospy.Publisher("/move_base/NavfnROS/plan", Path, queue_size=1, latch=True)
         rospy.Subscriber("/map", OccupancyGrid, self._on_map, queue_size=1)
@@ -256,8 +259,7 @@ class MoveBaseLite:
     # ---------------------------------------------------------------- the goal
     def _execute(self, goal):
         try:
-            with self.tf.held():
-                result_text = self._run(goal)
+            result_text = self._run(goal)
         except GoalFailed as err:
             self.stop()
             rospy.logwarn("move_base_lite: aborted: %s", err)
