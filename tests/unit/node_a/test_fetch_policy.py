@@ -21,11 +21,11 @@ LYING_TAG_Z = 0.80                                   # m above the floor: the he
 
 
 class Bench:
-    def __init__(self, objects, hidden=None, memory=None):
+    def __init__(self, objects, hidden=None, memory=None, shortfalls=()):
         self.log = log_for(1, 2)
         self.frames = FakeFrames(waypoints.from_settings(CFG).pose("S0"))
         self.memory = memory or TableMemory([1, 2, 3])
-        self.navigation = FakeNavigation(self.frames)
+        self.navigation = FakeNavigation(self.frames, shortfalls=shortfalls)
         self.detector = WorldDetector(self.frames, objects, hidden)
         self.manipulator = FakeManipulator(world=self.detector)
         sides = SideOrder(waypoints.from_settings(CFG), CFG.reach, CFG.skip_known_sides, CFG.reverse_sides)
@@ -94,6 +94,24 @@ def test_an_object_out_of_reach_from_its_best_sides_waypoint_is_picked_after_a_s
     assert reach.in_reach("top", (bx, by)) and not reach.in_reach("top", (0.85, 0.0))
     assert bx == pytest.approx(0.75) and by == pytest.approx(0.0, abs=1e-6)   # 0.1 m towards the table
     assert any(p.stage == "step beside T1" for p in b.log.report.phases)
+
+
+def test_a_step_that_stops_short_of_its_pose_is_followed_by_one_more():
+    deep = deep_at_t1()
+    b = Bench({2: deep}, shortfalls=[0.04])                     # the first step leaves the target out of reach
+    assert b.fetch.fetch(2) == 1
+    assert [c[0] for c in b.navigation.cmd_vel] == ["straight", "turn", "straight", "turn"]
+    bx, by = b.frames.map_to_base(*deep)
+    assert Reach.from_settings(CFG.reach).in_reach("top", (bx, by))
+    assert [p.stage for p in b.log.report.phases].count("step beside T1") == 2
+
+
+def test_no_more_than_two_steps_are_taken_beside_one_side():
+    b = Bench({2: deep_at_t1()}, shortfalls=[1.0] * 20)          # steps that do not move the base
+    with pytest.raises(ObjectFailed):
+        b.fetch.fetch(2)
+    steps = [p.stage for p in b.log.report.phases if p.stage.startswith("step beside")]
+    assert steps.count("step beside T1") <= 2 * 2                # two per visit, at most two visits (two rounds)
 
 
 def test_an_object_only_an_earlier_view_saw_out_of_reach_is_picked_after_a_step():

@@ -11,6 +11,7 @@ from node_a_mission.holding import check_holding
 from node_a_mission.reach import Reach, reposition_pose, step_pose
 
 REMEMBERED_RANGE = 1.3   # m from the robot: remembered tags farther than this are beyond the arm's sweep
+MAX_STEPS = 2            # steps of the base beside one side per visit (see Picker.step_into_reach)
 
 
 class Picker:
@@ -55,22 +56,35 @@ class Picker:
         """A target out of the arm's reach from here, seen by this look or by an earlier view (the glance to the
         arm's side sees the table's corners, the table view may not): step the base beside the side to the nearest
         standing pose whose reach map holds it (:meth:`~node_a_mission.reach.Reach.stance`), and look again
-        (test_fetch_policy). The waypoint stands at the side's middle while objects lie anywhere along it.
+        (test_fetch_policy). The waypoint stands at the side's middle while objects lie anywhere along it. A step
+        ends within the manoeuvre's tolerance (2 cm), which can leave a target aimed at the margin's edge just
+        outside it: then one more step is taken from there (:data:`MAX_STEPS` per visit).
 
-        :returns: the look after the step (from where the base stopped when the step failed), or ``look`` when no
-            step applies.
+        :returns: the look after the last step (from where the base stopped when a step failed), or ``look`` when
+            no step applies.
         """
+        for _ in range(MAX_STEPS):
+            stepped = self._step_once(object_id, where, look)
+            if stepped is None:
+                return look
+            look = stepped
+            if not look.seen or look.reachable:
+                return look
+        return look
+
+    def _step_once(self, object_id, where, look):
+        """One step towards the target's standing pose and a look from there; None when no step applies."""
         try:
             base = self.frames.base_pose()
             p = self._target_in_base(object_id, look)
         except (FrameUnknown, MissionError) as err:
             rospy.logwarn("node_a: [ID %d] no step beside %s: %s", object_id, where, err)
-            return look
+            return None
         if p is None:
-            return look
+            return None
         step = self.reach.stance(self.reach.kind(object_id, p.z), (p.x, p.y))
         if step is None:
-            return look
+            return None
         pose = step_pose(base, step)
         rospy.loginfo("node_a: [ID %d] seen at (%.2f, %.2f) from %s, out of the arm's reach: stepping the base "
                       "%.2f m forward, %.2f m left to (%.3f, %.3f)", object_id, p.x, p.y, where, step.forward,

@@ -1,6 +1,7 @@
 """Scripted fakes of Node A's adapters (node_a_mission.adapters), for unit tests of its policy without a master.
 
-A small world stands behind them: the robot is where its last navigation goal or cmd_vel move took it (exactly),
+A small world stands behind them: the robot is where its last navigation goal or cmd_vel move took it (exactly,
+or short of a straight move by the fake navigation's ``shortfalls``),
 objects lie at map points, and Node B's views show the objects in front of the robot within ``VIEW_RANGE``, as
 tags whose poses are in base_footprint, as Node B sends them.
 """
@@ -119,8 +120,9 @@ class FakeNavigation:
     """Every goal reaches its pose unless ``failures`` (a count of goals to fail first) says otherwise; the
     results of goals with ``detect`` come from ``scans`` in turn."""
 
-    def __init__(self, frames, failures=0, scans=()):
+    def __init__(self, frames, failures=0, scans=(), shortfalls=()):
         self.frames, self.failures, self.scans = frames, failures, list(scans)
+        self.shortfalls = list(shortfalls)   # m the next straight manoeuvres stop short of their goals (then 0)
         self.goals = []          # (name, pose, detect)
         self.cmd_vel = []        # ("straight", x, y) | ("turn", yaw)
 
@@ -133,8 +135,13 @@ class FakeNavigation:
         return GoalOutcome(True, self.scans.pop(0) if detect and self.scans else MoveResult(), "SUCCEEDED ()")
 
     def straight_to(self, x, y):
+        """Drive straight to (x, y), stopping the next of ``shortfalls`` m short of it (a manoeuvre's tolerance)."""
         self.cmd_vel.append(("straight", x, y))
-        self.frames.pose = (x, y, self.frames.pose[2])
+        x0, y0 = self.frames.pose[:2]
+        d = math.hypot(x - x0, y - y0)
+        short = self.shortfalls.pop(0) if self.shortfalls else 0.0
+        keep = max(d - short, 0.0) / d if d > 0 else 0.0
+        self.frames.pose = (x0 + keep * (x - x0), y0 + keep * (y - y0), self.frames.pose[2])
 
     def turn_to(self, yaw):
         self.cmd_vel.append(("turn", yaw))
