@@ -92,6 +92,9 @@ class TestNodeCLying(unittest.TestCase):
         z = mt.pose_of("Hexagon")[0].position.z
         self.assertGreater(z, z_rest + 0.05, "not lifted: z %.3f from %.3f (%s)" % (z, z_rest, text))
         rospy.loginfo("lying test: the mirror reading (normal z %.2f) picked", normal[2])
+        # placed too, so that Node C holds nothing when another case begins (a held object let go in front of the
+        # tucked arm falls where the next view sees it, by the robot)
+        self.run_goal(mt.dock_and_place_goal(self.tf, 1))
 
 
 def mirrored(pose, camera):
