@@ -5,8 +5,8 @@ work on a :class:`~tiago_pybullet.requests.RequestQueue`; action servers raise f
 Everything that must be tight (trajectory following, base limits and the cmd_vel timeout, grasp contact)
 runs in that loop on sim time. Stamps are sim time (s since start; /clock is published before the messages
 of each step). Publication rates, in sim time, are chosen so that the cost of ROS messaging stays small at
-a high real-time factor: odometry and odom TF at 60 Hz, /clock at 60 Hz while the base is driven and
-/joint_states while a joint trajectory is followed, both 20 Hz otherwise (:data:`STEPS_PER_IDLE_CLOCK`); /scan 10 Hz and model states
+a high real-time factor: /joint_states, odometry and odom TF at 60 Hz, /clock at 60 Hz while the base is driven
+and 20 Hz otherwise (:data:`STEPS_PER_IDLE_CLOCK`); /scan 10 Hz and model states
 20 Hz while they have subscribers; the camera at ``camera_rate`` only while one of its image topics has
 subscribers (the count of rendered frames is on /sim/camera_frames, 1 Hz, for tests). The image topics are
 /xtion/rgb/image_raw and the two that image_proc adds in the course's bring-up, image_color and image_rect_color:
@@ -66,13 +66,12 @@ from .requests import RequestQueue, RequestTimeout
 from .tf_points import TfPoints
 from .trajectory import Limit
 
-# Odometry and the odom TF at 60 Hz; /clock too while the base is driven, /joint_states while a joint trajectory
-# is followed, both at STEPS_PER_IDLE_CLOCK otherwise. Every node subscribes to /clock (use_sim_time), and each
-# tick wakes each of its threads that sleep on sim time: ~3 s of CPU per node and mission at 60 Hz. The closed
-# loops outside this process that need a fine clock drive the base (move_base_lite at 20 Hz, Node A's manoeuvres at
-# 25 Hz); waits and timeouts elsewhere are as good at 20 Hz. Joints that follow no trajectory stand still. Arm,
-# head and gripper trajectories are followed in this loop on its own time, and every message carries the exact sim
-# time of its step.
+# /joint_states (the contract's >= 50 Hz), odometry and the odom TF at 60 Hz; /clock too while the base is driven,
+# at STEPS_PER_IDLE_CLOCK otherwise. Every node subscribes to /clock (use_sim_time), and each tick wakes each of its
+# threads that sleep on sim time: ~3 s of CPU per node and mission at 60 Hz. The closed loops outside this process
+# that need a fine clock drive the base (move_base_lite at 20 Hz, Node A's manoeuvres at 25 Hz); waits and timeouts
+# elsewhere are as good at 20 Hz. Arm, head and gripper trajectories are followed in this loop on its own time, and
+# every message carries the exact sim time of its step.
 STEPS_PER_STATE = steps_at(60.0)
 STEPS_PER_IDLE_CLOCK = steps_at(20.0)
 STEPS_PER_SCAN = steps_at(10.0)
@@ -360,9 +359,8 @@ class SimNode:
         if step % STEPS_PER_STATE == 0:
             if step % STEPS_PER_IDLE_CLOCK == 0 or self._base_driven():
                 self._pub_clock.publish(Clock(clock=rospy.Time.from_sec(now)))
-            if step % STEPS_PER_IDLE_CLOCK == 0 or any(c.active for c in self.controllers):
-                names, q, qd, eff = sim.robot.joint_state()
-                self._pub_js.publish(messages.joint_state(now, names, q, qd, eff))
+            names, q, qd, eff = sim.robot.joint_state()
+            self._pub_js.publish(messages.joint_state(now, names, q, qd, eff))
             pose, twist = sim.odometry()
             self._pub_odom.publish(messages.odometry(now, pose, twist))
             self._pub_tf.publish(TFMessage([messages.transform(now, "odom", "base_footprint", *pose)]))
