@@ -36,10 +36,6 @@ class Lingering:
         """Whether the resource exists now."""
         return self._resource is not None
 
-    def current(self):
-        """The resource when it exists, else None (no use is counted)."""
-        return self._resource
-
     @contextlib.contextmanager
     def use(self):
         with self._lock:
