@@ -3,8 +3,8 @@
 sim_node resolves the frames it owns from its own state (:mod:`tiago_pybullet.head_frames`); a PointHead target in
 any other frame (``map``, ``tag_<id>``, a user's frame) is looked up here. The lookups run in a worker thread, so the
 sim loop never waits for TF (sim time stands still while the loop waits: a wait there could not end). The tf2
-buffer, with its /tf and /tf_static subscriptions, exists only around such lookups: it is made for the first one and
-dropped :data:`IDLE_S` s of wall time after the last, since deserialising every /tf message (robot_state_publisher,
+buffer, with its /tf and /tf_static subscriptions, exists only around such lookups (ros_support's OnDemandBuffer,
+dropped :data:`IDLE_S` s of wall time after the last), since deserialising every /tf message (robot_state_publisher,
 odometry, tags: hundreds a wall second at the mission's speed) in the sim's process takes the GIL from its loop.
 """
 from __future__ import annotations
@@ -15,6 +15,7 @@ import threading
 import numpy as np
 import rospy
 import tf2_ros
+from ros_support.tf_on_demand import OnDemandBuffer
 from tf import transformations as tft
 
 LOOKUP_TIMEOUT = 2.0     # s of sim time a frame may take to appear in TF (a fresh buffer fills within ~0.1)
@@ -25,18 +26,11 @@ class TfPoints:
     """Looks points up in TF and hands them back, in ``target``, to a callback (called in the worker thread)."""
 
     def __init__(self, target: str = "odom", timeout: float = LOOKUP_TIMEOUT, idle: float = IDLE_S):
-        self.target, self.timeout, self.idle = target, timeout, idle
+        self.target, self.timeout = target, timeout
         self._requests: queue.Queue = queue.Queue()
-        self._buffer = None
-        self._listener = None
-        self.buffers_made = 0            # how many times a buffer was made (for tests and the log)
+        self._buffer = OnDemandBuffer(cache_time=10.0, linger=idle)
         self._thread = threading.Thread(target=self._work, name="tf_points", daemon=True)
         self._thread.start()
-
-    @property
-    def listening(self) -> bool:
-        """Whether the buffer (and its /tf subscriptions) exists now."""
-        return self._listener is not None
 
     def lookup(self, frame: str, point, done) -> None:
         """Bring ``point`` (x, y, z in m, in ``frame``) into ``target`` at the latest time TF has; later,
@@ -46,9 +40,8 @@ class TfPoints:
     def _work(self) -> None:
         while not rospy.is_shutdown():
             try:
-                frame, point, done = self._requests.get(timeout=self.idle)
+                frame, point, done = self._requests.get(timeout=1.0)
             except queue.Empty:
-                self._drop()
                 continue
             result, error = self._transform(frame, point)
             try:
@@ -57,10 +50,6 @@ class TfPoints:
                 rospy.logerr("sim_node: tf_points callback failed: %r", exc)
 
     def _transform(self, frame: str, point):
-        if self._buffer is None:
-            self._buffer = tf2_ros.Buffer()
-            self._listener = tf2_ros.TransformListener(self._buffer)
-            self.buffers_made += 1
         try:
             t = self._buffer.lookup_transform(self.target, frame, rospy.Time(0), rospy.Duration(self.timeout))
         except tf2_ros.TransformException as exc:     # lookup, connectivity, extrapolation, timeout, bad argument
@@ -70,9 +59,3 @@ class TfPoints:
         r, p = t.transform.rotation, t.transform.translation
         R = tft.quaternion_matrix([r.x, r.y, r.z, r.w])[:3, :3]
         return R @ np.asarray(point) + np.array([p.x, p.y, p.z]), ""
-
-    def _drop(self) -> None:
-        if self._listener is not None:
-            self._listener.unregister()
-            self._listener = None
-            self._buffer = None
