@@ -20,7 +20,7 @@ APT_PACKAGES=(
   catkin ros-message-generation ros-message-runtime ros-core-dev rosbash
   python3-rospy python3-roslaunch python3-rostest python3-rostopic python3-rosservice python3-rosnode
   python3-rosbag python3-rosmsg python3-rosparam python3-rosgraph python3-rosmaster
-  ros-robot-state-publisher topic-tools
+  ros-robot-state-publisher
   python3-actionlib python3-actionlib-msgs libactionlib-msgs-dev libactionlib-dev
   python3-tf2-ros python3-tf2-geometry-msgs python3-tf python3-tf2-msgs libtf2-msgs-dev
   libstd-msgs-dev libgeometry-msgs-dev libsensor-msgs-dev libnav-msgs-dev libtrajectory-msgs-dev

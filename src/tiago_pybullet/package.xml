@@ -11,20 +11,23 @@
   <exec_depend>message_runtime</exec_depend>
   <depend>std_msgs</depend>
   <depend>geometry_msgs</depend>
+  <depend>sensor_msgs</depend>
+  <depend>nav_msgs</depend>
+  <build_depend>roscpp</build_depend>
+  <build_depend>rosgraph_msgs</build_depend>
+  <build_depend>tf2_msgs</build_depend>
+  <exec_depend>roscpp</exec_depend>
   <exec_depend>rospy</exec_depend>
   <exec_depend>ros_support</exec_depend>
   <exec_depend>actionlib</exec_depend>
   <exec_depend>control_msgs</exec_depend>
   <exec_depend>trajectory_msgs</exec_depend>
-  <exec_depend>sensor_msgs</exec_depend>
-  <exec_depend>nav_msgs</exec_depend>
   <exec_depend>rosgraph_msgs</exec_depend>
   <exec_depend>tf2_ros</exec_depend>
   <exec_depend>tf2_msgs</exec_depend>
   <exec_depend>tf</exec_depend>
   <exec_depend>gazebo_ros_link_attacher</exec_depend>
   <exec_depend>robot_state_publisher</exec_depend>
-  <exec_depend>topic_tools</exec_depend>
   <!-- tiago_sim (sim/: the simulator, a plain Python package that catkin_ws_setup.sh installs into the venv) has
        no key: the keys below include those of what the imported tiago_sim modules import -->
   <exec_depend>python3-numpy</exec_depend>

@@ -43,16 +43,18 @@
     <param name="laser_spurious" value="$(arg laser_spurious)"/>
     <param name="grasp_slip_prob" value="$(arg grasp_slip_prob)"/>
     <param name="odom_drift" value="$(arg odom_drift)"/>
-    <param name="clock_topic" value="/sim/clock"/>
+    <param name="state_topic" value="/sim/state"/>
   </node>
-  <!-- /clock for every node: sim_node writes each tick from its loop to one subscriber, this relay (C++), which
-       sends it on to the dozen nodes that use sim time (a loopback write costs ~70 µs: a dozen per tick on the
-       loop's path was a fifth of its time) -->
-  <node name="clock_relay" pkg="topic_tools" type="relay" args="/sim/clock /clock"/>
+  <!-- /clock, /joint_states, odometry and the odom TF for every node: sim_node's loop writes each tick once, to this
+       relay (C++), which publishes it on those topics (a loopback write costs the loop ~70 µs and a wake-up of the
+       reader: one per topic and subscriber, ~8 per tick, was two fifths of its time) -->
+  <node name="state_relay" pkg="tiago_pybullet" type="state_relay" required="true">
+    <param name="input" value="/sim/state"/>
+  </node>
   <!-- publish_frequency (Hz of sim time) of the arm's, head's and torso's TF. Debian's robot_state_publisher asks
        the master for tf_prefix with every TF message it publishes (two XML-RPC calls), and six nodes parse each
        message: 20 Hz keeps the master's CPU small. The TF users (Node B's camera -> base at an image's stamp, with
-       the head still) interpolate between messages; base -> odom comes from sim_node at 60 Hz. -->
+       the head still) interpolate between messages; odom -> base comes from state_relay at 60 Hz. -->
   <node name="robot_state_publisher" pkg="robot_state_publisher" type="robot_state_publisher">
     <param name="publish_frequency" value="20.0"/>
   </node>

@@ -32,7 +32,8 @@ class NodeParams:
     faults: FaultConfig
     spawn: SpawnPose | None = None   # ~gzpose; None: the world file's robot_spawn
     layout: str = "course"           # ~layout: the world file's layout (course) or one drawn from ~seed (random)
-    clock_topic: str = "/clock"      # ~clock_topic: where the clock goes (a relay's input fans it out to /clock)
+    state_topic: str = ""            # ~state_topic: "" = the loop publishes its 60 Hz state on the drivers' topics
+                                     # itself; a topic = one SimState per tick there, for state_relay to fan out
 
 
 def _number(get, name, default) -> float:
@@ -90,11 +91,11 @@ def read_params(get) -> NodeParams:
     layout = get("layout", "course")
     if layout not in LAYOUTS:
         raise ParamError(f"~layout must be one of {', '.join(LAYOUTS)}, got {layout!r}")
-    clock_topic = get("clock_topic", "/clock")
-    if not isinstance(clock_topic, str) or not clock_topic.startswith("/"):
-        raise ParamError(f"~clock_topic must be a global topic name, got {clock_topic!r}")
+    state_topic = get("state_topic", "")
+    if not isinstance(state_topic, str) or (state_topic and not state_topic.startswith("/")):
+        raise ParamError(f"~state_topic must be empty or a global topic name, got {state_topic!r}")
     return NodeParams(rtf, _boolean(get, "gui", False), seed, camera_rate, world_file, faults, spawn, layout,
-                      clock_topic)
+                      state_topic)
 
 
 def _world_file(get) -> str:

@@ -25,9 +25,11 @@ Faults (:mod:`tiago_sim.faults`) are applied by the simulation; a dropped camera
 rendered nor published, and fault events (grasp slips) go to this node's log only.
 
 Speed (rtf 0): the loop writes its 60 Hz state itself and publishes the rest without rospy's per-message GIL yield
-(:mod:`~tiago_pybullet.publish_yield`; the clock goes to ``clock_topic``, which simulation.launch relays to /clock),
+(:mod:`~tiago_pybullet.publish_yield`; with ``state_topic`` set, as simulation.launch sets it, as one SimState per
+tick that the C++ state_relay fans out onto /clock, /joint_states, odometry and /tf),
 sets rospy's time in this process itself instead of receiving its own /clock (:mod:`~tiago_pybullet.own_clock`),
-the simulation re-casts the laser and re-renders the camera only when something they see moved, the loop waits
+the loop runs at the highest CPU priority the node may take (:data:`LOOP_NICE`), the simulation re-casts the laser
+and re-renders the camera only when something they see moved, the loop waits
 for a base controller that is late (:data:`CMD_LAG`) and paces idle phases at :data:`IDLE_RTF`, and every
 :data:`PROFILE_PERIOD` s of sim time the node logs where the loop's wall time went
 (:mod:`~tiago_pybullet.loop_profile`).
@@ -55,8 +57,9 @@ from tiago_sim.simulation import TIMESTEP, Simulation, steps_at
 from tiago_sim.spawn import SpawnPose, SpawnPoseError, format_gzpose, with_spawn
 from tiago_sim.layout import load_layout
 
+from ros_support.cpu_priority import raise_priority
 from ros_support.message_checks import nonfinite_message
-from tiago_pybullet.msg import Contact, ModelStates
+from tiago_pybullet.msg import Contact, ModelStates, SimState
 from tiago_pybullet.srv import Reset, ResetResponse, SetModelState, SetModelStateResponse
 
 from . import head_frames, messages, own_clock, preview, publish_yield
@@ -96,6 +99,9 @@ CMD_WAIT = 0.25              # s wall
 # fraction of a wall second. Such idle phases are paced at IDLE_RTF (the real-time factor the mission ran at and
 # its timeouts were set for before the loop got cheaper); any motion runs as fast as the machine allows again.
 IDLE_RTF = 3.0
+# The loop's nice value, for its thread and its session (ros_support.cpu_priority): on a busy machine every other
+# node of the mission waits on the loop, so it runs first; it leaves the CPU whenever it paces or waits.
+LOOP_NICE = -20
 GROUPS = {
     "arm_controller": [f"arm_{i}_joint" for i in range(1, 8)],
     "torso_controller": ["torso_lift_joint"],
@@ -112,11 +118,12 @@ class SimNode:
     faults (default: none; ``laser_noise`` is a shorthand used when ``faults`` is None); ``spawn``: the robot's
     spawn pose (default: the world file's; raises SpawnPoseError for one the base cannot stand at); ``layout``:
     ``course`` (the file's, perturbed by ``seed`` > 0) or ``random`` (drawn from ``seed``, tiago_sim.layout);
-    ``clock_topic``: where the clock goes (/clock, or a relay's input that fans it out to /clock)."""
+    ``state_topic``: "" = the loop publishes its 60 Hz state on /clock, /joint_states, odometry and /tf itself; a
+    topic = one SimState per tick there instead, for state_relay to publish on those topics."""
 
     def __init__(self, rtf: float = 0.0, gui: bool = False, seed: int = 0, laser_noise: float = 0.0,
                  camera_rate: float = 6.0, world_file: str | None = None, faults: FaultConfig | None = None,
-                 spawn: SpawnPose | None = None, layout: str = "course", clock_topic: str = "/clock"):
+                 spawn: SpawnPose | None = None, layout: str = "course", state_topic: str = ""):
         if rtf < 0 or camera_rate <= 0:
             raise ValueError(f"rtf must be >= 0 and camera_rate > 0 (got {rtf}, {camera_rate})")
         self.rtf = rtf
@@ -129,7 +136,7 @@ class SimNode:
         self._waited_for = None                   # command_time of the command the loop last waited after
         self.command_waits = 0                    # waits made (for the loop profile)
         self.kin = UrdfKinematics()
-        self._advertise(clock_topic)
+        self._advertise(state_topic)
         self._links = head_frames.robot_links(self.kin)
         self._tf_points = TfPoints(target=head_frames.ODOM)
         self.controllers = self._make_controllers()
@@ -168,14 +175,18 @@ class SimNode:
                           SPURIOUS_RADIUS, ", ".join(f"({x:.3f}, {y:.3f})" for x, y in sim.spurious))
         return sim
 
-    def _advertise(self, clock_topic: str) -> None:
-        """The node's publishers (the topics of the DESIGN's contract)."""
-        # the state the loop sends at 60 Hz, written from the loop itself (publish_yield.synchronous_publisher); the
-        # clock to clock_topic (/clock, or the relay's input)
-        self._pub_clock = publish_yield.synchronous_publisher(clock_topic, Clock)
-        self._pub_js = publish_yield.synchronous_publisher("/joint_states", JointState)
-        self._pub_odom = publish_yield.synchronous_publisher("/mobile_base_controller/odom", Odometry)
-        self._pub_tf = publish_yield.synchronous_publisher("/tf", TFMessage)
+    def _advertise(self, state_topic: str) -> None:
+        """The node's publishers (the topics of the DESIGN's contract; the 60 Hz state through ``state_topic``'s
+        relay when it is set)."""
+        # the state the loop sends at 60 Hz, written from the loop itself (publish_yield.synchronous_publisher)
+        if state_topic:
+            self._pub_state = publish_yield.synchronous_publisher(state_topic, SimState)
+        else:
+            self._pub_state = None
+            self._pub_clock = publish_yield.synchronous_publisher("/clock", Clock)
+            self._pub_js = publish_yield.synchronous_publisher("/joint_states", JointState)
+            self._pub_odom = publish_yield.synchronous_publisher("/mobile_base_controller/odom", Odometry)
+            self._pub_tf = publish_yield.synchronous_publisher("/tf", TFMessage)
         self._pub_scan = rospy.Publisher("/scan", LaserScan, queue_size=5)
         self._pub_images = [rospy.Publisher(topic, Image, queue_size=2) for topic in IMAGE_TOPICS]
         self._pub_info = rospy.Publisher("/xtion/rgb/camera_info", CameraInfo, queue_size=2)
@@ -268,6 +279,7 @@ class SimNode:
         nothing moves."""
         sim, prof = self.sim, self.profile
         rospy.loginfo("sim_node: %s", publish_yield.install())
+        rospy.loginfo("sim_node: loop %s", raise_priority(LOOP_NICE))
         self._own_time = own_clock.take_over()
         if self._own_time:
             rospy.loginfo("sim_node: rospy's time in this process set by the loop at %.0f Hz, not from /clock",
@@ -357,13 +369,7 @@ class SimNode:
         if self._own_time and step % STEPS_PER_OWN_TIME == 0:
             own_clock.set_time(now)
         if step % STEPS_PER_STATE == 0:
-            if step % STEPS_PER_IDLE_CLOCK == 0 or self._base_driven():
-                self._pub_clock.publish(Clock(clock=rospy.Time.from_sec(now)))
-            names, q, qd, eff = sim.robot.joint_state()
-            self._pub_js.publish(messages.joint_state(now, names, q, qd, eff))
-            pose, twist = sim.odometry()
-            self._pub_odom.publish(messages.odometry(now, pose, twist))
-            self._pub_tf.publish(TFMessage([messages.transform(now, "odom", "base_footprint", *pose)]))
+            self._publish_state(now, step % STEPS_PER_IDLE_CLOCK == 0 or self._base_driven())
             self.profile.lap("publish state")
         for text in sim.pop_fault_events():
             rospy.logwarn("sim_node: %s", text)
@@ -395,6 +401,21 @@ class SimNode:
                     self._pub_info.publish(messages.camera_info(now, sim.camera.spec))
             elif self._pub_info.get_num_connections() > 0:
                 self._pub_info.publish(messages.camera_info(now, sim.camera.spec))
+
+    def _publish_state(self, now: float, clock_due: bool) -> None:
+        """The 60 Hz state: joints, odometry, the odom TF and (``clock_due``) the clock, all stamped ``now``."""
+        names, q, qd, eff = self.sim.robot.joint_state()
+        joints = messages.joint_state(now, names, q, qd, eff)
+        pose, twist = self.sim.odometry()
+        odometry = messages.odometry(now, pose, twist)
+        if self._pub_state is not None:
+            self._pub_state.publish(SimState(clock_due=clock_due, joint_state=joints, odometry=odometry))
+            return
+        if clock_due:
+            self._pub_clock.publish(Clock(clock=rospy.Time.from_sec(now)))
+        self._pub_js.publish(joints)
+        self._pub_odom.publish(odometry)
+        self._pub_tf.publish(TFMessage([messages.transform(now, "odom", "base_footprint", *pose)]))
 
     def close(self) -> None:
         self.sim.close()
