@@ -50,9 +50,21 @@ symmetric_ids: [3]
 # table when it rests on a flat (m; the hexagon's 0.03 m corner radius x cos 30 deg, the cube's half edge: from the
 # shape, as the tag's z is a few mm off when seen from afar); length, the collision box along the normal (m; the
 # object's extent plus 5 mm). A lying object is picked with the top grasp, the fingers closing across the normal.
+# The triangle (on_end) tips over sideways onto a triangular end face (node_c_manipulation.triangle_on_end): its
+# slanted face, with the tag, is then upright, the tag's x axis (down the slope) horizontal and the tag half the
+# prism's 0.07 m length above the table, against 45 degrees and 0.010 m standing. Tipped: the tag at least
+# min_tag_height above the table and the z of its x axis at most max_tag_x_z (sin 22.5 deg, half-way). Its centre is
+# the middle of the triangle (legs 0.05 m: slanted face 0.0707, height across it 0.0354) across the face and its
+# height: tag_to_centre behind the face (half the 0.0354) and tag_to_centre_x along the tag's x (the tag is 0.0212
+# down the slope from the face's middle), half_height above the table; its collision box is length along the face
+# and width across it (the triangle's plus 5 mm). The top grasp closes across the face, one finger on it and one on
+# the opposite edge.
 lying: {max_normal_z: 0.5, objects: {
   "1": {max_tag_height: 0.066, tag_to_centre: 0.05275, half_height: 0.026, length: 0.11},
-  "3": {max_tag_height: 0.0375, tag_to_centre: 0.025, half_height: 0.025, length: 0.055}}}
+  "3": {max_tag_height: 0.0375, tag_to_centre: 0.025, half_height: 0.025, length: 0.055}},
+  on_end: {
+  "2": {min_tag_height: 0.0225, max_tag_x_z: 0.38, tag_to_centre: 0.0177, tag_to_centre_x: -0.0212,
+        half_height: 0.035, length: 0.076, width: 0.041}}}
 
 # The report's grasp offsets (m). The tool is arm_tool_link: the fingertips are 0.25 m along its x, the fingers 0.11 m
 # long.

@@ -127,14 +127,16 @@ def lying_estimate(tag_xyz, normal, tag_to_centre, half_height, table_z):
     return centre, 2.0 * float(half_height), math.atan2(ny, nx)
 
 
-def lying_object(tag_id, tag_size, centre, height, axis_yaw, length, scale, table_z, bottom_clearance):
-    """The collision object of a lying prism: a box ``length`` m along its axis (yaw ``axis_yaw``), as wide as a
-    standing object's (``tag_size * scale``), from ``bottom_clearance`` above the table to its top."""
-    if tag_size <= 0 or scale <= 0 or length <= 0:
-        raise ValueError("tag %d: size, scale and length must be > 0 (got %r, %r, %r)"
-                         % (tag_id, tag_size, scale, length))
+def lying_object(tag_id, tag_size, centre, height, axis_yaw, length, scale, table_z, bottom_clearance, width=None):
+    """The collision object of a lying prism: a box ``length`` m along its axis (yaw ``axis_yaw``), ``width`` m across
+    it (by default as wide as a standing object's, ``tag_size * scale``), from ``bottom_clearance`` above the table to
+    its top."""
+    if tag_size <= 0 or scale <= 0 or length <= 0 or (width is not None and width <= 0):
+        raise ValueError("tag %d: size, scale, length and width must be > 0 (got %r, %r, %r, %r)"
+                         % (tag_id, tag_size, scale, length, width))
     h = max(height - bottom_clearance, 1e-3)
-    return CollisionObject(object_name(tag_id), "box", (float(length), float(tag_size) * float(scale), h),
+    across = float(tag_size) * float(scale) if width is None else float(width)
+    return CollisionObject(object_name(tag_id), "box", (float(length), across, h),
                            (float(centre[0]), float(centre[1]), float(table_z) + bottom_clearance + h / 2.0),
                            float(axis_yaw))
 

@@ -43,10 +43,24 @@ class LyingShape:
 
 
 @dataclass(frozen=True)
+class OnEndShape:
+    """A triangular prism tipped onto an end face (its slanted face's tag upright), and how it is told from the prism
+    standing."""
+    min_tag_height: float = setting(above=0.0, unit="m")           # tag above the table: tipped at least this
+    max_tag_x_z: float = setting(minimum=0.0, maximum=1.0)         # |z| of the tag's x axis: tipped at most this
+    tag_to_centre: float = setting(above=0.0, unit="m")            # from the tag to the centre, behind its face
+    tag_to_centre_x: float = setting(unit="m")                     # from the tag to the centre, along its x axis
+    half_height: float = setting(above=0.0, unit="m")              # its centre above the table
+    length: float = setting(above=0.0, unit="m")                   # its collision box along the slanted face
+    width: float = setting(above=0.0, unit="m")                    # its collision box across it
+
+
+@dataclass(frozen=True)
 class Lying:
     """How a lying object is told from a standing one, and the shapes of the objects that can lie."""
     max_normal_z: float = setting(minimum=0.0, maximum=1.0)        # |z| of a lying tag's unit normal at most this
-    objects: Dict[int, LyingShape]                                 # by tag ID
+    objects: Dict[int, LyingShape]                                 # by tag ID: prisms lying on their side
+    on_end: Dict[int, OnEndShape]                                  # by tag ID: prisms tipped onto an end face
 
 
 @dataclass(frozen=True)
