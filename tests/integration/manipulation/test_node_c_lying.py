@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Integration: a hexagon lying on its side (as a slipped one can land) is seen by Node B, planned around as a lying
 box and picked by Node C with the top grasp across its axis, then placed on its cylinder (ground truth by the test);
-so is a tipped cube, its tag facing sideways.
+so is a tipped cube, its tag facing sideways, and a triangle tipped onto an end face, its slanted face (and tag)
+upright.
 
 The test lays the hexagon down on the table (test hook) with its tag facing the T0 side, where Node A picks it, lets
 it settle, detects it from there and sends the goals Node A sends. The pick must lift it >= 5 cm and the place must
@@ -26,6 +27,7 @@ from test_common import manipulation_truth as mt
 from node_c_manipulation.collision_objects import mirror_normal
 
 HALF_LENGTH = 0.053            # m, the hexagon's half length (its axis lies horizontal)
+TRIANGLE_REACH = 0.055         # m, the farthest corner of a triangle on its end face from its origin (legs 0.05)
 
 
 class TestNodeCLying(unittest.TestCase):
@@ -68,6 +70,11 @@ class TestNodeCLying(unittest.TestCase):
     def test_tipped_cube_is_picked_and_placed(self):
         # its spawn place, 0.57 m ahead of T3 (facing east); on a side face, its tag facing T3 (west)
         self.lay_pick_and_place(3, (7.52, -2.655), math.pi, mt.CYL_R - mt.HALF_WIDTH[3])
+
+    def test_tipped_triangle_is_picked_and_placed(self):
+        # its spawn place, 0.64 m ahead of T2 (facing north); on an end face, its slanted face's tag facing T2
+        # (south): lay_on_side turns its z axis onto axis_yaw, the tag's normal 45 degrees clockwise of it
+        self.lay_pick_and_place(2, (7.766, -3.338), -math.pi / 4, mt.CYL_R - TRIANGLE_REACH)
 
     def test_the_mirror_reading_of_its_tag_is_picked_with_its_viewpoint(self):
         z_rest = mt.lay_on_side(1, (8.098, -2.653), math.pi / 2)

@@ -76,7 +76,9 @@ def put(tag_id, pose):
 
 def lay_on_side(tag_id, map_xy, axis_yaw):
     """Put object ``tag_id`` on its side on the table at ``map_xy`` (test hook), its axis (and top tag) pointing along
-    ``axis_yaw`` (map, rad), the robot out of the way at S0; returns its resting height (world z) once settled.
+    ``axis_yaw`` (map, rad), the robot out of the way at S0; returns its resting height (world z) once settled. The
+    triangle's z is its upright leg: it lands on an end face, its slanted face's tag facing 45 degrees clockwise of
+    ``axis_yaw``.
 
     Raises AssertionError when the sim refuses or the object does not stay on its side."""
     x, y = map_to_world(*map_xy)
