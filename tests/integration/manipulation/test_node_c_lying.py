@@ -76,7 +76,7 @@ class TestNodeCLying(unittest.TestCase):
         # (south): lay_on_side turns its z axis onto axis_yaw, the tag's normal 45 degrees clockwise of it. The
         # simulated triangle's centre of mass is its frame's origin, the middle of its bottom edge, 1 mm inside the
         # end face's edge: on an end face it balances only just. Laid so it stays (the physics is deterministic); at
-        # most other yaws it falls onto its bottom face within 0.25 s, and lay_on_side says so.
+        # most other yaws it falls onto its bottom face within half a second, and lay_on_side says so.
         self.lay_pick_and_place(2, (7.766, -3.338), -math.pi / 4, mt.CYL_R - TRIANGLE_REACH)
 
     def test_the_mirror_reading_of_its_tag_is_picked_with_its_viewpoint(self):
