@@ -7,7 +7,10 @@ reached its cylinder, the last model states); each case asserts one outcome of t
 case leaves, so the cases pass in any order.
 
 ``~unreachable``: tag IDs laid where no table side can reach them (default none): those must stay on the table,
-the others be placed, and the report must fail naming each as unreachable."""
+the others be placed, and the report must fail naming each: unreachable when one of Node A's views decoded its tag
+(the detection phases' "tags [...]"), not seen otherwise. A 26 mm tag lying where no side reaches it is 0.93 m or more
+from every waypoint, where the table view decodes it only from some stances (docs/decisions.md), so which of the two
+reasons is due depends on the run; that it is the true one does not."""
 import glob
 import json
 import math
@@ -31,7 +34,17 @@ CYLINDER = {1: "place_table_b", 2: "place_table_g", 3: "place_table_r"}
 HALF_WIDTH = {1: 0.03, 2: 0.035, 3: 0.025}
 RADIUS, TOP = 0.21, 0.69
 HUMAN = re.compile(r"human_node: asked for all objects -> \[([\d, ]+)\]")
+TAGS = re.compile(r"tags \[([\d, ]*)\]")
 FORBIDDEN = re.compile(r"^(W\d+|pick_table|place_table_[rgb]|Obstacle\d|construction_cone_\d)$")
+
+
+def _seen_in_report(report, tag_id):
+    """Did any detection phase of the report's fetch of ``tag_id`` list that tag among those it saw?"""
+    for phase in report["phases"]:
+        seen = TAGS.match(phase["detail"]) if phase["kind"] == "detection" and phase["object_id"] == tag_id else None
+        if seen and tag_id in [int(i) for i in seen.group(1).split(",") if i.strip()]:
+            return True
+    return False
 
 
 class TestMission(unittest.TestCase):
@@ -138,7 +151,8 @@ class TestMission(unittest.TestCase):
         if self.unreachable:
             self.assertFalse(report["success"])
             for tag_id in self.unreachable:
-                self.assertIn("ID %d unreachable" % tag_id, report["reason"])
+                why = "ID %d unreachable" if _seen_in_report(report, tag_id) else "ID %d was not seen at any"
+                self.assertIn(why % tag_id, report["reason"])
         else:
             self.assertTrue(report["success"], report.get("reason"))
         self.assertEqual(report["place_mode"], self.place_mode)

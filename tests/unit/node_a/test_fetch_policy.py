@@ -71,7 +71,7 @@ def test_an_object_only_seen_out_of_reach_is_picked_in_a_second_round_where_it_w
 
 def test_an_object_no_side_sees_fails_after_one_round():
     b = Bench({2: TRIANGLE})
-    with pytest.raises(ObjectFailed, match="not seen within reach at any of the 4 table sides$"):
+    with pytest.raises(ObjectFailed, match="ID 1 was not seen at any of the 4 table sides$"):
         b.fetch.fetch(1)
     assert b.sides_looked_at() == ["T0", "T1", "T2"] and b.route.side == 3   # T3 is reached by a cmd_vel turn
 

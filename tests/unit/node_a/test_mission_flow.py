@@ -71,5 +71,5 @@ def test_the_slip_recoveries_are_bounded():
 def test_an_object_given_up_is_reported_and_the_robot_goes_back_to_s0():
     m = mission_with(objects={2: (7.77, -3.34)})    # the hexagon is nowhere
     m.fetch_and_place_or_skip(1)
-    assert "not seen within reach at any of the 4 table sides" in m.report.outcomes[1].reason
+    assert "ID 1 was not seen at any of the 4 table sides" in m.report.outcomes[1].reason
     assert m.route.side is None and m.robot.navigation.names()[-1] == "S0"

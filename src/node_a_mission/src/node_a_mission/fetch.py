@@ -35,7 +35,7 @@ class Fetch:
         (``from_memory``) and picks it where it was last seen, if it is still not in view there; the fingers say
         whether it was there. An object seen where no side's standing pose reaches it is given up as soon as that is
         known (test_fetch_policy).
-        :raises ObjectFailed: not picked at any side, or unreachable.
+        :raises ObjectFailed: not picked at any side (the reason says whether any view saw it), or unreachable.
         """
         at, n = "S0", self.sides.n_sides
         self._check_reachable(object_id)
@@ -57,8 +57,9 @@ class Fetch:
                           "them: going round once more to pick it where it was seen", object_id, n)
             self.route.leave_table(object_id)
             return self.fetch(object_id, from_memory=True)
-        raise ObjectFailed("ID %d was not seen within reach at any of the %d table sides%s"
-                           % (object_id, n, " (twice round)" if from_memory else ""))
+        where = "within reach " if self.memory.last(object_id) is not None else ""
+        raise ObjectFailed("ID %d was not seen %sat any of the %d table sides%s"
+                           % (object_id, where, n, " (twice round)" if from_memory else ""))
 
     def _check_reachable(self, object_id):
         """:raises ObjectFailed: the object was seen where no table side's standing pose brings it within the arm's

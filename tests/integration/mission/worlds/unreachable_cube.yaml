@@ -1,7 +1,7 @@
 # The course world with the red cube (ID 3) moved off its place to where no table side's standing pose can
 # reach it: map (7.935, -2.88), 0.35 m in from the table's nearest (east and north) edges, 0.93 m ahead of T0, whose
-# table view sees it (the arm's top grasp reaches 0.78 m ahead, 0.88 after a step), between the reach of T3 and of
-# T1. Everything else as in the course world, whose header follows.
+# table view decodes its tag from some stances only (the arm's top grasp reaches 0.78 m ahead, 0.88 after a step),
+# between the reach of T3 and of T1. Everything else as in the course world, whose header follows.
 #
 # The course world `ias_lab_room_full_tables` (Intelligent Robotics 2023/24, Assignment 2), from
 # the course facts on its world. All poses in the Gazebo world frame (metres, radians); map = world + (6.58, -1.37).
