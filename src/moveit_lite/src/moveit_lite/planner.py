@@ -25,6 +25,10 @@ PLANNERS = ("RRTConnect", "RRT", "RRTstar", "PRM", "PRMstar", "KPIECE1", "BKPIEC
             "BITstar", "InformedRRTstar", "SORRTstar", "AORRTC")
 
 
+# Shortcutting rounds (_shorten): at most this many, until one gains less than this fraction of the path's length.
+SHORTEN_ROUNDS = 8
+SHORTEN_GAIN = 0.005
+
 # MoveIt's names of the planners whose OMPL class is named otherwise (geometric::KPIECE, KPIECEkConfigDefault).
 MOVEIT_NAMES = {"KPIECE": "KPIECE1", "BKPIECE": "BKPIECE1", "LBKPIECE": "LBKPIECE1"}
 
@@ -95,6 +99,19 @@ def segment_free(collision_fn, a, b, resolution):
         if collision_fn(q):
             return False
     return True
+
+
+def _shorten(simplifier, path):
+    """Shortcut an OMPL path in rounds of reduceVertices + partialShortcutPath until a round shortens it by less than
+    SHORTEN_GAIN, at most SHORTEN_ROUNDS. One round left the mission-like plans of tests/bench/planning.py a median
+    6.0 rad long (4.5 s of execution), rounds to convergence 4.2 rad (3.5 s), for ~1 ms more planning a query: each
+    round's random shortcuts find what the last one's left."""
+    for _ in range(SHORTEN_ROUNDS):
+        before = path.length()
+        simplifier.reduceVertices(path)
+        simplifier.partialShortcutPath(path)
+        if path.length() > (1.0 - SHORTEN_GAIN) * before:
+            break
 
 
 def path_length(path):
@@ -347,9 +364,7 @@ class JointSpacePlanner:
             return None
         path = ss.getSolutionPath()
         if settings.simplify:
-            simplifier = og.PathSimplifier(si)
-            simplifier.reduceVertices(path)
-            simplifier.partialShortcutPath(path)
+            _shorten(og.PathSimplifier(si), path)
         states = self._states(path)
         del keep
         if np.max(np.abs(states[0] - start)) > 1e-6:
@@ -360,7 +375,7 @@ class JointSpacePlanner:
         return np.array([[path.getState(i)[j] for j in range(self.dim)] for i in range(path.getStateCount())])
 
     def shortcut(self, waypoints, settings):
-        """OMPL's shortcutting (reduceVertices + partialShortcutPath) of a waypoint path; the ends are kept."""
+        """OMPL's shortcutting of a waypoint path (:func:`_shorten`); the ends are kept."""
         if len(waypoints) < 3 or not settings.simplify:
             return np.asarray(waypoints)
         space, ss = self._setup(settings, remember=True)
@@ -374,9 +389,7 @@ class JointSpacePlanner:
                 st[i] = float(v)
             keep.append(st)
             path.append(st)
-        simplifier = og.PathSimplifier(si)
-        simplifier.reduceVertices(path)
-        simplifier.partialShortcutPath(path)
+        _shorten(og.PathSimplifier(si), path)
         states = self._states(path)
         del keep
         states[0], states[-1] = waypoints[0], waypoints[-1]

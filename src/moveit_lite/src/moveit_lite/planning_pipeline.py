@@ -16,10 +16,15 @@ from moveit_lite.kinematics import FrameKinematics, GroupKinematics
 from moveit_lite.path_constraints import bounds_key, violation
 from moveit_lite.planner import JointSpacePlanner, PlannerSettings
 from moveit_lite.planning_scene import PlanningScene
-from moveit_lite.time_parameterization import parameterize, parameterize_along
+from moveit_lite.path_smoothing import round_corners, slow_joints, straighten_slow_joints
+from moveit_lite.time_parameterization import parameterize_along, parameterize_profile
 from moveit_lite.validity_memo import MemoCache
 
 
+# The smoothed path's new segments are checked this many times finer than the planner's check_resolution: at the
+# planner's own 0.03 rad, 4 of 120 smoothed plans of the unit tests' queries grazed base_link with a finger between
+# two checked states (found by the tests' 5 mm replay); at 0.01, none of 120.
+SMOOTHING_CHECK_REFINEMENT = 3.0
 GOAL_SEEDS = 4      # solutions of the last pose goals tried as IK seeds (with experience_size > 0)
 
 
@@ -211,16 +216,32 @@ class PlanningPipeline:
         lo, hi, _, _ = self.model.limits(joints)
         return np.clip(q, lo, hi), None
 
-    def time_path(self, group, path, req, along=False):
-        """The timed trajectory of a joint-space path: stopping at each waypoint (a sampled plan's few corners),
-        or with ``along`` through them (a Cartesian path's dense steps, see time_parameterization)."""
+    def time_cartesian(self, group, path, req):
+        """The timed trajectory of a Cartesian path's dense joint-space steps, through them without stopping
+        (time_parameterization.parameterize_along)."""
         joints = self.model.group(group).joints
         _, _, vmax, amax = self.model.limits(joints)
-        vs = req.velocity_scaling or self.velocity_scaling
-        accs = req.acceleration_scaling or self.acceleration_scaling
-        timing = parameterize_along if along else parameterize
-        t, p, v, a = timing(path, vmax, amax, vs, accs, self.sample_time)
+        t, p, v, a = parameterize_along(path, vmax, amax, *self._scaling(req), self.sample_time)
         return Trajectory(list(joints), t, p, v, a)
+
+    def time_plan(self, group, path, req, planner):
+        """The timed trajectory of a sampled plan's path: its slow joints (the torso) moved monotonically and its
+        corners rounded where ``planner``'s segment check passes them (path_smoothing), then timed through its
+        points, at rest only at both ends and at the corners left sharp (parameterize_profile)."""
+        joints = self.model.group(group).joints
+        _, _, vmax, amax = self.model.limits(joints)
+        resolution = self.defaults.check_resolution / SMOOTHING_CHECK_REFINEMENT
+
+        def valid(a, b):
+            return planner.segment_valid(a, b, resolution)
+        smooth = straighten_slow_joints(path, slow_joints(vmax), valid)
+        dense, stops = round_corners(smooth, valid)
+        t, p, v, a = parameterize_profile(dense, vmax, amax, *self._scaling(req), stops)
+        return Trajectory(list(joints), t, p, v, a)
+
+    def _scaling(self, req):
+        """(velocity, acceleration) scaling factors of a request, the defaults where it gives 0."""
+        return (req.velocity_scaling or self.velocity_scaling, req.acceleration_scaling or self.acceleration_scaling)
 
     # ---- requests
     def plan_to_joints(self, group, start_state, goal, req=None):
@@ -261,7 +282,8 @@ class PlanningPipeline:
             return Outcome(result.error_code, result.message, planning_time=dt)
         if result.message != "direct connection":
             self._remember(group, result.path)
-        return Outcome(ErrorCode.SUCCESS, result.message, self.time_path(group, result.path, req), dt, result.path)
+        return Outcome(ErrorCode.SUCCESS, result.message, self.time_plan(group, result.path, req, planner), dt,
+                       result.path)
 
     def ik(self, group, pose, seed_state, req=None, avoid_collisions=True, max_solutions=1, timeout=None, seeds=(),
            known=()):
@@ -336,7 +358,7 @@ class PlanningPipeline:
         fn = self.collision_fn(group, full, req, avoid_collisions)
         path, fraction, reason = cartesian_path(kin, q0, [base_inv @ w for w in waypoints], eef_step, jump_threshold,
                                                 fn, self.defaults.check_resolution)
-        traj = self.time_path(group, path, req, along=True) if len(path) > 1 else None
+        traj = self.time_cartesian(group, path, req) if len(path) > 1 else None
         msg = "fraction %.3f" % fraction + (" (stopped: %s)" % reason if reason else "")
         return Outcome(ErrorCode.SUCCESS, msg, traj, time.perf_counter() - t0, path, fraction)
 
@@ -363,7 +385,7 @@ class _PoseGoalSearch:
             if path is not None:
                 path = planner.shortcut(path, settings)
                 p._remember_goal(group, path[-1])
-                return Outcome(ErrorCode.SUCCESS, "direct connection", p.time_path(group, path, self.req),
+                return Outcome(ErrorCode.SUCCESS, "direct connection", p.time_plan(group, path, self.req, planner),
                                time.perf_counter() - self.t0, path)
             if len(goals) >= p.goal_ik_solutions or ik_left <= 0:
                 break
