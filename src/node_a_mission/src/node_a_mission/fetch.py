@@ -57,7 +57,8 @@ class Fetch:
                           "them: going round once more to pick it where it was seen", object_id, n)
             self.route.leave_table(object_id)
             return self.fetch(object_id, from_memory=True)
-        where = "within reach " if self.memory.last(object_id) is not None else ""
+        seen = from_memory or self.memory.last(object_id) is not None       # the second round: seen in the first
+        where = "within reach " if seen else ""
         raise ObjectFailed("ID %d was not seen %sat any of the %d table sides%s"
                            % (object_id, where, n, " (twice round)" if from_memory else ""))
 
