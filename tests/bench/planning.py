@@ -10,7 +10,8 @@ above -> tucked. The chain of start states is fixed (IK with fixed random stream
             first, then RRTConnect with rounds of several IK goals; broad-phase collision function)
   baseline: OMPL's stock RRTConnect (no direct connection, OMPL's own motion validator), one IK goal, and a plain
             pairwise collision checker (one getClosestPoints call per link pair, no broad phase).
-Prints success rate, median and p95 planning time (wall and process CPU) and median joint-space path length, and
+Prints success rate, median and p95 planning time (wall and process CPU), median joint-space path length, the
+median and total duration of the timed trajectories (what the arm spends moving: the mission's sim time), and
 the problems of a dense replay of every plan against the exact scene (collisions, limits; --no-replay skips it).
 
 With --ros (the default; --no-ros skips it) the project configuration's queries are also planned through MoveIt's
@@ -155,10 +156,10 @@ def _with_scene(pipeline, held, removed, fn):
 
 
 def run(pipeline, queries, baseline, replay=True):
-    """(successes, wall times s, CPU times s, path lengths, replay problems) of the queries. With ``replay`` each
+    """(successes, wall times s, CPU times s, path lengths, execution times s, replay problems) of the queries. With ``replay`` each
     plan is replayed densely against the exact scene it was planned in (untimed; tests' replay_violations): every
     problem found is one "label: problem" text."""
-    times, cpu, lengths, ok, problems = [], [], [], 0, []
+    times, cpu, lengths, durations, ok, problems = [], [], [], [], 0, []
     original, original_partial = pipeline.collision_fn, getattr(planner, "PARTIAL_MOTION_PLANNERS", ())
     if baseline:
         # the bench's queries carry no path constraints: collisions are all there is to check
@@ -184,12 +185,13 @@ def run(pipeline, queries, baseline, replay=True):
             if out.success:
                 ok += 1
                 lengths.append(path_length(out.path))
+                durations.append(float(out.trajectory.times[-1]))
             else:
                 print("  [%s] %s failed: %s" % ("baseline" if baseline else "project", label, out.message))
     finally:
         pipeline.collision_fn = original
         planner.PARTIAL_MOTION_PLANNERS = original_partial
-    return ok, times, cpu, lengths, problems
+    return ok, times, cpu, lengths, durations, problems
 
 
 @contextlib.contextmanager
@@ -286,15 +288,16 @@ def main():
     for label, pipeline, is_base in (("project", project, False), ("baseline", base, True)):
         if args.only and args.only != label:
             continue
-        ok, times, cpu, lengths = 0, [], [], []
+        ok, times, cpu, lengths, durations = 0, [], [], [], []
         for _ in range(args.repeat):
-            o, t, c, l_, problems = run(pipeline, queries, is_base, args.replay)
-            ok, times, cpu, lengths = ok + o, times + t, cpu + c, lengths + l_
+            o, t, c, l_, d, problems = run(pipeline, queries, is_base, args.replay)
+            ok, times, cpu, lengths, durations = ok + o, times + t, cpu + c, lengths + l_, durations + d
             replay_problems[label] = replay_problems.get(label, []) + problems
         n = len(queries) * args.repeat
         rows.append((label, 100.0 * ok / n, 1e3 * np.median(times), 1e3 * np.percentile(times, 95),
                      "%.1f" % (1e3 * np.median(cpu)), "%.1f" % (1e3 * np.percentile(cpu, 95)),
-                     float(np.median(lengths)) if lengths else float("nan")))
+                     float(np.median(lengths)) if lengths else float("nan"),
+                     "%.2f" % np.median(durations) if durations else "-", "%.1f" % np.sum(durations)))
         per_query[label] = {"labels": [q[0] for q in queries] * args.repeat, "wall": times, "cpu": cpu}
         if label == "project":
             project_times = np.array(times)
@@ -309,17 +312,18 @@ def main():
         per_query["action"] = {"labels": [q[0] for q in queries] * args.repeat, "wall": times.tolist(),
                                "planning_time": inside.tolist()}
         rows.append(("action", 100.0 * ok / len(times), 1e3 * np.median(times), 1e3 * np.percentile(times, 95),
-                     "-", "-", float(np.median(lengths)) if lengths else float("nan")))
+                     "-", "-", float(np.median(lengths)) if lengths else float("nan"), "-", "-"))
     if args.json:
         with open(args.json, "w") as f:
             json.dump(per_query, f)
     print("planning time per query: wall clock, and CPU time of this process (less sensitive to machine load)%s"
           % ("; action: project's queries through /move_group, send_goal -> result" if ros else ""))
-    print("%-9s %8s %11s %8s %11s %8s %14s" % ("config", "success", "median ms", "p95 ms", "CPU med ms", "CPU p95",
-                                                "median length"))
+    print("%-9s %8s %11s %8s %11s %8s %14s %10s %9s" % ("config", "success", "median ms", "p95 ms", "CPU med ms",
+                                                        "CPU p95", "median length", "exec med s", "exec sum"))
     for r in rows:
-        print("%-9s %7.1f%% %11.1f %8.1f %11s %8s %14.3f" % r)
-    print("(path length: joint-space Euclidean, rad with the torso in m)")
+        print("%-9s %7.1f%% %11.1f %8.1f %11s %8s %14.3f %10s %9s" % r)
+    print("(path length: joint-space Euclidean, rad with the torso in m, of the planner's path; exec: the timed "
+          "trajectory's duration, s of sim time, after moveit_lite's smoothing)")
     for label, problems in (replay_problems.items() if args.replay else ()):
         print("replay of %s's plans (every 0.005 rad, exact scene): %s" % (
             label, "no problem" if not problems else "%d problem(s):\n  %s" % (len(problems), "\n  ".join(problems))))

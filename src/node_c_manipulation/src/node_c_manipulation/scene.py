@@ -44,13 +44,16 @@ class Scene:
         to TF_WAIT for TF to reach now."""
         if ps.header.frame_id == self.frame:
             return ps
-        ps.header.stamp = rospy.Time.now()
+        now = rospy.Time.now()
         newest = self.tf_buffer.lookup_transform(self.frame, ps.header.frame_id, rospy.Time(0),
                                                 rospy.Duration(TF_WAIT)).header.stamp
-        behind = (ps.header.stamp - newest).to_sec()
+        behind = (now - newest).to_sec()
         if behind > TF_BEHIND_WARNING:
             rospy.logwarn("node_c: TF %s -> %s is %.2f s (sim) behind: waiting for it to place %s", ps.header.frame_id,
                           self.frame, behind, "the scene's known objects")
+        # A buffer that began listening for this lookup (the node's start) holds nothing older than its first
+        # message: a stamp before it would wait the whole TF_WAIT and fail.
+        ps.header.stamp = max(now, newest)
         return self.tf_buffer.transform(ps, self.frame, rospy.Duration(TF_WAIT))
 
     def add(self, obj):
