@@ -76,6 +76,22 @@ def test_an_object_no_side_sees_fails_after_one_round():
     assert b.sides_looked_at() == ["T0", "T1", "T2"] and b.route.side == 3   # T3 is reached by a cmd_vel turn
 
 
+def test_an_object_seen_then_lost_after_a_failed_pick_is_reported_as_seen():
+    """A failed descent that knocks the target out of view: the reason must not say that no view saw it."""
+    b = Bench({1: HEXAGON, 2: TRIANGLE})
+    b.manipulator.picks = ["descend"] * 9
+    manipulate = b.manipulator.manipulate
+
+    def knocking(object_id, goal, label, check=True):
+        if label.startswith("pick"):
+            b.detector.objects.pop(object_id, None)
+        return manipulate(object_id, goal, label, check)
+    b.manipulator.manipulate = knocking
+    with pytest.raises(ObjectFailed, match="ID 1 was not seen within reach at any of the 4 table sides"):
+        b.fetch.fetch(1)
+    assert any(label.startswith("pick") for label in b.manipulator.labels())
+
+
 def deep_at_t1():
     """A map point 0.85 m ahead of T1 (0.22 m in from the table's east edge): beyond the top grasp's reach from the
     waypoint, within it after a step towards the table."""

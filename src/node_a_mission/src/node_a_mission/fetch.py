@@ -24,6 +24,7 @@ class Fetch:
         self.manipulator, self.frames = manipulator, frames
         self.memory, self.log, self.cfg = memory, log, cfg
         self.reach = Reach.from_settings(cfg.reach)
+        self.seen = set()       # IDs some look of their fetch has seen (a failed pick may make the memory forget)
 
     def fetch(self, object_id, from_memory=False):
         """Go round the table from S0 until the object is picked; return the table side index (the robot is there).
@@ -57,7 +58,7 @@ class Fetch:
                           "them: going round once more to pick it where it was seen", object_id, n)
             self.route.leave_table(object_id)
             return self.fetch(object_id, from_memory=True)
-        seen = from_memory or self.memory.last(object_id) is not None       # the second round: seen in the first
+        seen = from_memory or object_id in self.seen or self.memory.last(object_id) is not None
         where = "within reach " if seen else ""
         raise ObjectFailed("ID %d was not seen %sat any of the %d table sides%s"
                            % (object_id, where, n, " (twice round)" if from_memory else ""))
@@ -87,6 +88,8 @@ class Fetch:
         waypoint when this is the target's best side) and pick the target when it is within reach; True when it is
         held."""
         look = self.views.look(object_id, where, last_side=side == self.sides.n_sides - 1)
+        if look.seen:
+            self.seen.add(object_id)
         if not look.reachable and self._best_side(object_id) == side:
             look = self.picker.step_into_reach(object_id, where, look)
         if from_memory and not look.reachable and not look.seen and self._remembered_in_reach(object_id):
