@@ -214,6 +214,9 @@ def _run_launch(path, args, port, timeout, progress_out):
     roslaunch shuts down by itself (a required node died, or SIGINT: ``"shutdown"``) or ``timeout`` wall seconds
     pass (``"timeout"``); then shut it down. Node A's progress lines go to ``progress_out`` (None: not printed).
 
+    A required node that dies while roslaunch is still starting the others ends the start itself ("cannot add
+    process ... after process monitor has been shut down"): that is a ``"shutdown"`` too, whose FATAL line says why.
+
     :raises LaunchError: the launch files cannot be loaded."""
     import roslaunch
     import roslaunch.core
@@ -229,7 +232,10 @@ def _run_launch(path, args, port, timeout, progress_out):
     try:
         parent.start()
     except roslaunch.core.RLException as err:
+        died_early = parent.pm is not None and parent.pm.is_shutdown
         parent.shutdown()
+        if died_early:      # a required node (sim_node refusing its world file) ended the launch while it started
+            return "shutdown"
         raise LaunchError("cannot start %s: %s" % (os.path.basename(path), " ".join(str(err).split()))) from None
     listener = _ProgressListener(progress_out) if progress_out is not None else None
     deadline, ended = time.time() + timeout, "ended"
