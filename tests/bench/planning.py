@@ -156,9 +156,9 @@ def _with_scene(pipeline, held, removed, fn):
 
 
 def run(pipeline, queries, baseline, replay=True):
-    """(successes, wall times s, CPU times s, path lengths, execution times s, replay problems) of the queries. With ``replay`` each
-    plan is replayed densely against the exact scene it was planned in (untimed; tests' replay_violations): every
-    problem found is one "label: problem" text."""
+    """(successes, wall times s, CPU times s, path lengths, execution times s, replay problems) of the queries.
+    With ``replay`` each plan is replayed densely against the exact scene it was planned in (untimed; tests'
+    replay_violations): every problem found is one "label: problem" text."""
     times, cpu, lengths, durations, ok, problems = [], [], [], [], 0, []
     original, original_partial = pipeline.collision_fn, getattr(planner, "PARTIAL_MOTION_PLANNERS", ())
     if baseline:

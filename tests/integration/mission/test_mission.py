@@ -7,10 +7,10 @@ reached its cylinder, the last model states); each case asserts one outcome of t
 case leaves, so the cases pass in any order.
 
 ``~unreachable``: tag IDs laid where no table side can reach them (default none): those must stay on the table,
-the others be placed, and the report must fail naming each: unreachable when one of Node A's views decoded its tag
-(the detection phases' "tags [...]"), not seen otherwise. A 26 mm tag lying where no side reaches it is 0.93 m or more
-from every waypoint, where the table view decodes it only from some stances (docs/decisions.md), so which of the two
-reasons is due depends on the run; that it is the true one does not."""
+the others be placed, and the report must fail naming each: unreachable when one of Node A's views (of any fetch)
+decoded its tag (the detection phases' "tags [...]"), not seen otherwise. A 26 mm tag lying where no side reaches it
+is 0.93 m or more from every waypoint, where the table view decodes it only from some stances (docs/decisions.md),
+so which of the two reasons is due depends on the run; that it is the true one does not."""
 import glob
 import json
 import math
@@ -39,9 +39,11 @@ FORBIDDEN = re.compile(r"^(W\d+|pick_table|place_table_[rgb]|Obstacle\d|construc
 
 
 def _seen_in_report(report, tag_id):
-    """Did any detection phase of the report's fetch of ``tag_id`` list that tag among those it saw?"""
+    """Did any detection phase of the mission list ``tag_id`` among the tags it saw? Any fetch's views count, as
+    they do for Node A, which remembers every tag it has seen: the cube seen while another object was fetched is
+    known to be unreachable before its own fetch looks anywhere."""
     for phase in report["phases"]:
-        seen = TAGS.match(phase["detail"]) if phase["kind"] == "detection" and phase["object_id"] == tag_id else None
+        seen = TAGS.match(phase["detail"]) if phase["kind"] == "detection" else None
         if seen and tag_id in [int(i) for i in seen.group(1).split(",") if i.strip()]:
             return True
     return False

@@ -21,7 +21,8 @@ class Buffer:
     def transform(self, ps, frame, timeout):
         self.asked.append(ps.header.stamp.to_sec())
         if ps.header.stamp.to_sec() < self.first:
-            raise AssertionError("extrapolation into the past: %.3f before %.3f" % (ps.header.stamp.to_sec(), self.first))
+            raise AssertionError("extrapolation into the past: %.3f before %.3f"
+                                 % (ps.header.stamp.to_sec(), self.first))
         return ps
 
 
