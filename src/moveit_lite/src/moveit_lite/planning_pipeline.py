@@ -21,10 +21,11 @@ from moveit_lite.time_parameterization import parameterize_along, parameterize_p
 from moveit_lite.validity_memo import MemoCache
 
 
-# The smoothed path's new segments are checked this many times finer than the planner's check_resolution: at the
-# planner's own 0.03 rad, 4 of 120 smoothed plans of the unit tests' queries grazed base_link with a finger between
-# two checked states (found by the tests' 5 mm replay); at 0.01, none of 120.
-SMOOTHING_CHECK_REFINEMENT = 3.0
+# The smoothed path's new segments are checked this many times finer than the planner's check_resolution (0.03 rad),
+# at the tests' replay step of 0.005: at 0.03, 4 of 120 smoothed plans of the unit tests' queries grazed base_link
+# with a finger between two checked states (found by the 5 mm replay); at 0.01, none of 420, but one in a fresh
+# machine's unit-test run (base_link - gripper_link). 0.005 costs ~3 ms more per plan (11.5 -> 14.3 ms median).
+SMOOTHING_CHECK_REFINEMENT = 6.0
 GOAL_SEEDS = 4      # solutions of the last pose goals tried as IK seeds (with experience_size > 0)
 
 
