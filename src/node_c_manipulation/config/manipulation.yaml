@@ -134,8 +134,8 @@ planning: {times: [5.0, 10.0], fallback_planners: [BKPIECE1, RRT], attempts: 3, 
 # nominal one cannot be planned (the descent then starts higher and ends at the same grasp pose). The first is 0.
 approach_raises: [0.0, 0.04]
 # When the straight descent from the approach pose is not feasible (the approach's IK chose a posture from which the
-# descent meets a joint limit): go to the extended configuration and approach again, this many times; then plan the
-# descent in joint space (a narrow passage between the open fingers and the object: slow, often times out).
+# descent meets a joint limit): go to the extended configuration and approach again, this many times; then the pick
+# fails at stage descend (Node A steps the base and picks again: mission.yaml's reposition).
 descend_reapproaches: 1
 
 # Grasp verification from the finger gap (pick_place_msgs.gripper: its measure and holding threshold, shared with

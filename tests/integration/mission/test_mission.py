@@ -39,10 +39,13 @@ FORBIDDEN = re.compile(r"^(W\d+|pick_table|place_table_[rgb]|Obstacle\d|construc
 
 
 def _seen_in_report(report, tag_id):
-    """Did any detection phase of the mission list ``tag_id`` among the tags it saw? Any fetch's views count, as
-    they do for Node A, which remembers every tag it has seen: the cube seen while another object was fetched is
-    known to be unreachable before its own fetch looks anywhere."""
-    for phase in report["phases"]:
+    """Did a detection phase list ``tag_id`` among the tags it saw before Node A gave that object up (its fetch's
+    last phase)? Earlier fetches' views count, as they do for Node A, which remembers every tag it has seen: the cube
+    seen while another object was fetched is known to be unreachable before its own fetch looks anywhere. Views of
+    later fetches do not: the reason was written before them."""
+    phases = report["phases"]
+    own = [i for i, p in enumerate(phases) if p["object_id"] == tag_id]
+    for phase in phases[:own[-1] + 1] if own else phases:
         seen = TAGS.match(phase["detail"]) if phase["kind"] == "detection" else None
         if seen and tag_id in [int(i) for i in seen.group(1).split(",") if i.strip()]:
             return True

@@ -65,11 +65,12 @@ def test_a_failed_plan_lists_the_attempts():
     assert str(err).startswith("failed after 4 attempts: RRTConnect 5 s: NO_IK_SOLUTION; RRTConnect 10 s")
 
 
-def test_an_infeasible_descent_reapproaches_from_the_extended_arm_then_is_planned():
-    _, _, arm, rec = run_pick(CUBE, fail={("descend", "cartesian")})
-    assert rec.stages()[:8] == ["extend", "open_gripper", "approach", "descend", "extend", "approach", "descend",
-                                "grasp"]
-    assert arm.stages_of("plan").count("descend") == 1
+def test_an_infeasible_descent_reapproaches_from_the_extended_arm_then_fails_without_a_planned_descent():
+    err, ctx, arm, rec = failed_pick(CUBE, fail={("descend", "cartesian")})
+    assert rec.stages()[:7] == ["extend", "open_gripper", "approach", "descend", "extend", "approach", "descend"]
+    assert err.stage == "descend" and "feasible only to 0 %, 0 % of its length from 2 approach postures" in str(err)
+    assert "descend" not in arm.stages_of("plan") and "descend" not in arm.stages_of("execute")
+    assert "grasp" not in rec.stages() and ctx.held is None and "recover_tuck" in arm.stages_of("execute")
 
 
 def test_an_execution_that_fails_part_way_counts_as_a_failed_attempt():

@@ -155,16 +155,16 @@ class ArmMotions:
             self.go_pose(stage, pose)
 
     def linear_if_possible(self, stage, poses):
-        """Straight-line tool motion through ``poses`` when the whole Cartesian path is feasible; False (and no
-        motion) otherwise."""
+        """Straight-line tool motion through ``poses`` when the whole Cartesian path is feasible, else no motion;
+        returns (done, the fraction of the path found feasible)."""
         self.progress.check_preempt()
         self.progress.report("%s: planning" % stage)
         traj, fraction = self.arm.cartesian_path(poses)
         if fraction < self.planning.min_cartesian_fraction:
             rospy.logwarn("node_c: %s: the Cartesian path reached only %.0f %%: skipped", stage, 100 * fraction)
-            return False
+            return False, fraction
         self.execute(stage, traj, "the Cartesian path")
-        return True
+        return True, fraction
 
     def linear_as_far_as_possible(self, stage, poses):
         """Follow the straight tool line through ``poses`` as far as it is feasible; returns whether it reached

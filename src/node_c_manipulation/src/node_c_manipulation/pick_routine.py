@@ -67,11 +67,15 @@ def _approach_descend_close(ctx, alternatives, reached):
     """Approach (to a descent-ready posture when there is one), descend straight, close; returns the finger gap.
 
     When the straight descent is not feasible from the posture IK chose, the arm extends and approaches again
-    (from another start state IK lands in another posture), up to ``descend_reapproaches`` times; then the descent
-    is planned. Each approach's pick poses are appended to ``reached``."""
+    (from another start state IK lands in another posture), up to ``descend_reapproaches`` times. A descent still
+    not feasible then fails the stage, as a grasp whose approach is not a straight line does in MoveIt's pick: a
+    motion planned to the grasp pose instead curves the open fingers through the object's neighbourhood and knocks
+    it (the wrist turns where the straight line meets a joint limit); another base pose (Node A's reposition) makes
+    the line feasible. Each approach's pick poses are appended to ``reached``."""
     cfg = ctx.cfg
     ctx.progress.report("approach: planning")
     ready = descent_ready(ctx.arm, alternatives, cfg.planning.min_cartesian_fraction)
+    fractions = []
     for tries_left in range(cfg.descend_reapproaches, -1, -1):
         if ready:                   # postures from which the descent is known to be feasible
             targets = [(alternatives[k][0], JointTarget(tuple(q))) for k, q in ready]
@@ -80,15 +84,17 @@ def _approach_descend_close(ctx, alternatives, reached):
         else:
             chosen = ctx.motions.go_poses("approach", [(label, p["approach"]) for label, p in alternatives])
         reached.append(alternatives[chosen][1])
-        if ctx.motions.linear_if_possible("descend", [reached[-1]["grasp"]]):
-            break
+        done, fraction = ctx.motions.linear_if_possible("descend", [reached[-1]["grasp"]])
+        if done:
+            return ctx.motions.gripper("grasp", cfg.gripper_closed)
+        fractions.append("%.0f %%" % (100 * fraction))
         if tries_left:
             rospy.logwarn("node_c: descend: not feasible from this approach posture: approaching again from the "
                           "extended configuration")
             ctx.motions.go_named("extend", EXTENDED)
-    else:
-        ctx.motions.go_linear("descend", [reached[-1]["grasp"]])
-    return ctx.motions.gripper("grasp", cfg.gripper_closed)
+    raise StageError("descend", "the straight descent to the grasp is feasible only to %s of its length from %d "
+                     "approach postures: the grasp is beyond a straight reach from this base pose"
+                     % (", ".join(fractions), len(fractions)))
 
 
 def _verify_closed(ctx, tag_id, gap, poses):

@@ -58,7 +58,7 @@ def _approach_place(ctx, held, target, cylinder_tops):
     if dz > lift:
         x, y, z = target
         low = grasp.place_pose(held.top, (x, y, z + lift), held.height, offsets, held.closing)
-        if ctx.motions.linear_if_possible("lower", [low]):
+        if ctx.motions.linear_if_possible("lower", [low])[0]:
             return low, lift
     return pose, dz
 

@@ -154,7 +154,7 @@ class ManipulationSettings:
     cylinder: Cylinder = setting()
     planning: Planning = setting()
     approach_raises: List[float] = setting(minimum=0.0, unit="m")  # extra approach heights tried (picks)
-    descend_reapproaches: int = setting(minimum=0)                 # re-approaches before a planned descent
+    descend_reapproaches: int = setting(minimum=0)                 # re-approaches before the descent fails
     grasp_check: GraspCheck = setting()
     attach: Attach = setting()
 
