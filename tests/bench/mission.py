@@ -13,8 +13,8 @@ The runs are tasks on a LocalCluster (``--workers``, default one per 2 cores) or
 With ``--rviz`` every seed also runs with ``rviz:=true`` (rviz on an Xvfb display this bench starts when none is
 set), and a table compares the two wall times seed for seed: what watching costs.
 
-    python tests/bench/mission.py [--seeds 10] [--modes laser fixed] [--timeout 600] [--out /tmp/mission_bench]
-                                  [--rviz] [--workers N | --scheduler tcp://HOST:8786]
+    python tests/bench/mission.py [--seeds 10] [--first-seed 0] [--modes laser fixed] [--timeout 600]
+                                  [--out /tmp/mission_bench] [--rviz] [--workers N | --scheduler tcp://HOST:8786]
 """
 import argparse
 import os
@@ -30,7 +30,8 @@ WATCHED = {"rviz": "true"}
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--seeds", type=int, default=10, help="seeds 0..N-1 per mode (default 10)")
+    parser.add_argument("--seeds", type=int, default=10, help="N seeds per mode, from --first-seed (default 10)")
+    parser.add_argument("--first-seed", type=int, default=0, help="the first seed (default 0)")
     parser.add_argument("--modes", nargs="+", default=["laser", "fixed"], choices=["laser", "fixed"])
     parser.add_argument("--timeout", type=float, default=600.0, help="wall s per run, start-up included (600)")
     parser.add_argument("--out", default="/tmp/mission_bench", help="reports, logs and ground truth per run")
@@ -43,11 +44,12 @@ def main():
     print("mission bench: %d seed(s) x %s, timeout %.0f s per run, load average %.1f on %d cores"
           % (args.seeds, "/".join(args.modes), args.timeout, os.getloadavg()[0], os.cpu_count()), flush=True)
     views = ["headless", "rviz"] if args.rviz else ["headless"]
+    seeds = range(args.first_seed, args.first_seed + args.seeds)
     with cluster.client(args.scheduler, args.workers) as client:
         futures = {cluster.submit(client, mode=mode, seed=seed, out_dir=args.out, timeout=args.timeout,
                                   faults=WATCHED if view == "rviz" else None,
                                   tag=mode if view == "headless" else "rviz_" + mode): (view, mode, seed)
-                   for view in views for mode in args.modes for seed in range(args.seeds)}
+                   for view in views for mode in args.modes for seed in seeds}
         done = {}
         for future, run in cluster.runs(futures):
             done[futures[future]] = run
@@ -57,12 +59,12 @@ def main():
     print()
     for view in views:
         for mode in args.modes:
-            runs = [done[view, mode, seed] for seed in range(args.seeds)]
+            runs = [done[view, mode, seed] for seed in seeds]
             budget = budget_lines([r.cpu for r in runs], [r.launch_wall for r in runs])
             title = "place_mode %s%s" % (mode, ", rviz:=true" if view == "rviz" else "")
             print("\n".join(summary(runs, title) + budget) + "\n", flush=True)
     if args.rviz:
-        print("\n".join(watching_lines(done, args.modes, args.seeds)))
+        print("\n".join(watching_lines(done, args.modes, seeds)))
     print("load average at the end %.1f" % os.getloadavg()[0])
 
 
@@ -71,7 +73,7 @@ def watching_lines(done, modes, seeds):
     lines = ["== what watching costs: mission wall s, rviz:=true against headless, seed for seed"]
     ratios = []
     for mode in modes:
-        for seed in range(seeds):
+        for seed in seeds:
             a, b = done["headless", mode, seed], done["rviz", mode, seed]
             if a.success and b.success:
                 ratios.append(b.mission["wall"] / a.mission["wall"])
