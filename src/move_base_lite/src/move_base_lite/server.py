@@ -15,6 +15,7 @@ import tf2_geometry_msgs  # noqa: F401  (registers PoseStamped with tf2)
 from geometry_msgs.msg import PoseStamped, Twist
 from move_base_msgs.msg import MoveBaseAction, MoveBaseFeedback, MoveBaseGoal, MoveBaseResult
 from nav_msgs.msg import OccupancyGrid, Path
+from ros_support.simple_action_client import SimpleActionClient
 from sensor_msgs.msg import LaserScan
 from tf.transformations import euler_from_quaternion, quaternion_from_euler, quaternion_matrix
 
@@ -85,7 +86,7 @@ class MoveBaseLite:
         self._wait_until_ready()
         self.server.start()
         # rviz's "2D Nav Goal" publishes here, as for move_base: forwarded as an action goal
-        self._simple_client = actionlib.SimpleActionClient("/move_base", MoveBaseAction)
+        self._simple_client = SimpleActionClient("/move_base", MoveBaseAction)
         rospy.Subscriber("/move_base_simple/goal", PoseStamped, self._on_simple_goal, queue_size=1)
 
     def _wait_until_ready(self):

@@ -19,13 +19,13 @@ MoveItErrorCodes / None, never raised: the caller turns them into False or ``suc
 """
 import time
 
-import actionlib
 import rospy
 from actionlib_msgs.msg import GoalStatus
 from moveit_msgs.msg import (ExecuteTrajectoryAction, ExecuteTrajectoryGoal, MoveGroupAction, MoveGroupGoal,
                              MoveItErrorCodes, PlannerInterfaceDescription, PlanningSceneComponents)
 from moveit_msgs.srv import (ApplyPlanningScene, GetCartesianPath, GetPlanningScene, GetPositionFK, GetPositionIK,
                              QueryPlannerInterfaces)
+from ros_support.simple_action_client import SimpleActionClient
 from rosgraph.names import ns_join
 from std_msgs.msg import String
 
@@ -79,8 +79,8 @@ class MoveGroupClient:
 
     def __init__(self, ns=""):
         self.ns = ns
-        self.move_action = actionlib.SimpleActionClient(ns_join(ns, "move_group"), MoveGroupAction)
-        self.execute_action = actionlib.SimpleActionClient(ns_join(ns, "execute_trajectory"), ExecuteTrajectoryAction)
+        self.move_action = SimpleActionClient(ns_join(ns, "move_group"), MoveGroupAction)
+        self.execute_action = SimpleActionClient(ns_join(ns, "execute_trajectory"), ExecuteTrajectoryAction)
         self._events = rospy.Publisher(ns_join(ns, "trajectory_execution_event"), String, queue_size=1)
         self._services = {}
 

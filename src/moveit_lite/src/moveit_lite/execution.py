@@ -7,10 +7,10 @@ every active goal (the controllers then hold their position).
 """
 import threading
 
-import actionlib
 import rospy
 from actionlib_msgs.msg import GoalStatus
 from control_msgs.msg import FollowJointTrajectoryAction, FollowJointTrajectoryGoal, JointTolerance
+from ros_support.simple_action_client import SimpleActionClient
 from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
 
 from moveit_lite.errors import ErrorCode
@@ -33,7 +33,7 @@ class TrajectoryExecutor:
 
     def _client(self, name):
         if name not in self.clients:
-            self.clients[name] = actionlib.SimpleActionClient("/%s/follow_joint_trajectory" % name,
+            self.clients[name] = SimpleActionClient("/%s/follow_joint_trajectory" % name,
                                                               FollowJointTrajectoryAction)
         client = self.clients[name]
         if not client.wait_for_server(rospy.Duration(self.server_timeout)):

@@ -15,6 +15,7 @@ from actionlib_msgs.msg import GoalStatus
 from geometry_msgs.msg import Point, PoseStamped
 from move_base_msgs.msg import MoveBaseAction, MoveBaseGoal
 from pick_place_msgs.msg import MoveDetectAction, MoveDetectFeedback, MoveDetectResult
+from ros_support.simple_action_client import SimpleActionClient
 from sensor_msgs.msg import LaserScan
 from tf.transformations import quaternion_matrix
 
@@ -37,7 +38,7 @@ class MoveDetectServer:
         self.scan_timeout = scan_timeout
         self.global_frame, self.robot_frame = global_frame, robot_frame
         self.tf = OnDemandBuffer(cache_time=30.0)   # listens to TF while a goal needs it, not during the drive
-        self.move_base = actionlib.SimpleActionClient("/move_base", MoveBaseAction)
+        self.move_base = SimpleActionClient("/move_base", MoveBaseAction)
         self.move_base_timeout = move_base_timeout
         self.server = actionlib.SimpleActionServer("/move_detect", MoveDetectAction, self._execute,
                                                    auto_start=False)

@@ -14,6 +14,7 @@ import actionlib
 import rosgraph
 import rospy
 from actionlib_msgs.msg import GoalStatus, GoalStatusArray
+from ros_support.simple_action_client import SimpleActionClient
 
 STATE_NAMES = {v: k for k, v in GoalStatus.__dict__.items() if isinstance(v, int) and k.isupper()}
 TERMINAL = (GoalStatus.SUCCEEDED, GoalStatus.ABORTED, GoalStatus.PREEMPTED, GoalStatus.RECALLED,
@@ -45,7 +46,7 @@ class ResilientClient:
 
     def __init__(self, name, action, wait_wall=120.0, max_resends=3, on_resend=None):
         self.name = name
-        self.client = actionlib.SimpleActionClient(name, action)
+        self.client = SimpleActionClient(name, action)
         self.wait_wall = float(wait_wall)
         self.max_resends = int(max_resends)
         self.on_resend = on_resend

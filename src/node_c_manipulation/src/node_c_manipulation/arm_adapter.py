@@ -8,7 +8,6 @@ a real MoveIt as well as against moveit_lite's move_group.
 """
 import time
 
-import actionlib
 import moveit_commander
 import rospy
 from actionlib_msgs.msg import GoalStatus
@@ -16,6 +15,7 @@ from control_msgs.msg import FollowJointTrajectoryAction, FollowJointTrajectoryG
 from gazebo_ros_link_attacher.srv import Attach, AttachRequest
 from moveit_msgs.msg import ExecuteTrajectoryAction, ExecuteTrajectoryGoal, MoveItErrorCodes, RobotState
 from pick_place_msgs.gripper import FINGER_JOINTS
+from ros_support.simple_action_client import SimpleActionClient
 from sensor_msgs.msg import JointState
 from tf.transformations import quaternion_from_euler
 from trajectory_msgs.msg import JointTrajectoryPoint
@@ -89,8 +89,8 @@ class ArmAdapter:
                 time.sleep(1.0)
         # Trajectories are executed through move_group's action directly (what MoveGroupCommander.execute sends) so
         # that a cancel of the goal can stop the arm mid-motion.
-        self.exec_client = actionlib.SimpleActionClient("/execute_trajectory", ExecuteTrajectoryAction)
-        self.gripper_client = actionlib.SimpleActionClient("/gripper_controller/follow_joint_trajectory",
+        self.exec_client = SimpleActionClient("/execute_trajectory", ExecuteTrajectoryAction)
+        self.gripper_client = SimpleActionClient("/gripper_controller/follow_joint_trajectory",
                                                            FollowJointTrajectoryAction)
         for client in (self.exec_client, self.gripper_client):
             if not client.wait_for_server(rospy.Duration(30.0)):

@@ -9,12 +9,12 @@ controllers hold the joints where they are.
 """
 from __future__ import annotations
 
-import actionlib
 import rospy
 from actionlib_msgs.msg import GoalStatus
 from control_msgs.msg import FollowJointTrajectoryAction, FollowJointTrajectoryGoal, FollowJointTrajectoryResult
 from moveit_commander.move_group_client import wait_for_action
 from play_motion_msgs.msg import PlayMotionResult
+from ros_support.simple_action_client import SimpleActionClient
 from trajectory_msgs.msg import JointTrajectoryPoint
 
 from . import outcome
@@ -39,7 +39,7 @@ class DirectPlayer:
 
     def _client(self, name: str):
         if name not in self._clients:
-            self._clients[name] = actionlib.SimpleActionClient(f"/{name}/follow_joint_trajectory",
+            self._clients[name] = SimpleActionClient(f"/{name}/follow_joint_trajectory",
                                                                FollowJointTrajectoryAction)
         client = self._clients[name]
         return client if wait_for_action(client, SERVER_WAIT) else None

@@ -9,13 +9,13 @@ the joints where they are.
 """
 from __future__ import annotations
 
-import actionlib
 import rospy
 from actionlib_msgs.msg import GoalStatus
 from moveit_commander import MoveGroupCommander, MoveItCommanderException
 from moveit_commander.move_group_client import error_code_name, wait_for_action
 from moveit_msgs.msg import ExecuteTrajectoryAction, ExecuteTrajectoryGoal, MoveItErrorCodes
 from play_motion_msgs.msg import PlayMotionResult
+from ros_support.simple_action_client import SimpleActionClient
 
 from . import outcome
 from .action_wait import wait_or_stop
@@ -40,7 +40,7 @@ class PlannedPlayer:
             commander = MoveGroupCommander(name, wait_for_servers=0)
             commander.set_planning_time(planning_time)
             self.commanders[name] = commander
-        self._execute = actionlib.SimpleActionClient("/execute_trajectory", ExecuteTrajectoryAction)
+        self._execute = SimpleActionClient("/execute_trajectory", ExecuteTrajectoryAction)
         wait_for_action(self._execute, 0)
 
     def group_joints(self) -> dict:

@@ -8,10 +8,10 @@ from __future__ import annotations
 
 import time
 
-import actionlib
 import rospy
 from actionlib_msgs.msg import GoalStatus
 from play_motion_msgs.msg import PlayMotionAction, PlayMotionGoal
+from ros_support.simple_action_client import SimpleActionClient
 from std_msgs.msg import Bool
 
 DONE_TOPIC = "/tuck_arm/done"
@@ -26,7 +26,7 @@ class ArmTucker:
 
     def __init__(self, skip_planning: bool = False):
         self.skip_planning = skip_planning
-        self._client = actionlib.SimpleActionClient("/play_motion", PlayMotionAction)
+        self._client = SimpleActionClient("/play_motion", PlayMotionAction)
         self._done = rospy.Publisher(DONE_TOPIC, Bool, queue_size=1, latch=True)
 
     def run(self) -> bool:

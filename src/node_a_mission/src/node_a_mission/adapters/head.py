@@ -1,10 +1,10 @@
 """The head: pan and tilt through /head_controller/follow_joint_trajectory."""
 import time
 
-import actionlib
 import rospy
 from actionlib_msgs.msg import GoalStatus
 from control_msgs.msg import FollowJointTrajectoryAction, FollowJointTrajectoryGoal
+from ros_support.simple_action_client import SimpleActionClient
 from trajectory_msgs.msg import JointTrajectoryPoint
 
 from node_a_mission.errors import MissionError
@@ -17,7 +17,7 @@ class Head:
     """Points the head; every move takes ``head_move_time`` s and must end within ``timeouts.head`` s (sim)."""
 
     def __init__(self, settings):
-        self.client = actionlib.SimpleActionClient(ACTION, FollowJointTrajectoryAction)
+        self.client = SimpleActionClient(ACTION, FollowJointTrajectoryAction)
         self.move_time = settings.head_move_time
         self.timeout = settings.timeouts.head
         self.server_wait_wall = settings.timeouts.server_wait_wall
