@@ -7,7 +7,7 @@ three objects on their cylinders), the objects placed out of all asked for (grou
 reason, and the median wall time of the successful runs. The runs are Dask tasks as in mission.py (cluster.py:
 a LocalCluster, or ``--scheduler``'s workers). ``python tests/bench/layout_gallery.py`` draws the layouts.
 
-    python tests/bench/layouts.py [--layouts 20] [--modes laser fixed] [--no-course] [--timeout 600]
+    python tests/bench/layouts.py [--layouts 20] [--modes laser fixed] [--no-course | --course-seeds K] [--timeout 600]
                                   [--out /tmp/layouts_bench] [--workers N | --scheduler tcp://HOST:8786]
 """
 import argparse
@@ -48,6 +48,8 @@ def main():
     parser.add_argument("--layouts", type=int, default=20, help="drawn layouts, seeds 0..N-1 (default 20)")
     parser.add_argument("--modes", nargs="+", default=["laser", "fixed"], choices=["laser", "fixed"])
     parser.add_argument("--no-course", action="store_true", help="skip the course-layout runs of the same seeds")
+    parser.add_argument("--course-seeds", type=int, default=None,
+                        help="course-layout runs of seeds 0..K-1 only (default: as many as --layouts)")
     parser.add_argument("--timeout", type=float, default=600.0, help="wall s per run, start-up included (600)")
     parser.add_argument("--out", default="/tmp/layouts_bench", help="reports, logs and ground truth per run")
     cluster.add_arguments(parser)
@@ -55,13 +57,14 @@ def main():
     if args.layouts < 1 or args.timeout <= 0 or args.workers < 1:
         parser.error("--layouts and --workers must be >= 1 and --timeout > 0")
     kinds = ["random"] if args.no_course else ["random", "course"]
+    seeds = {"random": range(args.layouts), "course": range(min(args.layouts, args.course_seeds or args.layouts))}
     print("layouts bench: %d seed(s) x %s x %s layout, timeout %.0f s per run, load average %.1f on %d cores"
           % (args.layouts, "/".join(args.modes), "/".join(kinds), args.timeout, os.getloadavg()[0], os.cpu_count()),
           flush=True)
     with cluster.client(args.scheduler, args.workers) as client:
         futures = {cluster.submit(client, mode=mode, seed=seed, out_dir=args.out, timeout=args.timeout,
                                   faults=LAYOUTS[kind], tag="%s_%s" % (kind, mode)): (kind, mode, seed)
-                   for kind in kinds for mode in args.modes for seed in range(args.layouts)}
+                   for kind in kinds for mode in args.modes for seed in seeds[kind]}
         done = {}
         for future, run in cluster.runs(futures):
             kind, mode, seed = futures[future]
@@ -70,7 +73,7 @@ def main():
     print()
     for mode in args.modes:
         for kind in kinds:
-            runs = [done[kind, mode, seed] for seed in range(args.layouts)]
+            runs = [done[kind, mode, seed] for seed in seeds[kind]]
             print("\n".join(summary(runs, "%s layout, place_mode %s" % (kind, mode))) + "\n", flush=True)
     print("load average at the end %.1f" % os.getloadavg()[0])
 
