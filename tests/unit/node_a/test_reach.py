@@ -84,6 +84,22 @@ def test_the_stance_keeps_the_margin_when_it_can_and_reaches_without_it_when_not
     assert reach_of(square_map(), margin=0.05, max_side_step=0.0).stance("top", (0.6, 0.1)) is None  # reach at 0
 
 
+def test_a_target_no_step_brings_inside_the_margin_is_picked_where_it_is_in_reach_at_all():
+    r = reach_of(square_map(), margin=0.05, max_side_step=0.0)
+    assert not r.in_reach("top", (0.6, 0.1)) and r.pickable("top", (0.6, 0.1))     # a step cannot do better
+    assert not reach_of(square_map(), margin=0.05).pickable("top", (0.6, 0.1))      # a step along the side can
+    assert not r.pickable("top", (0.6, 0.3))
+
+
+def test_a_remembered_pose_just_beyond_every_step_gets_the_step_and_the_pick_with_the_seen_slack():
+    r = reach_of(square_map())
+    assert r.stance("top", (0.83, 0.0)) is None and not r.pickable("top", (0.83, 0.0))
+    assert r.stance("top", (0.83, 0.0), slack=True) == Step(pytest.approx(0.1), 0.0)
+    assert r.stance("top", (0.9, 0.0), slack=True) is None                          # beyond the slack too
+    fixed = reach_of(square_map(), max_forward_step=0.0)                             # no step towards the table
+    assert fixed.pickable("top", (0.73, 0.0), slack=True) and not fixed.pickable("top", (0.73, 0.0))
+
+
 def test_the_grasp_kind_follows_the_config_and_a_lying_object_is_grasped_from_the_top():
     r = Reach.from_settings(CFG.reach)
     assert [r.kind(i) for i in (1, 2, 3)] == ["side", "top", "top"]

@@ -91,7 +91,7 @@ class Fetch:
         if look.seen:
             self.seen.add(object_id)
         if not look.reachable and self._best_side(object_id) == side:
-            look = self.picker.step_into_reach(object_id, where, look)
+            look = self.picker.step_into_reach(object_id, where, look, slack=from_memory)
         if from_memory and not look.reachable and not look.seen and self._remembered_in_reach(object_id):
             self.log.retry("detection", "ID %d not in view at %s, but an earlier view saw it within reach of here: "
                            "picking it where that view saw it", object_id, where)
@@ -110,7 +110,9 @@ class Fetch:
         return None if estimate is None else self.sides.best_side(object_id, estimate)
 
     def _remembered_in_reach(self, object_id):
-        """Is the target's last remembered tag pose (from any earlier view) within reach of where the robot is?"""
+        """Is the target's last remembered tag pose (from any earlier view) to be picked from where the robot is,
+        with a remembered pose's slack (:meth:`~node_a_mission.reach.Reach.pickable`)? The second round is taken
+        for a pose some side reaches with that slack (:meth:`_reaching_side_of_memory`)."""
         last = self.memory.last(object_id)
         if last is None:
             return False
@@ -119,7 +121,11 @@ class Fetch:
         except FrameUnknown as err:
             rospy.logwarn("node_a: [ID %d] cannot bring its remembered pose into base_footprint (%s)", object_id, err)
             return False
-        return self.reach.in_reach(self.reach.kind(object_id, p.z), (p.x, p.y))
+        if self.reach.pickable(self.reach.kind(object_id, p.z), (p.x, p.y), slack=True):
+            return True
+        rospy.loginfo("node_a: [ID %d] remembered at (%.2f, %.2f) in base_footprint: beyond the arm's reach from here, "
+                      "even with a remembered pose's slack", object_id, p.x, p.y)
+        return False
 
     def _reaching_side_of_memory(self, object_id):
         """The best table side for the target's last remembered pose, or None."""

@@ -52,19 +52,20 @@ class Picker:
                 return False
         raise ObjectFailed("pick of ID %d at %s: %d attempts used" % (object_id, where, max_attempts))
 
-    def step_into_reach(self, object_id, where, look):
+    def step_into_reach(self, object_id, where, look, slack=False):
         """A target out of the arm's reach from here, seen by this look or by an earlier view (the glance to the
         arm's side sees the table's corners, the table view may not): step the base beside the side to the nearest
         standing pose whose reach map holds it (:meth:`~node_a_mission.reach.Reach.stance`), and look again
         (test_fetch_policy). The waypoint stands at the side's middle while objects lie anywhere along it. A step
         ends within the manoeuvre's tolerance (2 cm), which can leave a target aimed at the margin's edge just
-        outside it: then one more step is taken from there (:data:`MAX_STEPS` per visit).
+        outside it: then one more step is taken from there (:data:`MAX_STEPS` per visit). ``slack``: the second
+        round's step for a pose remembered from afar (:meth:`~node_a_mission.reach.Reach.stance`).
 
         :returns: the look after the last step (from where the base stopped when a step failed), or ``look`` when
             no step applies.
         """
         for _ in range(MAX_STEPS):
-            stepped = self._step_once(object_id, where, look)
+            stepped = self._step_once(object_id, where, look, slack)
             if stepped is None:
                 return look
             look = stepped
@@ -72,8 +73,9 @@ class Picker:
                 return look
         return look
 
-    def _step_once(self, object_id, where, look):
-        """One step towards the target's standing pose and a look from there; None when no step applies."""
+    def _step_once(self, object_id, where, look, slack):
+        """One step towards the target's standing pose (``slack``: for a pose remembered from afar,
+        :meth:`~node_a_mission.reach.Reach.stance`) and a look from there; None when no step applies."""
         try:
             base = self.frames.base_pose()
             p = self._target_in_base(object_id, look)
@@ -82,7 +84,7 @@ class Picker:
             return None
         if p is None:
             return None
-        step = self.reach.stance(self.reach.kind(object_id, p.z), (p.x, p.y))
+        step = self.reach.stance(self.reach.kind(object_id, p.z), (p.x, p.y), slack)
         if step is None:
             return None
         pose = step_pose(base, step)

@@ -94,13 +94,29 @@ class Reach:
                 return step
         return None
 
-    def stance(self, kind, target):
+    def stance(self, kind, target, slack=False):
         """The step to take for ``target`` (base_footprint): the shortest that leaves the settings' margin, else the
-        shortest that reaches it at all; None when none does, or the target is in reach from here."""
-        step = self.step_for(kind, target)
-        if step is None:
-            step = self.step_for(kind, target, margin=0.0)
+        shortest that reaches it at all, else (``slack``: a pose remembered from a view from afar, a few cm off)
+        the shortest that brings it within :data:`SEEN_MARGIN` of the reach; None when none does, or the target is
+        to be picked from here (:meth:`pickable`)."""
+        step = self._first_step(kind, target, slack)
         return None if step is None or step.length == 0.0 else step
+
+    def pickable(self, kind, target, slack=False):
+        """Is ``target`` (base_footprint) to be picked from where the base stands: inside the reach by the settings'
+        margin, or, when no step within the limits brings it that far inside, inside it at all (or, with ``slack``,
+        within :data:`SEEN_MARGIN` of it)? A step cannot do better then, so the pick is tried rather than none."""
+        step = self._first_step(kind, target, slack)
+        return step is not None and step.length == 0.0
+
+    def _first_step(self, kind, target, slack):
+        """The shortest step for the first of the margins (the settings', 0, -SEEN_MARGIN with ``slack``) that some
+        step within the limits reaches; None when none does."""
+        for margin in (self.cfg.margin, 0.0) + ((-SEEN_MARGIN,) if slack else ()):
+            step = self.step_for(kind, target, margin)
+            if step is not None:
+                return step
+        return None
 
     def best_side(self, kind, point, table_poses, slack=True):
         """Index of the table waypoint (x, y, yaw in map) from which the shortest step brings map point ``point``

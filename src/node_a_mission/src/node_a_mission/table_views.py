@@ -87,7 +87,7 @@ class TableViews:
             reachable = False
             if view.found:
                 p = view.target_pose.pose.position
-                reachable = self.reach.in_reach(self.reach.kind(object_id, p.z), (p.x, p.y))
+                reachable = self.reach.pickable(self.reach.kind(object_id, p.z), (p.x, p.y))
             ph.detail = "tags %s; target %s" % (list(view.ids), "in reach" if reachable else (
                 "seen out of reach" if view.found else "not seen"))
             return Look(view, reachable)
