@@ -133,6 +133,11 @@ planning: {times: [5.0, 10.0], fallback_planners: [BKPIECE1, RRT], attempts: 3, 
 # Pick approach alternatives: extra heights (m) of the approach pose above the report's n, tried in turn when the
 # nominal one cannot be planned (the descent then starts higher and ends at the same grasp pose). The first is 0.
 approach_raises: [0.0, 0.04]
+# Side grasps (the standing hexagon): approach directions tried (deg about the object's axis, from the line from the
+# robot to it; the first, 0, is the report's straight approach). A neighbour beside that line can leave the straight
+# approach with no collision-free IK while one turned by 25 deg passes it; the object is round, so the grasp and the
+# place are the same. Tried in this order at each approach raise.
+side_approach_turns_deg: [0.0, 25.0, -25.0]
 # When the straight descent from the approach pose is not feasible (the approach's IK chose a posture from which the
 # descent meets a joint limit): go to the extended configuration and approach again, this many times; then the pick
 # fails at stage descend (Node A steps the base and picks again: mission.yaml's reposition).

@@ -29,6 +29,23 @@ def test_alternatives_raise_the_approach_and_turn_the_fingers():
     assert alts[2][1]["grasp"] == alts[0][1]["grasp"]
 
 
+def test_side_alternatives_turn_the_approach_about_the_object():
+    side = Offsets(**vars(SETTINGS.side_offsets))
+    hexagon = estimate(1, 0.1055)
+    turn = math.radians(25.0)
+    alts = pick_alternatives(grasp_kind(1, False, SETTINGS), hexagon, side, [0.0], [0.0, turn, -turn])
+    assert [label for label, _ in alts] == ["approach +0 cm", "approach +0 cm, from +25 deg",
+                                            "approach +0 cm, from -25 deg"]
+    cx, cy, _ = hexagon.centre
+    straight, turned = alts[0][1], alts[1][1]
+    for stage in ("approach", "grasp"):
+        a, b = straight[stage].position, turned[stage].position
+        da, db = math.atan2(a[1] - cy, a[0] - cx), math.atan2(b[1] - cy, b[0] - cx)
+        assert (db - da + math.pi) % (2 * math.pi) - math.pi == pytest.approx(turn)   # round the object's axis
+        assert math.hypot(b[0] - cx, b[1] - cy) == pytest.approx(math.hypot(a[0] - cx, a[1] - cy))
+        assert b[2] == pytest.approx(a[2])
+
+
 def test_travel_time_is_the_slowest_joints():
     assert travel_time([0.1, 1.0], [0.0, 0.0], [0.05, 2.0]) == pytest.approx(2.0)
 

@@ -61,8 +61,22 @@ def test_a_failed_step_ends_at_its_stage_with_the_robot_left_safe(stage, attache
 
 
 def test_a_failed_plan_lists_the_attempts():
-    err, *_ = failed_pick(HEXAGON, fail={"tuck"})
-    assert str(err).startswith("failed after 4 attempts: RRTConnect 5 s: NO_IK_SOLUTION; RRTConnect 10 s")
+    err, *_ = failed_pick(HEXAGON, fail={"tuck", ("tuck", "timeout")})
+    assert str(err).startswith("failed after 4 attempts: RRTConnect 5 s: TIMED_OUT; RRTConnect 10 s: TIMED_OUT; ")
+
+
+def test_a_target_without_ik_is_not_planned_again_by_other_planners():
+    err, _, arm, _ = failed_pick(HEXAGON, fail={"tuck"})
+    assert str(err).startswith("failed after 2 attempts: RRTConnect 5 s: NO_IK_SOLUTION; RRTConnect 10 s: "
+                               "NO_IK_SOLUTION")
+    assert arm.stages_of("plan").count("tuck") == 2
+
+
+def test_an_approach_alternative_without_ik_gets_one_attempt():
+    err, _, arm, _ = failed_pick(HEXAGON, fail={("approach", "plan")})
+    assert err.stage == "approach"
+    assert arm.stages_of("plan").count("approach") == 2 + 5      # the nominal's two times, one per alternative
+    assert "approach +4 cm, from -25 deg: NO_IK_SOLUTION" in str(err)
 
 
 def test_an_infeasible_descent_reapproaches_from_the_extended_arm_then_fails_without_a_planned_descent():

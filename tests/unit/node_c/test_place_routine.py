@@ -60,7 +60,10 @@ def test_approach_place_tries_every_release_height():
     with pytest.raises(StageError) as err:
         place(ctx, 1, target(HEXAGON), [CYLINDER_TOP])
     assert err.value.stage == "approach_place"
-    assert str(err.value).startswith("failed after %d attempts" % (2 * len(SETTINGS.side_place_raises) + 2))
+    # no collision-free IK anywhere: the nominal height gets both planning times, each other height one
+    assert str(err.value).startswith("failed after %d attempts" % (2 + len(SETTINGS.side_place_raises) - 1))
+    for raise_m in SETTINGS.side_place_raises:
+        assert "+%.1f cm: NO_IK_SOLUTION" % (100 * raise_m) in str(err.value)
 
 
 @pytest.mark.parametrize("stage, held_after", [("collision_objects", True), ("approach_place", True),

@@ -48,6 +48,8 @@ def test_a_setting_after_the_include_overrides_the_yaml(tmp_path):
     ("gripper_open", 0.06, "~gripper_open must be <= 0.045 m, got 0.06"),
     ("gripper_closed", 0.044, "~gripper_closed must be below ~gripper_open"),
     ("approach_raises", [], "~approach_raises must list at least one height, got []"),
+    ("side_approach_turns_deg", [25.0, 0.0], "~side_approach_turns_deg must start with 0 (the straight approach)"),
+    ("side_approach_turns_deg", [0.0, 90.0], "~side_approach_turns_deg must be <= 60.0 deg, got [0.0, 90.0]"),
     ("place_extended_id1", [0.3, 0.2], "~place_extended_id1 must have 8 elements"),
     ("walls/0/size", [3.5, 0.15], "~walls[0]/size must have 3 elements"),
     ("attach/objects", {"one": ["Hexagon", "Hexagon_link"]}, "~attach/objects: key 'one' must be an integer"),

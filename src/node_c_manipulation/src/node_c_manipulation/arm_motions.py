@@ -11,6 +11,8 @@ from node_c_manipulation.attempts import planning_attempts
 from node_c_manipulation.motion_targets import JointTarget, NamedTarget, PoseTarget
 from node_c_manipulation.outcomes import StageError
 
+NO_IK = "NO_IK_SOLUTION"     # the MoveIt error of a pose target without a collision-free IK solution
+
 
 class ArmMotions:
     """The stages' motions over an :class:`~node_c_manipulation.arm_adapter.ArmAdapter`.
@@ -32,14 +34,19 @@ class ArmMotions:
             approach offset). Attempts follow :func:`~node_c_manipulation.attempts.planning_attempts`: more planning
             time, then the alternatives, then the fallback planners. A plan whose execution fails (e.g. the
             torque-limited wrist could not hold the posture IK chose) counts as a failed attempt too: the next one
-            plans from where the arm stopped. Returns the index of the target reached.
+            plans from where the arm stopped. A target without a collision-free IK solution (NO_IK_SOLUTION: IK does
+            not depend on the planner) is not tried again once it has had its longest planning time, and an
+            alternative not after its first (each such attempt spends the IK's whole timeout, ~2 s of wall time).
+            Returns the index of the target reached.
         """
         plan = self.planning
         attempts = planning_attempts(self.arm.default_planner, plan.times, len(targets), plan.fallback_planners)
         labels = [label for label, _ in targets]
-        tried = []
+        tried, no_ik = [], set()
         try:
             for n, a in enumerate(attempts, 1):
+                if a.target in no_ik:
+                    continue
                 self.progress.check_preempt()
                 self.progress.report("%s: planning" % stage)
                 traj, error = self.arm.plan(targets[a.target][1], a.planner, a.time)
@@ -55,10 +62,12 @@ class ArmMotions:
                         return a.target
                 else:
                     tried.append("%s: %s" % (a.describe(labels), error))
+                    if error == NO_IK and (a.target > 0 or a.time >= max(plan.times)):
+                        no_ik.add(a.target)
                 rospy.logwarn("node_c: %s: attempt %d/%d failed (%s)", stage, n, len(attempts), tried[-1])
         finally:
             self.arm.restore_planner()
-        raise StageError(stage, "failed after %d attempts: %s" % (len(attempts), "; ".join(tried)))
+        raise StageError(stage, "failed after %d attempts: %s" % (len(tried), "; ".join(tried)))
 
     def execute(self, stage, traj, what):
         """Run a trajectory through move_group, stopping it when the goal is cancelled. A controller that ends a

@@ -94,7 +94,7 @@ def is_top_grasp(tag_id):
     return int(tag_id) in TOP_GRASP_IDS
 
 
-def pick_poses(top, centre, height, object_yaw, offsets, axis_offset=0.0, symmetric_quarter=False):
+def pick_poses(top, centre, height, object_yaw, offsets, axis_offset=0.0, symmetric_quarter=False, approach_turn=0.0):
     """The pick routine's tool poses.
 
     :param top: True for a top grasp, False for a side grasp.
@@ -102,6 +102,9 @@ def pick_poses(top, centre, height, object_yaw, offsets, axis_offset=0.0, symmet
     :param height: m, the object's estimated height (its top is ``centre z + height/2``).
     :param object_yaw: rad, from the tag.
     :param offsets: :class:`Offsets` for this grasp kind.
+    :param approach_turn: rad, side grasps: the approach direction turned about the object's vertical axis from
+        the line from the robot to it (a neighbour in the way of the straight approach; the side-grasped object is
+        round, so the grasp is the same from any direction).
     :returns: dict with 'approach', 'grasp' and 'lift' (list of :class:`Pose`, the raise motion in order).
     """
     cx, cy, cz = (float(v) for v in centre)
@@ -112,7 +115,7 @@ def pick_poses(top, centre, height, object_yaw, offsets, axis_offset=0.0, symmet
         return {"approach": Pose((cx, cy, top + n), quat),
                 "grasp": Pose((cx, cy, top + n - m), quat),
                 "lift": [Pose((cx, cy, top + n), quat)]}
-    yaw = math.atan2(cy, cx)
+    yaw = math.atan2(cy, cx) + approach_turn
     ux, uy = math.cos(yaw), math.sin(yaw)
     quat = side_orientation(yaw)
     return {"approach": Pose((cx + p * ux, cy + p * uy, cz + n), quat),

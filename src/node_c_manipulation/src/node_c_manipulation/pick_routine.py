@@ -5,6 +5,8 @@ A stage that fails aborts the pick at that stage with the reason, after the robo
 (:func:`~node_c_manipulation.recovery.abandon_pick`): gripper open, the object detached, the arm tucked out of the
 camera's view of the table, so the caller can re-detect and pick again. A slip shows as stage ``verify_grasp``.
 """
+import math
+
 import rospy
 
 from node_c_manipulation import grasp, grasp_check
@@ -26,7 +28,8 @@ def pick(ctx, tag_id, estimate):
     if kind.top:
         _guarded(ctx, tag_id, lambda: ctx.motions.go_named("extend", EXTENDED))
     _open_gripper(ctx)
-    alternatives = pick_alternatives(kind, estimate, offsets, ctx.cfg.approach_raises)
+    alternatives = pick_alternatives(kind, estimate, offsets, ctx.cfg.approach_raises,
+                                     [math.radians(t) for t in ctx.cfg.side_approach_turns_deg])
     reached = []
     gap = _guarded(ctx, tag_id, lambda: _approach_descend_close(ctx, alternatives, reached), reached)
     poses = reached[-1]

@@ -154,6 +154,7 @@ class ManipulationSettings:
     cylinder: Cylinder = setting()
     planning: Planning = setting()
     approach_raises: List[float] = setting(minimum=0.0, unit="m")  # extra approach heights tried (picks)
+    side_approach_turns_deg: List[float] = setting(minimum=-60.0, maximum=60.0, unit="deg")   # side-grasp directions
     descend_reapproaches: int = setting(minimum=0)                 # re-approaches before the descent fails
     grasp_check: GraspCheck = setting()
     attach: Attach = setting()
@@ -165,6 +166,9 @@ class ManipulationSettings:
         for name in ("side_place_raises", "approach_raises"):
             if not getattr(self, name):
                 raise SettingsError("~%s must list at least one height, got []" % name)
+        if not self.side_approach_turns_deg or self.side_approach_turns_deg[0] != 0.0:
+            raise SettingsError("~side_approach_turns_deg must start with 0 (the straight approach), got %s"
+                                % list(self.side_approach_turns_deg))
 
 
 def load():

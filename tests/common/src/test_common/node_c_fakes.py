@@ -84,7 +84,7 @@ class FakeArm:
 
     def plan(self, target, planner, seconds):
         if self._call("plan", target) or getattr(target, "pose", None) in self.unreachable:
-            return None, "NO_IK_SOLUTION"
+            return None, "TIMED_OUT" if (self.progress.stage_name, "timeout") in self.fail else "NO_IK_SOLUTION"
         return trajectory(self.q, [v + 0.1 for v in self.q]), None
 
     def restore_planner(self):
