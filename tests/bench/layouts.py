@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Benchmark: the mission over N drawn table layouts (``layout:=random``, seeds 0..N-1) in each place mode, against
+"""Benchmark: the mission over N drawn table layouts (``layout:=random``, seeds from --first-seed) in each place mode, against
 the course layout of the same seeds in the same run.
 
 Prints per run its outcome; per place mode and layout kind the success rate (Node A's report AND ground truth: all
@@ -7,8 +7,9 @@ three objects on their cylinders), the objects placed out of all asked for (grou
 reason, and the median wall time of the successful runs. The runs are Dask tasks as in mission.py (cluster.py:
 a LocalCluster, or ``--scheduler``'s workers). ``python tests/bench/layout_gallery.py`` draws the layouts.
 
-    python tests/bench/layouts.py [--layouts 20] [--modes laser fixed] [--no-course | --course-seeds K] [--timeout 600]
-                                  [--out /tmp/layouts_bench] [--workers N | --scheduler tcp://HOST:8786]
+    python tests/bench/layouts.py [--layouts 20] [--first-seed 0] [--modes laser fixed]
+                                  [--no-course | --course-seeds K] [--timeout 600] [--out /tmp/layouts_bench]
+                                  [--workers N | --scheduler tcp://HOST:8786]
 """
 import argparse
 import os
@@ -45,7 +46,8 @@ def summary(runs, title):
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--layouts", type=int, default=20, help="drawn layouts, seeds 0..N-1 (default 20)")
+    parser.add_argument("--layouts", type=int, default=20, help="N drawn layouts, from --first-seed (default 20)")
+    parser.add_argument("--first-seed", type=int, default=0, help="the first layout's seed (default 0)")
     parser.add_argument("--modes", nargs="+", default=["laser", "fixed"], choices=["laser", "fixed"])
     parser.add_argument("--no-course", action="store_true", help="skip the course-layout runs of the same seeds")
     parser.add_argument("--course-seeds", type=int, default=None,
@@ -57,7 +59,9 @@ def main():
     if args.layouts < 1 or args.timeout <= 0 or args.workers < 1:
         parser.error("--layouts and --workers must be >= 1 and --timeout > 0")
     kinds = ["random"] if args.no_course else ["random", "course"]
-    seeds = {"random": range(args.layouts), "course": range(min(args.layouts, args.course_seeds or args.layouts))}
+    first = args.first_seed
+    seeds = {"random": range(first, first + args.layouts),
+             "course": range(first, first + min(args.layouts, args.course_seeds or args.layouts))}
     print("layouts bench: %d seed(s) x %s x %s layout, timeout %.0f s per run, load average %.1f on %d cores"
           % (args.layouts, "/".join(args.modes), "/".join(kinds), args.timeout, os.getloadavg()[0], os.cpu_count()),
           flush=True)
