@@ -69,6 +69,17 @@ def test_an_object_only_seen_out_of_reach_is_picked_in_a_second_round_where_it_w
     assert len(looks_at_t0) == 2
 
 
+def test_a_hidden_object_remembered_just_beyond_a_sides_reach_is_picked_blind_after_a_step_in_the_second_round():
+    """The triangle 0.80 m ahead of T2, its tag facing away from T2 and seen from T3 out of reach (layouts bench
+    random seed 4): the second round steps towards where T3 saw it and picks it there without seeing it."""
+    behind = (7.86, -3.18)                                      # T2's base (0.80, -0.09)
+    b = Bench({2: behind}, hidden={2: {"T2"}}, shortfalls=[0.03] * 4)    # each step stops 3 cm short
+    assert b.fetch.fetch(2) == 2
+    assert b.log.outcome(2).picked_at == "T2"
+    assert any(p.stage == "step beside T2" for p in b.log.report.phases)
+    assert [label for label, _ in b.manipulator.goals if label.startswith("pick")] == ["pick at T2 (attempt 1/3)"]
+
+
 def test_an_object_no_side_sees_fails_after_one_round():
     b = Bench({2: TRIANGLE})
     with pytest.raises(ObjectFailed, match="ID 1 was not seen at any of the 4 table sides$"):

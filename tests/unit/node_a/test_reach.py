@@ -8,7 +8,7 @@ import yaml
 from test_common.node_a_fakes import settings
 from test_common.packages import package_file
 
-from node_a_mission.reach import Reach, Step, in_base, step_candidates, step_pose, table_edge_distance
+from node_a_mission.reach import SEEN_MARGIN, Reach, Step, in_base, step_candidates, step_pose, table_edge_distance
 from node_a_mission.reach_map import ReachMap
 
 CFG = settings()
@@ -91,13 +91,12 @@ def test_a_target_no_step_brings_inside_the_margin_is_picked_where_it_is_in_reac
     assert not r.pickable("top", (0.6, 0.3))
 
 
-def test_a_remembered_pose_just_beyond_every_step_gets_the_step_and_the_pick_with_the_seen_slack():
+def test_a_remembered_pose_just_beyond_every_step_gets_a_step_with_the_seen_slack():
     r = reach_of(square_map())
     assert r.stance("top", (0.83, 0.0)) is None and not r.pickable("top", (0.83, 0.0))
+    assert r.in_reach("top", (0.73, 0.0), margin=-SEEN_MARGIN)                       # where the step leaves it
     assert r.stance("top", (0.83, 0.0), slack=True) == Step(pytest.approx(0.1), 0.0)
     assert r.stance("top", (0.9, 0.0), slack=True) is None                          # beyond the slack too
-    fixed = reach_of(square_map(), max_forward_step=0.0)                             # no step towards the table
-    assert fixed.pickable("top", (0.73, 0.0), slack=True) and not fixed.pickable("top", (0.73, 0.0))
 
 
 def test_the_grasp_kind_follows_the_config_and_a_lying_object_is_grasped_from_the_top():

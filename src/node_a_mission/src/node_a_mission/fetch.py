@@ -7,7 +7,7 @@ from node_a_mission import waypoints
 from node_a_mission.adapters.detection import TagView
 from node_a_mission.adapters.manipulation import collisions_goal
 from node_a_mission.errors import FrameUnknown, ObjectFailed
-from node_a_mission.reach import Reach, table_edge_distance
+from node_a_mission.reach import SEEN_MARGIN, Reach, table_edge_distance
 from node_a_mission.table_memory import ObjectEstimate
 from node_a_mission.table_views import Look
 
@@ -110,9 +110,10 @@ class Fetch:
         return None if estimate is None else self.sides.best_side(object_id, estimate)
 
     def _remembered_in_reach(self, object_id):
-        """Is the target's last remembered tag pose (from any earlier view) to be picked from where the robot is,
-        with a remembered pose's slack (:meth:`~node_a_mission.reach.Reach.pickable`)? The second round is taken
-        for a pose some side reaches with that slack (:meth:`_reaching_side_of_memory`)."""
+        """Is the target's last remembered tag pose (from any earlier view) within a remembered pose's slack
+        (:data:`~node_a_mission.reach.SEEN_MARGIN`) of the arm's reach from where the robot is? The second round is
+        taken for a pose some side reaches with that slack (:meth:`_reaching_side_of_memory`), and its step, if any,
+        has been taken: the blind pick is tried from here."""
         last = self.memory.last(object_id)
         if last is None:
             return False
@@ -121,7 +122,7 @@ class Fetch:
         except FrameUnknown as err:
             rospy.logwarn("node_a: [ID %d] cannot bring its remembered pose into base_footprint (%s)", object_id, err)
             return False
-        if self.reach.pickable(self.reach.kind(object_id, p.z), (p.x, p.y), slack=True):
+        if self.reach.in_reach(self.reach.kind(object_id, p.z), (p.x, p.y), margin=-SEEN_MARGIN):
             return True
         rospy.loginfo("node_a: [ID %d] remembered at (%.2f, %.2f) in base_footprint: beyond the arm's reach from here, "
                       "even with a remembered pose's slack", object_id, p.x, p.y)

@@ -102,11 +102,11 @@ class Reach:
         step = self._first_step(kind, target, slack)
         return None if step is None or step.length == 0.0 else step
 
-    def pickable(self, kind, target, slack=False):
+    def pickable(self, kind, target):
         """Is ``target`` (base_footprint) to be picked from where the base stands: inside the reach by the settings'
-        margin, or, when no step within the limits brings it that far inside, inside it at all (or, with ``slack``,
-        within :data:`SEEN_MARGIN` of it)? A step cannot do better then, so the pick is tried rather than none."""
-        step = self._first_step(kind, target, slack)
+        margin, or, when no step within the limits brings it that far inside, inside it at all? A step cannot do
+        better then, so the pick is tried rather than none."""
+        step = self._first_step(kind, target, False)
         return step is not None and step.length == 0.0
 
     def _first_step(self, kind, target, slack):
