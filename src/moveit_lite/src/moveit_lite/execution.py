@@ -34,7 +34,7 @@ class TrajectoryExecutor:
     def _client(self, name):
         if name not in self.clients:
             self.clients[name] = SimpleActionClient("/%s/follow_joint_trajectory" % name,
-                                                              FollowJointTrajectoryAction)
+                                                    FollowJointTrajectoryAction)
         client = self.clients[name]
         if not client.wait_for_server(rospy.Duration(self.server_timeout)):
             return None

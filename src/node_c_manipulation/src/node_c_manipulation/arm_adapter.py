@@ -91,7 +91,7 @@ class ArmAdapter:
         # that a cancel of the goal can stop the arm mid-motion.
         self.exec_client = SimpleActionClient("/execute_trajectory", ExecuteTrajectoryAction)
         self.gripper_client = SimpleActionClient("/gripper_controller/follow_joint_trajectory",
-                                                           FollowJointTrajectoryAction)
+                                                 FollowJointTrajectoryAction)
         for client in (self.exec_client, self.gripper_client):
             if not client.wait_for_server(rospy.Duration(30.0)):
                 raise RuntimeError("node_c: %s not available" % client.action_client.ns)

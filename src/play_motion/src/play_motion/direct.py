@@ -40,7 +40,7 @@ class DirectPlayer:
     def _client(self, name: str):
         if name not in self._clients:
             self._clients[name] = SimpleActionClient(f"/{name}/follow_joint_trajectory",
-                                                               FollowJointTrajectoryAction)
+                                                     FollowJointTrajectoryAction)
         client = self._clients[name]
         return client if wait_for_action(client, SERVER_WAIT) else None
 

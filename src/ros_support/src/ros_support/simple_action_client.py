@@ -4,7 +4,7 @@
 answers at once (move_base_lite, the trajectory controllers) can get its first status back to the client's status
 thread before that assignment: the stock client then finds a handle it does not track, logs "Got a transition
 callback on a goal handle that we're not tracking" at ERROR and drops the transition (the goal's active callback
-is never called). In the mission it happened about two or three times per run.
+is never called). In the mission bench it happened 113 times in 20 runs.
 
 :class:`SimpleActionClient` takes one lock around the send and around each status or feedback callback, so a
 callback for the new goal waits until its handle is stored. The lock is reentrant: a done callback that sends the
