@@ -14,6 +14,7 @@ from node_a_mission.table_views import Look, TableViews
 
 CFG = settings()
 IN_REACH = view([(1, 0.7, 0.0)], 1)
+MISSED = view([(2, 0.5, 0.3)], 1)       # a neighbour only: the target is not seen
 
 
 class Bench:
@@ -109,3 +110,15 @@ def test_a_pick_forgets_where_the_object_was_seen_but_keeps_its_estimate():
     b = Bench()
     assert b.pick() is True
     assert b.memory.last(1) is None and b.memory.estimate(1).xy == (0.7, 0.0)
+
+
+def test_a_pick_that_failed_before_the_fingers_reached_the_object_keeps_where_it_was_seen():
+    b = Bench(picks=["descend"], looks=[MISSED] * 8)     # the next look and its head sweep miss the target
+    assert b.pick() is False
+    assert b.memory.last(1) is not None and b.memory.last(1).pose.pose.position.x == pytest.approx(0.7)
+
+
+def test_a_pick_that_failed_after_the_fingers_closed_forgets_where_it_was_seen():
+    b = Bench(picks=["grasp"], looks=[MISSED] * 8)
+    assert b.pick() is False
+    assert b.memory.last(1) is None

@@ -113,7 +113,9 @@ class Picker:
         outcome = self.manipulator.manipulate(object_id, self.goal(object_id, look.view),
                                               "pick at %s (attempt %d/%d)" % (where, attempt, max_attempts),
                                               check=False)
-        self.memory.forget(object_id)   # held, or dropped where a new look will see it
+        stage = None if outcome.ok else self.manipulator.failed_stage(outcome)
+        if recovery.pick_may_have_moved(outcome.ok, stage):
+            self.memory.forget(object_id)   # held, or dropped where a new look will see it
         if outcome.ok:
             try:
                 check_holding(self.fingers, object_id, "after the pick at %s" % where)
@@ -124,7 +126,6 @@ class Picker:
                     raise ObjectFailed("%s; no pick attempts left (%d)" % (err, max_attempts))
                 self.log.retry("slip_recovered", "%s: re-detecting at %s to pick it again", err, where)
                 return ""
-        stage = self.manipulator.failed_stage(outcome)
         if not recovery.pick_retry_allowed(stage, attempt, max_attempts, self.cfg.pick_retry_stages):
             raise ObjectFailed("pick of ID %d at %s failed at stage %s after %d attempt(s): %s"
                                % (object_id, where, stage or "?", attempt, outcome.text))

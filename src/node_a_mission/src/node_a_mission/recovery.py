@@ -26,6 +26,18 @@ def base_stage(stage):
     return (stage or "").split(":", 1)[0].strip()
 
 
+# Node C's pick stages before the fingers reach the object (pick_routine): a pick that failed at one of them left it
+# where it lay, so where it was last seen still holds
+BEFORE_CONTACT_STAGES = frozenset(("extend", "open_gripper", "approach", "descend"))
+
+
+def pick_may_have_moved(ok, stage):
+    """Did a pick (``ok``: it ended with the object held; ``stage``: Node C's failed stage otherwise) move the object
+    from where it was last seen? Held, dropped, or knocked by the closing fingers, it did; a failure before contact
+    did not, and the last sighting stays the target of a blind pick or a step when the next look misses it."""
+    return ok or base_stage(stage) not in BEFORE_CONTACT_STAGES
+
+
 def pick_retry_allowed(stage, attempt, max_attempts, retry_stages):
     """May a pick that failed at ``stage`` (Node C's result) on attempt ``attempt`` (1-based) be tried again?
 
