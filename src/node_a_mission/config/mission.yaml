@@ -107,6 +107,11 @@ servers: {max_resends: 3}
 # Target not seen at a side where it was expected: look again with these head offsets [pan, tilt] (rad) from
 # head_table, in turn, until it is seen.
 detection_sweep: [[0.0, 0.0], [0.25, 0.0], [-0.25, 0.0]]
+# Target not seen from any table waypoint: one more round, looking at each side from these views in turn until it is
+# seen, each [m along the side from its waypoint (+ = the robot's left; within reach/max_side_step), tilt (rad) from
+# head_table], the head panned towards the table's centre. From a side's waypoint a neighbour can hide an object,
+# one at the near edge lies below the table view, and the triangle's slanted tag faces one way only. [] = no search.
+search_views: [[0.0, -0.25], [0.3, 0.0], [-0.3, 0.0]]
 # A pick that Node C ended at one of pick_retry_stages is followed by a new detection and another pick, up to
 # max_pick_attempts picks per visit of a side. Other stages (bad input, collision objects) would fail the same way.
 max_pick_attempts: 3

@@ -1,6 +1,8 @@
 """Node A's fetch (fetch.Fetch) round the course's table: side by side until the target is seen within reach and
 picked, the sides passed for an object seen before, and the second round that picks an object where an earlier
 view saw it when its tag faces away from the side that can reach it."""
+import math
+
 import pytest
 from test_common.node_a_fakes import (STANDING_TAG_Z, FakeFingers, FakeFrames, FakeHead, FakeManipulator, FakeNavigation,
                                      WorldDetector, log_for, settings, stamped)
@@ -9,7 +11,7 @@ from node_a_mission import waypoints
 from node_a_mission.errors import ObjectFailed
 from node_a_mission.fetch import Fetch
 from node_a_mission.pick import Picker
-from node_a_mission.reach import Reach
+from node_a_mission.reach import Reach, Step, in_base, step_pose
 from node_a_mission.route import Route
 from node_a_mission.side_order import SideOrder
 from node_a_mission.table_memory import TableMemory
@@ -30,7 +32,8 @@ class Bench:
         self.manipulator = FakeManipulator(world=self.detector)
         sides = SideOrder(waypoints.from_settings(CFG), CFG.reach, CFG.skip_known_sides, CFG.reverse_sides)
         self.route = Route(self.navigation, sides, self.log, CFG.max_navigation_attempts)
-        views = TableViews(FakeHead(), self.detector, self.frames, self.memory, self.log, CFG)
+        self.head = FakeHead()
+        views = TableViews(self.head, self.detector, self.frames, self.memory, self.log, CFG)
         picker = Picker(self.manipulator, FakeFingers(), self.frames, views, self.route, self.memory, self.log, CFG)
         self.fetch = Fetch(self.route, views, picker, self.manipulator, self.frames, self.memory, self.log, CFG)
 
@@ -80,11 +83,46 @@ def test_a_hidden_object_remembered_just_beyond_a_sides_reach_is_picked_blind_af
     assert [label for label, _ in b.manipulator.goals if label.startswith("pick")] == ["pick at T2 (attempt 1/3)"]
 
 
-def test_an_object_no_side_sees_fails_after_one_round():
+def test_an_object_no_side_sees_fails_after_a_search_round():
     b = Bench({2: TRIANGLE})
-    with pytest.raises(ObjectFailed, match="ID 1 was not seen at any of the 4 table sides$"):
+    with pytest.raises(ObjectFailed, match=r"ID 1 was not seen at any of the 4 table sides \(twice round, searched "
+                                           r"along each side\)$"):
         b.fetch.fetch(1)
     assert b.sides_looked_at() == ["T0", "T1", "T2"] and b.route.side == 3   # T3 is reached by a cmd_vel turn
+    n = len(CFG.search_views)
+    searches = [p.stage for p in b.log.report.phases if p.stage.startswith("detect at") and "search" in p.stage]
+    assert searches == ["detect at T%d (search %d/%d)" % (i, k, n) for i in range(4) for k in range(1, n + 1)]
+    t3 = waypoints.from_settings(CFG).pose("T3")
+    assert b.navigation.cmd_vel[-2:] == [("straight",) + t3[:2], ("turn", t3[2])]      # back at T3 after it
+
+
+def test_a_search_view_pans_the_head_towards_the_tables_centre():
+    b = Bench({2: TRIANGLE})
+    with pytest.raises(ObjectFailed):
+        b.fetch.fetch(1)
+    t = CFG.table
+    centre = ((t.min[0] + t.max[0]) / 2, (t.min[1] + t.max[1]) / 2)
+    t0 = waypoints.from_settings(CFG).pose("T0")
+    offset, dtilt = CFG.search_views[1]
+    x, y = in_base(step_pose(t0, Step(0.0, offset)), centre)
+    aim = (math.atan2(y, x), CFG.head_table[1] + dtilt)
+    assert any(p == pytest.approx(aim, abs=1e-3) for p in b.head.points)
+
+
+def test_an_object_no_waypoint_sees_is_found_by_the_search_and_picked():
+    """The hexagon hidden from every waypoint (a neighbour in front of it, layouts bench random seed 4) but seen
+    from a point along T0's side: picked from there, the other sides not searched."""
+    t0 = waypoints.from_settings(CFG).pose("T0")
+    offset = CFG.search_views[1][0]
+    seen_from = step_pose(t0, Step(0.0, offset))
+
+    def hidden(pose):        # seen from near the search's step only, not from T0 itself
+        return b.frames.at == "T0" or math.hypot(pose[0] - seen_from[0], pose[1] - seen_from[1]) > 0.45
+    b = Bench({1: HEXAGON}, hidden={1: hidden})
+    assert b.fetch.fetch(1) == 0
+    assert b.log.outcome(1).picked_at == "T0"
+    steps = [p.stage for p in b.log.report.phases if p.stage.startswith("search step")]
+    assert steps == ["search step %+.2f m beside T0" % offset]
 
 
 def test_an_object_seen_then_lost_after_a_failed_pick_is_reported_as_seen():

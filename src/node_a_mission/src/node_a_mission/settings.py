@@ -14,6 +14,7 @@ from ros_support.settings import SettingsError, load_settings, parse_settings, s
 Pose2D = Tuple[float, float, float]     # x, y (m, map), yaw (deg)
 Point2D = Tuple[float, float]           # x, y (m)
 HeadAngles = Tuple[float, float]        # pan, tilt (rad)
+SearchView = Tuple[float, float]        # m along a table side from its waypoint (+ = left), tilt from head_table (rad)
 PLACE_MODES = ("fixed", "laser")
 
 
@@ -115,6 +116,7 @@ class MissionSettings:
     timeouts: Timeouts = setting()
     servers: Servers = setting()
     detection_sweep: List[HeadAngles] = setting()
+    search_views: List[SearchView] = setting()
     max_pick_attempts: int = setting(minimum=1)
     pick_retry_stages: List[str] = setting()
     reposition: Reposition = setting()
@@ -146,6 +148,10 @@ class MissionSettings:
         if self.reverse_sides > len(self.table_waypoints):
             raise SettingsError("~reverse_sides must be <= the %d table sides, got %d"
                                 % (len(self.table_waypoints), self.reverse_sides))
+        far = [v[0] for v in self.search_views if abs(v[0]) > self.reach.max_side_step]
+        if far:
+            raise SettingsError("~search_views must stand within ~reach/max_side_step (%.2f m) of the waypoint, got "
+                                "%s m" % (self.reach.max_side_step, far))
         if not (self.table.min[0] < self.table.max[0] and self.table.min[1] < self.table.max[1]):
             raise SettingsError("~table/min must be below ~table/max in x and y, got %s and %s"
                                 % (list(self.table.min), list(self.table.max)))

@@ -58,6 +58,13 @@ class TableViews:
             return Look(first.view, False)
         return self._sweep(object_id, where, why, first)
 
+    def look_towards(self, object_id, where, pan, tilt, label):
+        """One view with the head at (``pan``, ``tilt``) rad, without a sweep (a search view, ``label`` in the
+        phases' names): :class:`Look`."""
+        with self.log.phase(object_id, "look at table %s (%s)" % (where, label), "perception"):
+            self.head.point(pan, tilt)
+        return self._detect_once(object_id, "detect at %s (%s)" % (where, label))
+
     def _sweep(self, object_id, where, why, first):
         """Look again with each of ``detection_sweep``'s head offsets in turn, until the target is seen."""
         pan0, tilt0 = self.cfg.head_table

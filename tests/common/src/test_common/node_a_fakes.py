@@ -180,7 +180,8 @@ class ScriptedDetector:
 
 class WorldDetector:
     """Node B in a world of ``objects`` {id: (x, y) or (x, y, tag z) map}: a view shows the objects in VIEW_RANGE of the robot,
-    except those whose tag ``hidden`` {id: set of waypoint names} faces away from where the robot stands."""
+    except those whose tag ``hidden`` {id: set of waypoint names, or a function of the robot's pose (x, y, yaw) that
+    is True where it is hidden} faces away from where the robot stands."""
 
     def __init__(self, frames, objects, hidden=None):
         self.frames, self.objects, self.hidden = frames, dict(objects), hidden or {}
@@ -191,12 +192,15 @@ class WorldDetector:
         tags = []
         for tag_id, place in sorted(self.objects.items()):
             bx, by = self.frames.map_to_base(*place[:2])
-            if (VIEW_RANGE[0] <= bx <= VIEW_RANGE[1] and abs(by) <= VIEW_RANGE[2]
-                    and self.frames.at not in self.hidden.get(tag_id, ())):
+            if VIEW_RANGE[0] <= bx <= VIEW_RANGE[1] and abs(by) <= VIEW_RANGE[2] and not self._hidden(tag_id):
                 tags.append((tag_id, float(bx), float(by)) + tuple(place[2:]))
         if not tags:
             return GoalOutcome(False, None, "ABORTED (no tag)")
         return GoalOutcome(True, view(tags, object_id), "SUCCEEDED ()")
+
+    def _hidden(self, tag_id):
+        rule = self.hidden.get(tag_id, ())
+        return rule(self.frames.pose) if callable(rule) else self.frames.at in rule
 
     def looks_at(self):
         return [at for _, at in self.calls]
