@@ -61,8 +61,8 @@ def test_an_object_seen_before_within_reach_of_a_later_side_is_fetched_straight_
 
 
 def test_an_object_only_seen_out_of_reach_is_picked_in_a_second_round_where_it_was_seen():
-    lying = HEXAGON + (LYING_TAG_Z,)                            # lying on its side, its tag facing away from T0
-    b = Bench({1: lying, 2: TRIANGLE}, hidden={1: {"T0"}})
+    lying = HEXAGON + (LYING_TAG_Z,)                 # lying on its side, its tag facing away from T0 and T1
+    b = Bench({1: lying, 2: TRIANGLE}, hidden={1: {"T0", "T1"}})
     assert b.fetch.fetch(1) == 0
     assert b.log.outcome(1).picked_at == "T0"
     assert b.log.outcome(1).retries["detection"] >= 1           # the look at T0 that did not see it
@@ -70,6 +70,16 @@ def test_an_object_only_seen_out_of_reach_is_picked_in_a_second_round_where_it_w
     assert len(pick) == 1 and 1 in list(pick[0].ids)            # the remembered pose goes to Node C
     looks_at_t0 = [p.stage for p in b.log.report.phases if p.stage == "detect at T0"]
     assert len(looks_at_t0) == 2
+
+
+def test_an_object_seen_after_its_best_side_was_passed_is_stepped_to_from_here():
+    """Hidden from T0, seen from T1 beyond the arm's reach: a step beside T1 reaches it, where another round to T0
+    would cost a lap."""
+    lying = HEXAGON + (LYING_TAG_Z,)
+    b = Bench({1: lying, 2: TRIANGLE}, hidden={1: {"T0"}})
+    assert b.fetch.fetch(1) == 1
+    assert b.log.outcome(1).picked_at == "T1"
+    assert any(p.stage == "step beside T1" for p in b.log.report.phases)
 
 
 def test_a_hidden_object_remembered_just_beyond_a_sides_reach_is_picked_blind_after_a_step_in_the_second_round():

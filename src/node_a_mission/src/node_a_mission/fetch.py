@@ -100,14 +100,16 @@ class Fetch:
     def _at_side(self, object_id, where, side, from_memory, search=False):
         """Look at table side ``where`` (index ``side``; from points along it in a ``search`` round for a target
         still not seen; stepping beside it to a target out of reach from the waypoint when this is the target's
-        best side) and pick the target when it is within reach; True when it is held."""
+        best side, or the best one was passed in this round: a step here, when one reaches it, is cheaper than
+        another round) and pick the target when it is within reach; True when it is held."""
         if search and self._never_seen(object_id):
             look = self._search_side(object_id, where)
         else:
             look = self.views.look(object_id, where, last_side=side == self.sides.n_sides - 1)
         if look.seen:
             self.seen.add(object_id)
-        if not look.reachable and self._best_side(object_id) == side:
+        best = self._best_side(object_id)
+        if not look.reachable and best is not None and best <= side:
             look = self.picker.step_into_reach(object_id, where, look, slack=from_memory)
         if from_memory and not look.reachable and not look.seen and self._remembered_in_reach(object_id):
             self.log.retry("detection", "ID %d not in view at %s, but an earlier view saw it within reach of here: "

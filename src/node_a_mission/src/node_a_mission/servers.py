@@ -24,6 +24,11 @@ MASTER_CHECK_WALL = 2.0  # s: how often the master is asked whether the server i
 ACK_TIMEOUT_WALL = 10.0  # s: a goal still PENDING this long while the server publishes status was not received
 RESULT_TIMEOUT_WALL = 10.0   # s: a goal whose status is terminal but whose result does not come was lost
 SETTLE_WALL = 1.0        # s: after a fresh server's first status, before resending (its goal subscriber connects)
+# A goal that ended ABORTED or REJECTED: was it the server's own shutdown? A live server's status loop goes on
+# publishing (5 Hz of sim time); a dying one's stops with rospy, and the abort itself brings one status message. So
+# ALIVE_STATUSES messages after the result say it lives on; without them within JUDGE_WALL s the master is asked.
+ALIVE_STATUSES = 3
+JUDGE_WALL = 1.0
 
 
 class ServerLost(RuntimeError):
@@ -52,12 +57,14 @@ class ResilientClient:
         self.on_resend = on_resend
         self._last_status_wall = 0.0
         self._last_status_ids = set()
+        self._status_count = 0       # status messages received (see ALIVE_STATUSES)
         self._status_sub = rospy.Subscriber(name + "/status", GoalStatusArray, self._on_status, queue_size=1)
         self._master = rosgraph.Master(rospy.get_name())
 
     def _on_status(self, msg):
         self._last_status_wall = time.time()
         self._last_status_ids = {s.goal_id.id for s in msg.status_list}
+        self._status_count += 1
 
     # -- liveness ---------------------------------------------------------------------------------------------
     def _registered(self):
@@ -173,7 +180,11 @@ class ResilientClient:
         if state in (GoalStatus.PREEMPTED, GoalStatus.RECALLED):
             # Node A never cancels except on its own timeout (which raises before this): the server's shutdown did.
             return "goal ended %s without a cancel request (server shutting down)" % STATE_NAMES[state]
-        time.sleep(1.0)
+        counted, deadline = self._status_count, time.time() + JUDGE_WALL
+        while time.time() < deadline and not rospy.is_shutdown():
+            if self._status_count - counted >= ALIVE_STATUSES:
+                return None
+            time.sleep(0.01)
         if self._registered() is False:
             return "goal %s and the server vanished right after" % STATE_NAMES[state]
         return None
