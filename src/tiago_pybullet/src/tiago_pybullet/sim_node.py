@@ -28,7 +28,7 @@ Speed (rtf 0): the loop writes its 60 Hz state itself and publishes the rest wit
 (:mod:`~tiago_pybullet.publish_yield`; with ``state_topic`` set, as simulation.launch sets it, as one SimState per
 tick that the C++ state_relay fans out onto /clock, /joint_states, odometry and /tf),
 sets rospy's time in this process itself instead of receiving its own /clock (:mod:`~tiago_pybullet.own_clock`),
-the simulation re-casts the laser and re-renders the camera only when something they see moved, the loop waits
+the loop runs at a raised CPU priority (:data:`LOOP_NICE`), the simulation re-casts the laser and re-renders the camera only when something they see moved, the loop waits
 for a base controller that is late (:data:`CMD_LAG`) and paces idle phases at :data:`IDLE_RTF`, and every
 :data:`PROFILE_PERIOD` s of sim time the node logs where the loop's wall time went
 (:mod:`~tiago_pybullet.loop_profile`).
@@ -56,6 +56,7 @@ from tiago_sim.simulation import TIMESTEP, Simulation, steps_at
 from tiago_sim.spawn import SpawnPose, SpawnPoseError, format_gzpose, with_spawn
 from tiago_sim.layout import load_layout
 
+from ros_support.cpu_priority import raise_priority
 from ros_support.message_checks import nonfinite_message
 from tiago_pybullet.msg import Contact, ModelStates, SimState
 from tiago_pybullet.srv import Reset, ResetResponse, SetModelState, SetModelStateResponse
@@ -97,6 +98,11 @@ CMD_WAIT = 0.25              # s wall
 # fraction of a wall second. Such idle phases are paced at IDLE_RTF (the real-time factor the mission ran at and
 # its timeouts were set for before the loop got cheaper); any motion runs as fast as the machine allows again.
 IDLE_RTF = 3.0
+# The loop's nice value, for its thread and its session (ros_support.cpu_priority): every other node of the mission
+# waits on the loop, and on two cores its thread otherwise waits for a core about a third of its wall time. -10, not
+# the -20 that cut that wait furthest: at -20 the nodes that wait on the loop's sim time (detection, localisation,
+# Node C) fell behind it under all faults at once (docs/decisions.md). The loop leaves the CPU whenever it paces.
+LOOP_NICE = -10
 GROUPS = {
     "arm_controller": [f"arm_{i}_joint" for i in range(1, 8)],
     "torso_controller": ["torso_lift_joint"],
@@ -274,6 +280,7 @@ class SimNode:
         nothing moves."""
         sim, prof = self.sim, self.profile
         rospy.loginfo("sim_node: %s", publish_yield.install())
+        rospy.loginfo("sim_node: loop %s", raise_priority(LOOP_NICE))
         self._own_time = own_clock.take_over()
         if self._own_time:
             rospy.loginfo("sim_node: rospy's time in this process set by the loop at %.0f Hz, not from /clock",
