@@ -116,10 +116,10 @@ search_views: [[0.0, -0.25], [0.3, 0.0], [-0.3, 0.0]]
 # max_pick_attempts picks per visit of a side. Other stages (bad input, collision objects) would fail the same way.
 max_pick_attempts: 3
 pick_retry_stages: [extend, open_gripper, approach, descend, grasp, verify_grasp, attach, lift, tuck, planning]
-# A pick that failed at one of reposition's stages with the target still in reach: the base steps once per visit so
-# that the target lies at spot [x, y] in base_footprint (m), unless the step is shorter than min_shift or longer
-# than max_shift (m).
-reposition: {stages: [approach, descend], spot: [0.70, 0.0], min_shift: 0.05, max_shift: 0.2}
+# A pick that failed at one of reposition's stages with the target still in reach: the base steps once per visit
+# towards where the target lies at spot [x, y] in base_footprint (m), as far as reach's steps beside a side go
+# (max_forward_step, max_back_step, max_side_step), unless that step is shorter than min_shift (m).
+reposition: {stages: [approach, descend], spot: [0.70, 0.0], min_shift: 0.05}
 # Held or not (pick_place_msgs.gripper's finger-gap test, shared with Node C) is checked after a pick, before driving
 # to the cylinders and before placing; an object found lost on the way sends the robot back to the table, at most
 # max_slip_recoveries times.

@@ -122,3 +122,17 @@ def test_a_pick_that_failed_after_the_fingers_closed_forgets_where_it_was_seen()
     b = Bench(picks=["grasp"], looks=[MISSED] * 8)
     assert b.pick() is False
     assert b.memory.last(1) is None
+
+
+def test_a_descent_that_fails_twice_from_the_same_base_pose_ends_the_visit():
+    b = Bench(picks=["descend", "descend"], looks=[IN_REACH, IN_REACH], target=(0.72, 0.0))   # no reposition: 2 cm
+    assert b.pick() is False
+    assert len(b.manipulator.goals) == 2 and b.navigation.goals == []
+
+
+def test_a_descent_that_fails_again_after_the_reposition_is_tried_once_more():
+    target = (0.75, 0.05)
+    b = Bench(picks=["descend", "descend"], looks=[view([(1,) + target], 1), IN_REACH, IN_REACH, IN_REACH],
+              target=target)
+    assert b.pick() is True
+    assert b.retries()["reposition"] == 1 and len(b.manipulator.goals) == 3

@@ -21,20 +21,34 @@ def test_place_point_is_above_the_top():
         place_point((0.65, 0.0), 0.69, 0.02, -0.01)
 
 
+STEPS = (0.1, 0.1, 0.35)      # m: max forward, back and side steps beside a table side
+
+
+def in_base_of(pose, point):
+    c, s = math.cos(pose[2]), math.sin(pose[2])
+    dx, dy = point[0] - pose[0], point[1] - pose[1]
+    return c * dx + s * dy, -s * dx + c * dy
+
+
 def test_reposition_puts_the_target_at_the_pick_spot():
     base = (8.10, -2.01, math.radians(-90))                 # T0, facing south
-    target = (8.04, -2.80)                                   # 0.79 m ahead, 0.06 m to the right (base frame)
-    pose = reposition_pose(base, target, (0.62, 0.0), 0.06, 0.2)
-    assert pose is not None
-    x, y, yaw = pose
-    assert yaw == base[2]
-    c, s = math.cos(yaw), math.sin(yaw)                      # the target seen from the new pose is at the spot
-    dx, dy = target[0] - x, target[1] - y
-    assert (c * dx + s * dy, -s * dx + c * dy) == pytest.approx((0.62, 0.0))
-    assert math.hypot(x - base[0], y - base[1]) == pytest.approx(math.hypot(0.17, 0.06))
+    target = (8.04, -2.72)                                   # 0.71 m ahead, 0.06 m to the right (base frame)
+    pose = reposition_pose(base, target, (0.62, 0.0), 0.06, *STEPS)
+    assert pose is not None and pose[2] == base[2]
+    assert in_base_of(pose, target) == pytest.approx((0.62, 0.0))     # the target seen from the new pose
+    assert math.hypot(pose[0] - base[0], pose[1] - base[1]) == pytest.approx(math.hypot(0.09, 0.06))
 
 
-@pytest.mark.parametrize("target, why", [((8.11, -2.64), "already within the 0.06 m tolerance"),
-                                         ((8.10, -3.00), "0.37 m: too far a step")])
-def test_no_reposition_for_a_small_or_large_step(target, why):
-    assert reposition_pose((8.10, -2.01, math.radians(-90)), target, (0.62, 0.0), 0.06, 0.2) is None, why
+def test_a_reposition_beyond_the_steps_beside_a_side_goes_as_far_as_they_do():
+    """Layouts bench random seed 6: the hexagon 0.83 m ahead and 0.26 m left of T2, out of a straight descent; the
+    step to the spot (0.13 m forward) is cut to the 0.1 m forward step, its 0.26 m along the side kept."""
+    base = (7.80, -4.02, math.radians(90))                  # T2, facing north
+    target = (7.54, -3.19)
+    pose = reposition_pose(base, target, (0.70, 0.0), 0.05, *STEPS)
+    assert in_base_of(pose, target) == pytest.approx((0.73, 0.0))
+    far = reposition_pose(base, (7.20, -3.19), (0.70, 0.0), 0.05, *STEPS)     # 0.60 m left: 0.35 of it
+    assert in_base_of(far, (7.20, -3.19))[1] == pytest.approx(0.25)
+
+
+def test_no_reposition_for_a_step_within_the_tolerance():
+    assert reposition_pose((8.10, -2.01, math.radians(-90)), (8.11, -2.64), (0.62, 0.0), 0.06, *STEPS) is None

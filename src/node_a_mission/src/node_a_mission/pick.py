@@ -31,21 +31,30 @@ class Picker:
 
         A pick that fails at a retry stage (``pick_retry_stages``), or succeeds but leaves the fingers closed on
         nothing (a slip), is followed by a new look and, when the target is still within reach, another pick; after
-        a failure at a ``reposition.stages`` stage the base steps once first (test_pick_policy).
-        :returns: True when held; False when the target is no longer within reach here (try the next side).
+        a failure at a ``reposition.stages`` stage the base steps once first (test_pick_policy). The straight descent
+        depends on the base pose alone (Node C has tried other approach postures already): a second failure of it
+        from the same pose ends the visit.
+        :returns: True when held; False when the target is no longer within reach here, or not from this pose
+            (try the next side).
         :raises ObjectFailed: out of attempts, or a failure a retry would not fix.
         """
         max_attempts = self.cfg.max_pick_attempts
-        repositioned = False
+        repositioned, descents_failed = False, 0
         for attempt in range(1, max_attempts + 1):
             stage = self._attempt(object_id, where, look, attempt)
             if stage is None:
                 return True
+            descents_failed += stage == "descend"
             look = self.views.look(object_id, where)
             if look.reachable and not repositioned and stage in self.cfg.reposition.stages:
                 repositioned = self._reposition(object_id, where)
                 if repositioned:
+                    descents_failed = 0
                     look = self.views.look(object_id, where)
+            if descents_failed >= 2:
+                rospy.logwarn("node_a: [ID %d] the straight descent failed twice from this base pose at %s: going on "
+                              "to the next side", object_id, where)
+                return False
             if not look.reachable:
                 rospy.logwarn("node_a: [ID %d] after the failed pick the target is not within reach at %s: "
                               "going on to the next side", object_id, where)
@@ -177,11 +186,13 @@ class Picker:
         except FrameUnknown as err:
             rospy.logwarn("node_a: [ID %d] no reposition at %s: %s", object_id, where, err)
             return False
-        pose = reposition_pose(base, estimate.xy, r.spot, r.min_shift, r.max_shift)
+        steps = self.cfg.reach
+        pose = reposition_pose(base, estimate.xy, r.spot, r.min_shift, steps.max_forward_step, steps.max_back_step,
+                               steps.max_side_step)
         if pose is None:
-            rospy.loginfo("node_a: [ID %d] no reposition at %s: the base is within %.2f m of where the target lies "
-                          "at the arm's pick spot, or more than %.2f m away", object_id, where, r.min_shift,
-                          r.max_shift)
+            rospy.loginfo("node_a: [ID %d] no reposition at %s: the step that brings the target towards the arm's "
+                          "pick spot, within the steps beside a side, is shorter than %.2f m", object_id, where,
+                          r.min_shift)
             return False
         self.log.retry("reposition", "the target at %s lies off the arm's pick spot %s: stepping the base %.2f m to "
                        "(%.3f, %.3f)", where, list(r.spot), math.hypot(pose[0] - base[0], pose[1] - base[1]),

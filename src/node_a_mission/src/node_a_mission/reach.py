@@ -146,14 +146,14 @@ def table_edge_distance(point, table_min, table_max):
     return min(point[0] - table_min[0], table_max[0] - point[0], point[1] - table_min[1], table_max[1] - point[1])
 
 
-def reposition_pose(base, target, spot, min_shift, max_shift):
+def reposition_pose(base, target, spot, min_shift, max_forward, max_back, max_side):
     """Where the base should stand (x, y, yaw in map, same yaw) for map point ``target`` to lie at ``spot`` (x, y
-    in base_footprint, where the arm picks best) from base pose ``base`` (x, y, yaw in map), or None when that is
-    less than ``min_shift`` m away (within the navigation's tolerance: no better than here) or more than
-    ``max_shift`` m (a drive that is no longer a step beside the table; another side may face the object)."""
-    x, y, yaw = base
-    c, s = math.cos(yaw), math.sin(yaw)
-    nx, ny = target[0] - (c * spot[0] - s * spot[1]), target[1] - (s * spot[0] + c * spot[1])
-    if not min_shift <= math.hypot(nx - x, ny - y) <= max_shift:
+    in base_footprint, where the arm picks best) from base pose ``base`` (x, y, yaw in map), the step clipped to the
+    steps beside a table side (at most ``max_forward`` m towards it, ``max_back`` away, ``max_side`` along it: the
+    base's clearance from the table and the lane behind it); None when the step is shorter than ``min_shift`` m
+    (within the navigation's tolerance: no better than here)."""
+    forward, lateral = in_base(base, target)
+    step = Step(min(max(forward - spot[0], -max_back), max_forward), min(max(lateral - spot[1], -max_side), max_side))
+    if step.length < min_shift:
         return None
-    return nx, ny, yaw
+    return step_pose(base, step)

@@ -71,7 +71,6 @@ class Reposition:
     stages: List[str]
     spot: Point2D               # where the target should lie in base_footprint after the step (m)
     min_shift: float = setting(minimum=0.0, unit="m")
-    max_shift: float = setting(above=0.0, unit="m")
 
 
 @dataclass(frozen=True)
