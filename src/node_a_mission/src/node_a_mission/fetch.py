@@ -36,10 +36,11 @@ class Fetch:
         objects. The sides before the first one that can reach where the object was seen are passed
         (:meth:`~node_a_mission.side_order.SideOrder.first_side`). When no view saw it at all (the waypoints stand
         by the sides' middles: a neighbour can hide an object from there, and a slanted tag faces one way only), the
-        robot goes round once more (``search``) and looks at each side with ``search_views`` until it is seen. When no side had it in view within reach but a view saw it (its tag facing away from the
-        side that can reach it), the robot goes round once more (``from_memory``) and picks it where it was last
-        seen, if it is still not in view there; the fingers say whether it was there. An object seen where no
-        side's standing pose reaches it is given up as soon as that is known (test_fetch_policy).
+        robot goes round once more (``search``) and looks at each side with ``search_views`` until it is seen. When
+        no side had it in view within reach but a view saw it (its tag facing away from the side that can reach
+        it), the robot goes round once more (``from_memory``) and picks it where it was last seen, if it is still
+        not in view there; the fingers say whether it was there. An object seen where no side's standing pose
+        reaches it is given up as soon as that is known (test_fetch_policy).
         :raises ObjectFailed: not picked at any side (the reason says whether any view saw it), or unreachable.
         """
         at, n = "S0", self.sides.n_sides
