@@ -172,8 +172,8 @@ class Picker:
     def _reposition(self, object_id, where):
         """Step the base so that the target lies where the arm picks best (``reposition.spot``,
         :func:`~node_a_mission.reach.reposition_pose`), as a person steps closer: the reach map is computed for an
-        empty table and from a seen pose, and a plan among the neighbours' collision objects can still fail. Once per side visit; a
-        drive that fails leaves the robot where it stopped, and the pick goes on from there.
+        empty table and from a seen pose, and a plan among the neighbours' collision objects can still fail. Once per
+        side visit; a drive that fails leaves the robot where it stopped, and the pick goes on from there.
 
         :returns: True when the base was driven to the new pose.
         """

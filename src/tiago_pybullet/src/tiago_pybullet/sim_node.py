@@ -28,10 +28,10 @@ Speed (rtf 0): the loop writes its 60 Hz state itself and publishes the rest wit
 (:mod:`~tiago_pybullet.publish_yield`; with ``state_topic`` set, as simulation.launch sets it, as one SimState per
 tick that the C++ state_relay fans out onto /clock, /joint_states, odometry and /tf),
 sets rospy's time in this process itself instead of receiving its own /clock (:mod:`~tiago_pybullet.own_clock`),
-the loop runs at a raised CPU priority (:data:`LOOP_NICE`), the simulation re-casts the laser and re-renders the camera only when something they see moved, the loop waits
-for a base controller that is late (:data:`CMD_LAG`) and paces idle phases at :data:`IDLE_RTF`, and every
-:data:`PROFILE_PERIOD` s of sim time the node logs where the loop's wall time went
-(:mod:`~tiago_pybullet.loop_profile`).
+the loop runs at a raised CPU priority (:data:`LOOP_NICE`), the simulation re-casts the laser and re-renders the
+camera only when something they see moved, the loop waits for a base controller that is late (:data:`CMD_LAG`) and
+paces idle phases at :data:`IDLE_RTF`, and every :data:`PROFILE_PERIOD` s of sim time the node logs where the loop's
+wall time went (:mod:`~tiago_pybullet.loop_profile`).
 """
 from __future__ import annotations
 
