@@ -27,7 +27,8 @@ def base_stage(stage):
 
 
 # Node C's pick stages before the fingers reach the object (pick_routine): a pick that failed at one of them left it
-# where it lay, so where it was last seen still holds
+# where it lay, so where it was last seen still holds (a descent stopped part-way may have nudged it by a few cm;
+# the next look that sees it corrects that)
 BEFORE_CONTACT_STAGES = frozenset(("extend", "open_gripper", "approach", "descend"))
 
 
