@@ -13,6 +13,11 @@ import rospy
 REJOIN_SPEED = 0.2      # rad/s: the first leg's peak joint speed, from the stopped state to the path, at most ...
 REJOIN_FRACTION = 0.5   # ... and at most this fraction of each joint's velocity limit (the torso's is 0.07 m/s)
 PEAK = 1.5              # a cubic leg from rest to rest peaks at 1.5 times its mean speed
+# The way back runs the followed points at half their speed: the point where it rejoins the path starts at rest,
+# and a cubic leg from rest to a point moving at the path's speed, in the path's time, peaks at up to 1.5 times that
+# speed (a torso following its 0.07 m/s limit was sent back at 0.093 m/s and the controller rejected it); at half
+# the speed a leg peaks at 2/3 of the limit at most.
+SLOWDOWN = 2.0
 
 
 def nearest_index(points, current):
@@ -33,9 +38,10 @@ def reversed_prefix(traj, current, max_velocities):
     """A JointTrajectory from ``current`` back to ``traj``'s first point along the points already passed.
 
     The first point is ``current`` (so the controllers' start check passes), then the nearest point of ``traj``
-    after :func:`rejoin_duration`, then the earlier points in reverse with their original spacing in time (the
-    timing was within the joints' limits forwards, so it is backwards) and negated velocities. ``max_velocities``:
-    the joints' velocity limits, in the trajectory's order. Returns None when the arm has not left the first point.
+    after :func:`rejoin_duration`, then the earlier points in reverse, :data:`SLOWDOWN` times their original
+    spacing in time and with their velocities negated and divided by it (the timing was within the joints' limits
+    forwards). ``max_velocities``: the joints' velocity limits, in the trajectory's order. Returns None when the arm
+    has not left the first point.
     """
     points = traj.points
     k = nearest_index(points, current)
@@ -49,7 +55,8 @@ def reversed_prefix(traj, current, max_velocities):
     t_k = points[k].time_from_start.to_sec()
     for i in range(k, -1, -1):
         p = points[i]
-        v = [-x for x in p.velocities] if i not in (0, k) and p.velocities else [0.0] * len(q)
+        v = [-x / SLOWDOWN for x in p.velocities] if i not in (0, k) and p.velocities else [0.0] * len(q)
+        t = rejoin + SLOWDOWN * (t_k - p.time_from_start.to_sec())
         out.points.append(JointTrajectoryPoint(positions=list(p.positions), velocities=v,
-                                               time_from_start=rospy.Duration(rejoin + t_k - p.time_from_start.to_sec())))
+                                               time_from_start=rospy.Duration(t)))
     return out
