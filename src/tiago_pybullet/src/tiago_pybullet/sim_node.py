@@ -28,7 +28,7 @@ Speed (rtf 0): the loop writes its 60 Hz state itself and publishes the rest wit
 (:mod:`~tiago_pybullet.publish_yield`; with ``state_topic`` set, as simulation.launch sets it, as one SimState per
 tick that the C++ state_relay fans out onto /clock, /joint_states, odometry and /tf),
 sets rospy's time in this process itself instead of receiving its own /clock (:mod:`~tiago_pybullet.own_clock`),
-the loop runs at a raised CPU priority (:data:`LOOP_NICE`), the simulation re-casts the laser and re-renders the
+the loop's CPU priority is :data:`LOOP_NICE`, the simulation re-casts the laser and re-renders the
 camera only when something they see moved, the loop waits for a base controller that is late (:data:`CMD_LAG`) and
 paces idle phases at :data:`IDLE_RTF`, and every :data:`PROFILE_PERIOD` s of sim time the node logs where the loop's
 wall time went (:mod:`~tiago_pybullet.loop_profile`).
@@ -99,10 +99,12 @@ CMD_WAIT = 0.25              # s wall
 # its timeouts were set for before the loop got cheaper); any motion runs as fast as the machine allows again.
 IDLE_RTF = 3.0
 # The loop's nice value, for its thread and its session (ros_support.cpu_priority): every other node of the mission
-# waits on the loop, and on two cores its thread otherwise waits for a core about a third of its wall time. -10, not
-# the -20 that cut that wait furthest: at -20 the nodes that wait on the loop's sim time (detection, localisation,
-# Node C) fell behind it under all faults at once (docs/decisions.md). The loop leaves the CPU whenever it paces.
-LOOP_NICE = -10
+# waits on the loop, and on two cores its thread waits for a core about a third of its wall time. Kept at 0 (the
+# normal priority): -10 ran the mission bench 12-23 % faster, but changed what the table views saw (the camera's
+# frames, rendered by this loop, reach the detector on the other core): mission_random_layout_2.test then missed an
+# obstacle at T2 and the arm hit it, 2 runs of 2, where 0 passes; -20 had failed the all-faults scenario
+# (docs/decisions.md). A value to try again once the views are robust to it.
+LOOP_NICE = 0
 GROUPS = {
     "arm_controller": [f"arm_{i}_joint" for i in range(1, 8)],
     "torso_controller": ["torso_lift_joint"],
