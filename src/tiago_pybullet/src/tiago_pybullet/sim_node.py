@@ -28,10 +28,10 @@ Speed (rtf 0): the loop writes its 60 Hz state itself and publishes the rest wit
 (:mod:`~tiago_pybullet.publish_yield`; with ``state_topic`` set, as simulation.launch sets it, as one SimState per
 tick that the C++ state_relay fans out onto /clock, /joint_states, odometry and /tf),
 sets rospy's time in this process itself instead of receiving its own /clock (:mod:`~tiago_pybullet.own_clock`),
-the loop's CPU priority is :data:`LOOP_NICE`, the simulation re-casts the laser and re-renders the
-camera only when something they see moved, the loop waits for a base controller that is late (:data:`CMD_LAG`) and
-paces idle phases at :data:`IDLE_RTF`, and every :data:`PROFILE_PERIOD` s of sim time the node logs where the loop's
-wall time went (:mod:`~tiago_pybullet.loop_profile`).
+the simulation re-casts the laser and re-renders the camera only when something they see moved, the loop waits
+for a base controller that is late (:data:`CMD_LAG`) and paces idle phases at :data:`IDLE_RTF`, and every
+:data:`PROFILE_PERIOD` s of sim time the node logs where the loop's wall time went
+(:mod:`~tiago_pybullet.loop_profile`).
 """
 from __future__ import annotations
 
@@ -56,7 +56,6 @@ from tiago_sim.simulation import TIMESTEP, Simulation, steps_at
 from tiago_sim.spawn import SpawnPose, SpawnPoseError, format_gzpose, with_spawn
 from tiago_sim.layout import load_layout
 
-from ros_support.cpu_priority import raise_priority
 from ros_support.message_checks import nonfinite_message
 from tiago_pybullet.msg import Contact, ModelStates, SimState
 from tiago_pybullet.srv import Reset, ResetResponse, SetModelState, SetModelStateResponse
@@ -98,13 +97,6 @@ CMD_WAIT = 0.25              # s wall
 # fraction of a wall second. Such idle phases are paced at IDLE_RTF (the real-time factor the mission ran at and
 # its timeouts were set for before the loop got cheaper); any motion runs as fast as the machine allows again.
 IDLE_RTF = 3.0
-# The loop's nice value, for its thread and its session (ros_support.cpu_priority): every other node of the mission
-# waits on the loop, and on two cores its thread waits for a core about a third of its wall time. Kept at 0 (the
-# normal priority): -10 ran the mission bench 12-23 % faster, but changed what the table views saw (the camera's
-# frames, rendered by this loop, reach the detector on the other core): mission_random_layout_2.test then missed an
-# obstacle at T2 and the arm hit it, 2 runs of 2, where 0 passes; -20 had failed the all-faults scenario
-# (docs/decisions.md). A value to try again once the views are robust to it.
-LOOP_NICE = 0
 GROUPS = {
     "arm_controller": [f"arm_{i}_joint" for i in range(1, 8)],
     "torso_controller": ["torso_lift_joint"],
@@ -282,7 +274,6 @@ class SimNode:
         nothing moves."""
         sim, prof = self.sim, self.profile
         rospy.loginfo("sim_node: %s", publish_yield.install())
-        rospy.loginfo("sim_node: loop %s", raise_priority(LOOP_NICE))
         self._own_time = own_clock.take_over()
         if self._own_time:
             rospy.loginfo("sim_node: rospy's time in this process set by the loop at %.0f Hz, not from /clock",
