@@ -27,6 +27,10 @@ reverse_sides: 2
 # true: an object already seen within reach of a later side is fetched straight from that side (the sides before it
 # are passed without stopping); false: the report's rule, look at every side in turn.
 skip_known_sides: true
+# true: an object no view has seen yet is looked for first at the sides whose table view has not been seen in this
+# mission (the sides already looked at are passed); when it is not at those either, the round goes on as usual (a
+# search round looks at every side again). false: every side in turn.
+skip_looked_sides: true
 
 # Legs driven by the cmd_vel manoeuvre (rotate, drive, rotate through the via points [x, y]) instead of move_base:
 # the lane between the west wall and the table top, where a laser-only planner would cut under the invisible top.

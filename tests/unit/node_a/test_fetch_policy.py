@@ -19,12 +19,13 @@ from node_a_mission.table_views import TableViews
 
 CFG = settings()
 HEXAGON, TRIANGLE = (8.10, -2.65), (7.77, -3.34)     # 0.70 m ahead of T0, 0.64 m ahead of T2
+CUBE = (7.52, -2.655)                                # 0.57 m ahead of T3
 LYING_TAG_Z = 0.80                                   # m above the floor: the hexagon's tag when it lies on its side
 
 
 class Bench:
-    def __init__(self, objects, hidden=None, memory=None, shortfalls=()):
-        self.log = log_for(1, 2)
+    def __init__(self, objects, hidden=None, memory=None, shortfalls=(), cfg=CFG):
+        self.log = log_for(1, 2, 3)
         self.frames = FakeFrames(waypoints.from_settings(CFG).pose("S0"))
         self.memory = memory or TableMemory([1, 2, 3])
         self.navigation = FakeNavigation(self.frames, shortfalls=shortfalls)
@@ -33,9 +34,13 @@ class Bench:
         sides = SideOrder(waypoints.from_settings(CFG), CFG.reach, CFG.skip_known_sides, CFG.reverse_sides)
         self.route = Route(self.navigation, sides, self.log, CFG.max_navigation_attempts)
         self.head = FakeHead()
-        views = TableViews(self.head, self.detector, self.frames, self.memory, self.log, CFG)
-        picker = Picker(self.manipulator, FakeFingers(), self.frames, views, self.route, self.memory, self.log, CFG)
-        self.fetch = Fetch(self.route, views, picker, self.manipulator, self.frames, self.memory, self.log, CFG)
+        views = TableViews(self.head, self.detector, self.frames, self.memory, self.log, cfg)
+        picker = Picker(self.manipulator, FakeFingers(), self.frames, views, self.route, self.memory, self.log, cfg)
+        self.fetch = Fetch(self.route, views, picker, self.manipulator, self.frames, self.memory, self.log, cfg)
+
+    def detections_of(self, object_id):
+        """The table views' detection phases of one object's fetch, glances left out."""
+        return [p.stage for p in self.log.report.phases if p.object_id == object_id and p.stage.startswith("detect at")]
 
     def sides_looked_at(self):
         return sorted({at for at in self.detector.looks_at() if at})
@@ -58,6 +63,43 @@ def test_an_object_seen_before_within_reach_of_a_later_side_is_fetched_straight_
     assert b.fetch.fetch(2) == 2
     assert b.sides_looked_at() == ["T2"]
     assert b.navigation.names() == ["S1", "S2", "T2"]           # T0 and T1 passed by the safe waypoints
+
+
+def test_an_object_no_view_has_seen_is_looked_for_first_at_the_sides_not_looked_at_yet():
+    """The cube, seen from T3 only: fetched after the triangle (whose fetch looked at T0, T1 and T2 without seeing
+    it), the robot passes those three sides and looks at T3 alone."""
+    b = Bench({1: HEXAGON, 2: TRIANGLE, 3: CUBE}, hidden={3: {"T0", "T1", "T2"}})
+    b.log.current = 2
+    assert b.fetch.fetch(2) == 2
+    b.route.leave_table(2)
+    b.detector.calls.clear()
+    del b.navigation.goals[:]
+    b.log.current = 3
+    assert b.fetch.fetch(3) == 3
+    assert b.detections_of(3) == ["detect at T3"]
+    assert b.navigation.names() == ["S1", "S2", "S3"]           # and the lane's cmd_vel legs to T3
+    assert b.log.outcome(3).picked_at == "T3"
+
+
+def test_every_side_is_looked_at_again_when_all_were_looked_at_before():
+    b = Bench({1: HEXAGON, 2: TRIANGLE}, hidden={3: set()})
+    with pytest.raises(ObjectFailed):
+        b.fetch.fetch(3)                                         # not on the table: every side looked at
+    b.route.leave_table(3)
+    b.detector.calls.clear()
+    b.log.current = 1
+    assert b.fetch.fetch(1) == 0 and b.sides_looked_at() == ["T0"]
+
+
+def test_the_reports_rule_looks_at_every_side_without_skip_looked_sides():
+    b = Bench({1: HEXAGON, 2: TRIANGLE, 3: CUBE}, hidden={3: {"T0", "T1", "T2"}}, cfg=settings(skip_looked_sides=False))
+    b.log.current = 2
+    b.fetch.fetch(2)
+    b.route.leave_table(2)
+    b.detector.calls.clear()
+    b.log.current = 3
+    assert b.fetch.fetch(3) == 3
+    assert b.detections_of(3) == ["detect at T0", "detect at T1", "detect at T2", "detect at T3"]
 
 
 def test_an_object_only_seen_out_of_reach_is_picked_in_a_second_round_where_it_was_seen():

@@ -64,4 +64,5 @@ def test_the_first_side_worth_a_look_is_the_best_side_for_where_the_object_was_s
     assert sides.first_side(3, None) == 0
     assert sides.first_side(3, ObjectEstimate(7.52, -2.655)) == 3               # the cube, ahead of T3
     assert SideOrder(WP, CFG.reach, False, 2).first_side(3, ObjectEstimate(7.52, -2.655)) == 0
-    assert sides.legs_to("S0", 0) == ["S0"] and sides.legs_to("T1", 2) == ["T1", "S2"]
+    assert sides.path_to("S0", 0) == ["S0", "T0"] and sides.path_to("T1", 2) == ["T1", "S2", "T2"]
+    assert sides.path_to("S0", 3) == ["S0", "S1", "S2", "S3", "T3"]                 # T0, T1 and T2 passed

@@ -28,13 +28,15 @@ class Fetch:
         self.memory, self.log, self.cfg = memory, log, cfg
         self.reach = Reach.from_settings(cfg.reach)
         self.seen = set()       # IDs some look of their fetch has seen (a failed pick may make the memory forget)
+        self.looked = set()     # table sides whose table view Node B has answered in this mission
 
     def fetch(self, object_id, from_memory=False, search=False):
         """Go round the table from S0 until the object is picked; return the table side index (the robot is there).
 
         Each side is looked at; the target seen within reach is picked, else Node C gets the view's collision
         objects. The sides before the first one that can reach where the object was seen are passed
-        (:meth:`~node_a_mission.side_order.SideOrder.first_side`). When no view saw it at all (the waypoints stand
+        (:meth:`~node_a_mission.side_order.SideOrder.first_side`), and so are, for an object no view has seen, the
+        sides whose table view this mission has seen already (:meth:`_sides_to_pass`). When no view saw it at all (the waypoints stand
         by the sides' middles: a neighbour can hide an object from there, and a slanted tag faces one way only), the
         robot goes round once more (``search``) and looks at each side with ``search_views`` until it is seen. When
         no side had it in view within reach but a view saw it (its tag facing away from the side that can reach
@@ -45,15 +47,13 @@ class Fetch:
         """
         at, n = "S0", self.sides.n_sides
         self._check_reachable(object_id)
-        first = self._first_side(object_id)
+        passed = self._sides_to_pass(object_id, again=from_memory or search)
         for side in range(n):
-            names = self.sides.legs_to(at, side)
-            if side < first:
-                self.route.moves(object_id, names)
-                at = names[-1]
+            if side in passed:
                 continue
-            at = waypoints.table_name(side)
-            self.route.moves(object_id, names + [at])
+            names = self.sides.path_to(at, side)
+            at = names[-1]
+            self.route.moves(object_id, names)
             self.route.side = side
             if self._at_side(object_id, at, side, from_memory, search):
                 return side
@@ -91,12 +91,23 @@ class Fetch:
                               self.reach.kind(object_id, estimate.z), self.cfg.reach.max_side_step,
                               self.cfg.reach.max_forward_step))
 
-    def _first_side(self, object_id):
+    def _sides_to_pass(self, object_id, again):
+        """The table sides this round passes without a look: those before the first one that reaches where the target
+        was seen (``skip_known_sides``); for a target no view has seen (``skip_looked_sides``, not in a second or
+        search round), the sides whose table view this mission has already seen, while some side's has not."""
         first = self.sides.first_side(object_id, self.memory.estimate(object_id))
         if first:
-            rospy.loginfo("node_a: [ID %d] seen before within reach of %s: passing %s without a look", object_id,
-                          waypoints.table_name(first), ", ".join(waypoints.table_name(i) for i in range(first)))
-        return first
+            passed = set(range(first))
+            why = "seen before within reach of %s" % waypoints.table_name(first)
+        elif again or not self.cfg.skip_looked_sides or not self._never_seen(object_id):
+            return set()
+        else:
+            passed = set(self.looked) if len(self.looked) < self.sides.n_sides else set()
+            why = "not in the views of the sides looked at before"
+        if passed:
+            rospy.loginfo("node_a: [ID %d] %s: passing %s without a look", object_id, why,
+                          ", ".join(waypoints.table_name(i) for i in sorted(passed)))
+        return passed
 
     def _at_side(self, object_id, where, side, from_memory, search=False):
         """Look at table side ``where`` (index ``side``; from points along it in a ``search`` round for a target
@@ -107,6 +118,8 @@ class Fetch:
             look = self._search_side(object_id, where)
         else:
             look = self.views.look(object_id, where, last_side=side == self.sides.n_sides - 1)
+        if look.view is not None:
+            self.looked.add(side)
         if look.seen:
             self.seen.add(object_id)
         best = self._best_side(object_id)

@@ -90,6 +90,7 @@ class MissionSettings:
     table_waypoints: List[Pose2D]
     reverse_sides: int = setting(minimum=0)
     skip_known_sides: bool = setting()
+    skip_looked_sides: bool = setting()
     straight_legs: List[StraightLeg] = setting()
     head_table: HeadAngles = setting()
     glance_pan: float = setting(unit="rad")

@@ -42,9 +42,11 @@ class SideOrder:
         return self.best_side(object_id, estimate) or 0
 
     @staticmethod
-    def legs_to(at, side):
-        """Waypoint names from ``at`` up to the safe waypoint before table side ``side`` (S0 is its own)."""
-        return [at] if side == 0 else [at, waypoints.safe_name(side)]
+    def path_to(at, side):
+        """Waypoint names from ``at`` (S0, where a round starts, or a table waypoint) to table side ``side``'s
+        waypoint, by the safe waypoints between: the sides between are passed."""
+        after = 0 if at == waypoints.safe_name(0) else int(at[1:])
+        return [at] + [waypoints.safe_name(i) for i in range(after + 1, side + 1)] + [waypoints.table_name(side)]
 
     def way_back(self, side):
         """Names from table side ``side`` back to S0 by the return-path rule."""
