@@ -23,13 +23,15 @@ laser_marks:                   # obstacles the laser sees that the map lacks
   min_hits: 2                  # scans that must see a cell before it is an obstacle
   median_beams: 5              # width of the median filter over neighbour beams (odd)
 controller:
-  # Linear speed below TIAGo's 1.0 m/s: the 1.07 m corridor leaves the centre only +-0.2 m, and pure pursuit with a
-  # 0.45 m lookahead cuts bends more at higher speed. Turn rate 2.0 rad/s: TIAGo's 2.09 less a margin.
-  max_vel_x: 0.8               # m/s
+  # TIAGo's 1.0 m/s, slowed on the arcs tighter than regulated_min_radius (speed x radius / regulated_min_radius,
+  # regulated pure pursuit): on the bends, not along the straight stretches of the 1.07 m corridor, whose centre
+  # is +-0.2 m wide. Turn rate 2.0 rad/s: TIAGo's 2.09 less a margin.
+  max_vel_x: 1.0               # m/s
   max_vel_theta: 2.0           # rad/s
   acc_lim_x: 1.0               # m/s^2
   acc_lim_theta: 2.09          # rad/s^2
-  lookahead: 0.45              # m, pure-pursuit lookahead
+  lookahead: 0.75              # m, pure-pursuit lookahead
+  regulated_min_radius: 0.9    # m
   rotate_threshold: 0.9        # rad: a heading error above this turns the base in place first
   xy_goal_tolerance: 0.05      # m
   yaw_goal_tolerance: 0.05     # rad

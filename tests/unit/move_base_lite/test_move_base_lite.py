@@ -2,7 +2,8 @@
 import numpy as np
 import pytest
 
-from move_base_lite.controller import ControllerParams, PathFollower, at_rest, obstacle_ahead, wrap_angle
+from move_base_lite.controller import (MIN_REGULATED_SCALE, ControllerParams, PathFollower, at_rest, obstacle_ahead,
+                                     regulated_scale, wrap_angle)
 from move_base_lite.costmap import Costmap, CostmapParams, obstacle_mask
 from move_base_lite.grid import GridFrame, crop_to_obstacles
 from move_base_lite.laser_marks import LaserMarks, MarkParams, scan_points
@@ -159,6 +160,31 @@ def test_follower_respects_limits():
         v_prev = v
     with pytest.raises(ValueError):
         PathFollower(np.zeros((0, 2)), 0.0)
+
+
+def _cruise_speed(path, params, steps=80):
+    """The speed the follower settles at along ``path`` (a kinematic base that does what it is told)."""
+    follower, x, y, yaw, v = PathFollower(path, 0.0, params), *path[0], 0.0, 0.0
+    for _ in range(steps):
+        v, w = follower.command(x, y, yaw, 0.05)
+        x, y, yaw = x + v * np.cos(yaw) * 0.05, y + v * np.sin(yaw) * 0.05, yaw + w * 0.05
+    return v
+
+
+def test_the_base_slows_on_tight_arcs_only():
+    """Regulated pure pursuit: full speed along a straight line, radius / regulated_min_radius of it on a 0.5 m
+    arc; a gentle 3 m bend keeps full speed (the heading error alone no longer slows it)."""
+    params = ControllerParams(max_vel_x=1.0, lookahead=0.75, regulated_min_radius=0.9, acc_lim_x=1.0,
+                              max_vel_theta=2.0)
+    straight = np.column_stack([np.linspace(0, 20, 2001), np.zeros(2001)])
+    assert _cruise_speed(straight, params) == pytest.approx(1.0, abs=0.01)
+
+    def arc(radius):
+        t = np.linspace(0, 1.8 * np.pi, 3000)
+        return np.column_stack([radius * np.sin(t), radius * (1 - np.cos(t))])
+    assert _cruise_speed(arc(0.5), params) == pytest.approx(0.5 / 0.9, rel=0.1)
+    assert _cruise_speed(arc(3.0), params) == pytest.approx(1.0, abs=0.01)
+    assert regulated_scale(1 / 0.09, 0.9) == MIN_REGULATED_SCALE and regulated_scale(0.0, 0.9) == 1.0
 
 
 def test_obstacle_ahead_zone_scales_with_speed():

@@ -27,7 +27,7 @@ def test_each_section_sets_every_field_of_its_module_parameters(section, params)
 
 def test_the_package_yamls_are_complete_and_typed():
     mb = parse_settings(MoveBaseSettings, MOVE_BASE)
-    assert mb.controller.params().max_vel_x == 0.8 and mb.controller.params().heading_gain == 2.5
+    assert mb.controller.params().max_vel_x == 1.0 and mb.controller.params().heading_gain == 2.5
     assert mb.costmap.params() == CostmapParams(0.27, 0.05, 10.0, 0.15, 65, False)
     assert mb.laser_marks.params() == MarkParams(0.2, 4.0, 2, 5)
     loc = parse_settings(LocalizerSettings, LOCALIZER)
@@ -47,7 +47,7 @@ def test_the_launch_file_loads_both_nodes():
     ("controller/max_vel_x", -0.5, "~controller/max_vel_x must be > 0.0 m/s, got -0.5"),
     ("controller/max_vel_x", 1.5, "~controller/max_vel_x must be <= 1.0 m/s, got 1.5"),
     ("controller/max_vel_theta", 0, "~controller/max_vel_theta must be > 0.0 rad/s, got 0"),
-    ("controller/min_vel_x", 0.9, "~controller/min_vel_x must be < ~controller/max_vel_x"),
+    ("controller/min_vel_x", 1.0, "~controller/min_vel_x must be < ~controller/max_vel_x"),
     ("controller/lookahead", DELETE, "~controller/lookahead is missing"),
     ("controller_frequency", 0.0, "~controller_frequency must be > 0.0 Hz, got 0.0"),
     ("stall_timeout", "long", "~stall_timeout must be a number, got 'long'"),

@@ -18,6 +18,7 @@ class ControllerParams:
     acc_lim_x: float = 0.8
     acc_lim_theta: float = 1.5
     lookahead: float = 0.45            # m, pure-pursuit lookahead
+    regulated_min_radius: float = 0.9  # m: on an arc tighter than this the speed scales with its radius
     rotate_threshold: float = 0.9      # rad, heading error above which the base turns in place first
     approach_gain: float = 1.0         # 1/s: v <= gain * distance to the goal near it
     min_vel_x: float = 0.03            # m/s, floor of the approach speed
@@ -53,6 +54,19 @@ def at_rest(before, after, dt, params):
     moved = float(np.hypot(after[0] - before[0], after[1] - before[1]))
     turned = abs(float(wrap_angle(after[2] - before[2])))
     return moved / dt < params.trans_stopped_vel and turned / dt < params.rot_stopped_vel
+
+
+MIN_REGULATED_SCALE = 0.2   # the least fraction of the speed a tight arc leaves
+
+
+def regulated_scale(kappa, min_radius):
+    """Speed factor for the pure-pursuit arc of curvature ``kappa`` (1/m): 1 on arcs wider than ``min_radius``
+    (m), else radius / ``min_radius``, at least :data:`MIN_REGULATED_SCALE` (regulated pure pursuit's curvature
+    heuristic, Macenski et al. 2023). It slows the base where the path bends, and only there: a long lookahead
+    then follows straight stretches at full speed, where a slowdown by the heading error alone slowed it along
+    every gentle bend."""
+    radius = 1.0 / max(abs(float(kappa)), 1e-9)
+    return max(MIN_REGULATED_SCALE, min(1.0, radius / float(min_radius)))
 
 
 class PathFollower:
@@ -125,7 +139,7 @@ class PathFollower:
                 dist = self.distance_to_goal(x, y)
                 v_t = min(p.max_vel_x, p.approach_gain * dist + p.min_vel_x,
                           np.sqrt(2.0 * p.acc_lim_x * 0.5 * dist) + p.min_vel_x)
-                v_t *= max(0.2, 1.0 - abs(alpha) / p.rotate_threshold)  # slow while the heading error is large
+                v_t *= regulated_scale(kappa, p.regulated_min_radius)
                 w_t = v_t * kappa
                 if abs(w_t) > p.max_vel_theta:
                     v_t *= p.max_vel_theta / abs(w_t)

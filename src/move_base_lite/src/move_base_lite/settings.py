@@ -56,6 +56,7 @@ class Controller:
     acc_lim_x: float = setting(above=0.0, maximum=1.0, unit="m/s^2")        # TIAGo's base: 1.0 m/s^2
     acc_lim_theta: float = setting(above=0.0, maximum=2.09, unit="rad/s^2")  # TIAGo's base: 2.09 rad/s^2
     lookahead: float = setting(above=0.0, unit="m")                # pure-pursuit lookahead
+    regulated_min_radius: float = setting(above=0.0, unit="m")     # tighter arcs are driven slower
     rotate_threshold: float = setting(above=0.0, unit="rad")       # heading error that turns the base in place
     approach_gain: float = setting(above=0.0, unit="1/s")          # v <= gain x distance to the goal
     min_vel_x: float = setting(minimum=0.0, unit="m/s")            # floor of the approach speed
