@@ -196,6 +196,17 @@ def test_obstacle_ahead_zone_scales_with_speed():
     assert not obstacle_ahead(pts[:2], 0.5)      # two beams are not enough (noise)
 
 
+def test_obstacle_ahead_zone_is_round_at_its_front():
+    """The base's round footprint moved ahead: a cylinder 0.21 m from the footprint, 32 degrees off the heading (a
+    placing cylinder approached at an angle) does not stop a crawl, one straight ahead at that distance does."""
+    bearing = np.radians(32.0)
+    surface = 0.27 + 0.21
+    ring = np.array([[surface * np.cos(bearing + d), surface * np.sin(bearing + d)] for d in (-0.05, 0.0, 0.05)])
+    assert not obstacle_ahead(ring, 0.13)
+    ahead = np.array([[0.40, -0.02], [0.40, 0.0], [0.40, 0.02]])
+    assert obstacle_ahead(ahead, 0.13)
+
+
 def configured_controller():
     """ControllerParams as move_base_lite runs them (config/move_base_lite.yaml)."""
     return ControllerParams(**package_yaml("move_base_lite", "config", "move_base_lite.yaml")["controller"])

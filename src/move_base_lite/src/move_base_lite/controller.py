@@ -162,11 +162,15 @@ class PathFollower:
 
 def obstacle_ahead(points, v, robot_radius=0.27, side_margin=0.03, stop_margin=0.10, acc_lim_x=0.8,
                    latency=0.3, min_hits=3):
-    """True when at least ``min_hits`` of ``points`` (N, 2, base_footprint frame, m) lie in the zone the base
-    sweeps before it can stop from ``v`` (m/s): braking distance + ``latency`` s of travel + ``stop_margin``."""
+    """True when at least ``min_hits`` of ``points`` (N, 2, base_footprint frame, m) lie ahead in the zone the round
+    base sweeps before it can stop from ``v`` (m/s): its footprint (``robot_radius`` + ``side_margin``) moved
+    straight ahead by the braking distance + ``latency`` s of travel + ``stop_margin``. The zone's front is
+    round, as the base is: a rectangle's corners stopped the base 0.2 m from a placing cylinder it approached at an
+    angle, the goal 5 cm away."""
     pts = np.asarray(points, dtype=float).reshape(-1, 2)
     v = max(float(v), 0.0)
-    reach = robot_radius + stop_margin + v * v / (2.0 * acc_lim_x) + v * latency
-    half_width = robot_radius + side_margin
-    inside = (pts[:, 0] > 0.0) & (pts[:, 0] < reach) & (np.abs(pts[:, 1]) < half_width)
+    travel = stop_margin + v * v / (2.0 * acc_lim_x) + v * latency
+    nearest_on_track = np.clip(pts[:, 0], 0.0, travel)
+    gap = np.hypot(pts[:, 0] - nearest_on_track, pts[:, 1])
+    inside = (pts[:, 0] > 0.0) & (gap < robot_radius + side_margin)
     return int(inside.sum()) >= min_hits
