@@ -23,7 +23,7 @@ from tiago_sim.worlds import world_path
 from move_base_lite.controller import PathFollower
 from move_base_lite.costmap import Costmap, obstacle_mask
 from move_base_lite.grid import GridFrame, crop_to_obstacles
-from move_base_lite.planner import plan_cells, smooth_path
+from move_base_lite.planner import plan_on
 from move_base_lite.settings import MoveBaseSettings
 from ros_support.settings import parse_settings
 
@@ -49,24 +49,6 @@ def course_costmap(settings):
     obstacles = obstacle_mask(grid.data, params)
     cropped, (r0, r1, c0, c1) = crop_to_obstacles(frame, obstacles)
     return Costmap(cropped, obstacles[r0:r1, c0:c1], params)
-
-
-def plan(cm, start, goal):
-    """move_base_lite's global plan from ``start`` to ``goal`` (x, y), smoothed as the server smooths it."""
-    s, g = cm.frame.to_cell(*start), cm.frame.to_cell(*goal)
-    cost = cm.cost_with_escape(s)
-    cells = plan_cells(cost, cm.frame.resolution, s, g)
-    raw = np.column_stack(cm.frame.to_point(cells[:, 0], cells[:, 1]))
-    raw[0], raw[-1] = start, goal
-    free = np.isfinite(cost)
-
-    def blocked(xy):
-        rows, cols = cm.frame.cells_of(xy)
-        inside = cm.frame.contains(rows, cols)
-        out = np.ones(rows.shape, dtype=bool)
-        out[inside] = ~free[rows[inside], cols[inside]]
-        return out
-    return smooth_path(raw, blocked)
 
 
 def follow(cm, path, start_yaw, goal_yaw, params, lag, limit=120.0):
@@ -100,7 +82,7 @@ def main():
     args = ap.parse_args()
     settings = parse_settings(MoveBaseSettings, yaml.safe_load(CONFIG.read_text()))
     cm = course_costmap(settings)
-    paths = [(name, plan(cm, a[:2], b[:2]), math.radians(a[2]), math.radians(b[2])) for name, a, b in LEGS]
+    paths = [(name, plan_on(cm, a[:2], b[:2]), math.radians(a[2]), math.radians(b[2])) for name, a, b in LEGS]
     rows = [("yaml", settings.controller.params())]
     rows += [(text, variant(settings.controller.params(), text)) for text in args.variant]
     print("nav legs: course map, lag %.2f s; s to the goal at rest (least clearance m)" % args.lag)

@@ -77,3 +77,24 @@ def path_length(points):
     """Length (m) of the polyline ``points`` (N, 2)."""
     points = np.asarray(points, dtype=float)
     return float(np.sum(np.hypot(*np.diff(points, axis=0).T))) if len(points) > 1 else 0.0
+
+
+def plan_on(costmap, start_xy, goal_xy):
+    """The smoothed path (N, 2, m) from map point ``start_xy`` to ``goal_xy`` on ``costmap``
+    (:class:`~move_base_lite.costmap.Costmap`), its ends exactly there; a start within the lethal margin may lead
+    out of it (:meth:`~move_base_lite.costmap.Costmap.cost_with_escape`). :raises NoPathError: no path."""
+    frame = costmap.frame
+    start_cell, goal_cell = frame.to_cell(*start_xy), frame.to_cell(*goal_xy)
+    cost = costmap.cost_with_escape(start_cell)
+    cells = plan_cells(cost, frame.resolution, start_cell, goal_cell)
+    raw = np.column_stack(frame.to_point(cells[:, 0], cells[:, 1]))
+    raw[0], raw[-1] = start_xy, goal_xy
+    traversable = np.isfinite(cost)
+
+    def blocked(xy):
+        rows, cols = frame.cells_of(xy)
+        inside = frame.contains(rows, cols)
+        out = np.ones(rows.shape, dtype=bool)
+        out[inside] = ~traversable[rows[inside], cols[inside]]
+        return out
+    return smooth_path(raw, blocked)

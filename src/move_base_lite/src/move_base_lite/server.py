@@ -24,7 +24,7 @@ from move_base_lite.costmap import Costmap, obstacle_mask
 from move_base_lite.goal_check import goal_problem
 from move_base_lite.grid import GridFrame, crop_to_obstacles
 from move_base_lite.laser_marks import LaserMarks, scan_points
-from move_base_lite.planner import NoPathError, path_length, plan_cells, smooth_path
+from move_base_lite.planner import NoPathError, path_length, plan_on
 
 
 def transform_matrix(tf_msg):
@@ -211,24 +211,10 @@ class MoveBaseLite:
         start_cell = cm.frame.to_cell(*start_xy)
         if not cm.frame.contains(*start_cell):
             raise GoalFailed("the robot (%.2f, %.2f) is outside the map" % start_xy)
-        cost = cm.cost_with_escape(start_cell)
         try:
-            cells = plan_cells(cost, cm.frame.resolution, start_cell, goal_cell)
+            return plan_on(cm, start_xy, goal_xy)
         except NoPathError as err:
             raise GoalFailed("no path from (%.2f, %.2f) to (%.2f, %.2f): %s" % (start_xy + goal_xy + (err,)))
-        xs, ys = cm.frame.to_point(cells[:, 0], cells[:, 1])
-        raw = np.column_stack([xs, ys])
-        raw[0], raw[-1] = start_xy, goal_xy
-        traversable = np.isfinite(cost)
-
-        def blocked(xy):
-            rows, cols = cm.frame.cells_of(xy)
-            inside = cm.frame.contains(rows, cols)
-            out = np.ones(rows.shape, dtype=bool)
-            out[inside] = ~traversable[rows[inside], cols[inside]]
-            return out
-
-        return smooth_path(raw, blocked)
 
     def _publish_plan(self, path, goal_yaw):
         msg = Path()
