@@ -72,6 +72,22 @@ def test_a_target_without_ik_is_not_planned_again_by_other_planners():
     assert arm.stages_of("plan").count("tuck") == 2
 
 
+def test_an_extended_arm_in_collision_is_passed_by_a_top_grasp():
+    """The extended configuration in collision here (random layout 19: the cube at T3's near edge): one plan each
+    time, then the routine goes on from where the arm is; the pick succeeds."""
+    text, _, arm, rec = run_pick(CUBE, fail={("extend", "collision")})
+    assert text == "picked ID 3 (finger gap 50.0 mm)"
+    assert arm.stages_of("plan").count("extend") == 2 and "extend" not in arm.stages_of("execute")
+    assert rec.stages()[:3] == ["extend", "open_gripper", "approach"]
+
+
+def test_a_tuck_in_collision_fails_its_stage_after_one_plan():
+    err, _, arm, _ = failed_pick(HEXAGON, fail={("tuck", "collision")})
+    assert err.stage == "tuck"
+    assert str(err).startswith("failed after 1 attempts: RRTConnect 5 s: GOAL_IN_COLLISION")
+    assert arm.stages_of("plan").count("tuck") == 1
+
+
 def test_an_approach_alternative_without_ik_gets_one_attempt():
     err, _, arm, _ = failed_pick(HEXAGON, fail={("approach", "plan")})
     assert err.stage == "approach"

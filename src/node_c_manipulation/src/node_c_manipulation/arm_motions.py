@@ -9,9 +9,10 @@ import rospy
 from node_c_manipulation import back_out
 from node_c_manipulation.attempts import planning_attempts
 from node_c_manipulation.motion_targets import JointTarget, NamedTarget, PoseTarget
-from node_c_manipulation.outcomes import StageError
+from node_c_manipulation.outcomes import GoalInCollision, StageError
 
 NO_IK = "NO_IK_SOLUTION"     # the MoveIt error of a pose target without a collision-free IK solution
+IN_COLLISION = "GOAL_IN_COLLISION"   # the MoveIt error of a joint or named target in collision with the scene
 
 
 class ArmMotions:
@@ -36,16 +37,17 @@ class ArmMotions:
             torque-limited wrist could not hold the posture IK chose) counts as a failed attempt too: the next one
             plans from where the arm stopped. A target without a collision-free IK solution (NO_IK_SOLUTION: IK does
             not depend on the planner) is not tried again once it has had its longest planning time, and an
-            alternative not after its first (each such attempt spends the IK's whole timeout, ~2 s of wall time).
-            Returns the index of the target reached.
+            alternative not after its first (each such attempt spends the IK's whole timeout, ~2 s of wall time). A
+            target state in collision (GOAL_IN_COLLISION) is not tried again at all; when every target is, the
+            error is :class:`~node_c_manipulation.outcomes.GoalInCollision`. Returns the index of the target reached.
         """
         plan = self.planning
         attempts = planning_attempts(self.arm.default_planner, plan.times, len(targets), plan.fallback_planners)
         labels = [label for label, _ in targets]
-        tried, no_ik = [], set()
+        tried, no_ik, colliding = [], set(), set()
         try:
             for n, a in enumerate(attempts, 1):
-                if a.target in no_ik:
+                if a.target in no_ik or a.target in colliding:
                     continue
                 self.progress.check_preempt()
                 self.progress.report("%s: planning" % stage)
@@ -64,10 +66,15 @@ class ArmMotions:
                     tried.append("%s: %s" % (a.describe(labels), error))
                     if error == NO_IK and (a.target > 0 or a.time >= max(plan.times)):
                         no_ik.add(a.target)
+                    elif error == IN_COLLISION:
+                        colliding.add(a.target)
                 rospy.logwarn("node_c: %s: attempt %d/%d failed (%s)", stage, n, len(attempts), tried[-1])
         finally:
             self.arm.restore_planner()
-        raise StageError(stage, "failed after %d attempts: %s" % (len(tried), "; ".join(tried)))
+        why = "failed after %d attempts: %s" % (len(tried), "; ".join(tried))
+        if len(colliding) == len(targets):
+            raise GoalInCollision(stage, why)
+        raise StageError(stage, why)
 
     def execute(self, stage, traj, what):
         """Run a trajectory through move_group, stopping it when the goal is cancelled. A controller that ends a

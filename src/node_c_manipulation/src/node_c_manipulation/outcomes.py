@@ -9,5 +9,10 @@ class StageError(Exception):
         self.stage = stage
 
 
+class GoalInCollision(StageError):
+    """Every target of a stage is a state in collision with the scene: no planner and no planning time reaches it
+    (the extended arm where it meets the object's neighbour, say)."""
+
+
 class Preempted(Exception):
     """The goal was cancelled (or ROS is shutting down) and the routine stopped where it was."""

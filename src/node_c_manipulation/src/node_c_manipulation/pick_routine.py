@@ -15,7 +15,7 @@ from node_c_manipulation.descent_ready import descent_ready
 from node_c_manipulation.grasp_verification import slip_behind, verify_held
 from node_c_manipulation.held_object import HeldObject
 from node_c_manipulation.motion_targets import EXTENDED, TUCKED, JointTarget
-from node_c_manipulation.outcomes import StageError
+from node_c_manipulation.outcomes import GoalInCollision, StageError
 from node_c_manipulation.pick_approaches import grasp_kind, pick_alternatives
 from node_c_manipulation.recovery import abandon_pick
 
@@ -26,7 +26,7 @@ def pick(ctx, tag_id, estimate):
     kind = grasp_kind(tag_id, estimate.lying, ctx.cfg)
     offsets = ctx.offsets(kind.top)
     if kind.top:
-        _guarded(ctx, tag_id, lambda: ctx.motions.go_named("extend", EXTENDED))
+        _guarded(ctx, tag_id, lambda: _extend(ctx))
     _open_gripper(ctx)
     alternatives = pick_alternatives(kind, estimate, offsets, ctx.cfg.approach_raises,
                                      [math.radians(t) for t in ctx.cfg.side_approach_turns_deg])
@@ -40,13 +40,24 @@ def pick(ctx, tag_id, estimate):
         _lift(ctx, kind.top, poses)
         verify_held(ctx, "after the lift")
         if kind.top:        # the report's step 6 repeats step 1 (extended, for top grasps only)
-            ctx.motions.go_named("extend", EXTENDED)
+            _extend(ctx)
         ctx.motions.go_named("tuck", TUCKED)
         verify_held(ctx, "at the end of the pick")
     except StageError as err:
         raise abandon_pick(ctx, slip_behind(ctx, err), tag_id, True)
     return "picked ID %d%s (finger gap %.1f mm)" % (tag_id, " lying on its side" if estimate.lying else "",
                                                     gap * 1e3)
+
+
+def _extend(ctx):
+    """The report's extended arm, unless that configuration is in collision with the scene here (an object at the
+    table's near edge, or a neighbour, where the extended arm reaches): the routine then goes on from where the arm
+    is, as the side grasp always does (random layout 19: a cube 0.09 m from T3's edge failed three picks so)."""
+    try:
+        ctx.motions.go_named("extend", EXTENDED)
+    except GoalInCollision as err:
+        rospy.logwarn("node_c: extend: the extended configuration is in collision here (%s): going on from where "
+                      "the arm is", err)
 
 
 def _guarded(ctx, tag_id, step, reached=None):
@@ -94,7 +105,7 @@ def _approach_descend_close(ctx, alternatives, reached):
         if tries_left:
             rospy.logwarn("node_c: descend: not feasible from this approach posture: approaching again from the "
                           "extended configuration")
-            ctx.motions.go_named("extend", EXTENDED)
+            _extend(ctx)
     raise StageError("descend", "the straight descent to the grasp is feasible only to %s of its length from %d "
                      "approach postures: the grasp is beyond a straight reach from this base pose"
                      % (", ".join(fractions), len(fractions)))

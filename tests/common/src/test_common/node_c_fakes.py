@@ -48,7 +48,8 @@ class FakeScene:
 class FakeArm:
     """The ArmAdapter's methods, scripted.
 
-    :param fail: stages in which every operation fails, or (stage, op) pairs (op one of OPS) that fail.
+    :param fail: stages in which every operation fails, or (stage, op) pairs (op one of OPS) that fail; (stage,
+        "timeout") makes its failed plans TIMED_OUT, (stage, "collision") every plan GOAL_IN_COLLISION.
     :param raise_in: {(stage, op): exception} raised by that operation (an unexpected error).
     :param object_width: m, the finger gap when closed on the object (0: the object is missed).
     :param slip_in: the stage in which a held object slips out (the fingers then close to 3 mm).
@@ -83,6 +84,9 @@ class FakeArm:
         return [stage for stage, o, _ in self.calls if o == op]
 
     def plan(self, target, planner, seconds):
+        if (self.progress.stage_name, "collision") in self.fail:     # the stage's target state is in collision
+            self._call("plan", target)
+            return None, "GOAL_IN_COLLISION"
         if self._call("plan", target) or getattr(target, "pose", None) in self.unreachable:
             return None, "TIMED_OUT" if (self.progress.stage_name, "timeout") in self.fail else "NO_IK_SOLUTION"
         return trajectory(self.q, [v + 0.1 for v in self.q]), None
