@@ -28,7 +28,6 @@ class Fetch:
         self.memory, self.log, self.cfg = memory, log, cfg
         self.reach = Reach.from_settings(cfg.reach)
         self.seen = set()       # IDs some look of their fetch has seen (a failed pick may make the memory forget)
-        self.looked = set()     # table sides whose table view Node B has answered in this mission
 
     def fetch(self, object_id, from_memory=False, search=False):
         """Go round the table from S0 until the object is picked; return the table side index (the robot is there).
@@ -36,9 +35,9 @@ class Fetch:
         Each side is looked at; the target seen within reach is picked, else Node C gets the view's collision
         objects. The sides before the first one that can reach where the object was seen are passed
         (:meth:`~node_a_mission.side_order.SideOrder.first_side`), and so are, for an object no view has seen, the
-        sides whose table view this mission has seen already (:meth:`_sides_to_pass`). When no view saw it at all (the waypoints stand
-        by the sides' middles: a neighbour can hide an object from there, and a slanted tag faces one way only), the
-        robot goes round once more (``search``) and looks at each side with ``search_views`` until it is seen. When
+        sides whose table view this mission has seen already (:meth:`_sides_to_pass`). When no view saw it at all
+        (the waypoints stand by the sides' middles: a neighbour can hide an object from there, and a slanted tag
+        faces one way only), the robot goes round once more (``search``) and looks at each side with ``search_views`` until it is seen. When
         no side had it in view within reach but a view saw it (its tag facing away from the side that can reach
         it), the robot goes round once more (``from_memory``) and picks it where it was last seen, if it is still
         not in view there; the fingers say whether it was there. An object seen where no side's standing pose
@@ -102,7 +101,9 @@ class Fetch:
         elif again or not self.cfg.skip_looked_sides or not self._never_seen(object_id):
             return set()
         else:
-            passed = set(self.looked) if len(self.looked) < self.sides.n_sides else set()
+            n = self.sides.n_sides
+            looked = {i for i in range(n) if waypoints.table_name(i) in self.views.looked_at()}
+            passed = looked if len(looked) < n else set()
             why = "not in the views of the sides looked at before"
         if passed:
             rospy.loginfo("node_a: [ID %d] %s: passing %s without a look", object_id, why,
@@ -118,8 +119,6 @@ class Fetch:
             look = self._search_side(object_id, where)
         else:
             look = self.views.look(object_id, where, last_side=side == self.sides.n_sides - 1)
-        if look.view is not None:
-            self.looked.add(side)
         if look.seen:
             self.seen.add(object_id)
         best = self._best_side(object_id)

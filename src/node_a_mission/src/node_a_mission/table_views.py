@@ -58,6 +58,10 @@ class TableViews:
             return Look(first.view, False)
         return self._sweep(object_id, where, why, first)
 
+    def looked_at(self):
+        """The table sides (waypoint names) whose table view Node B has answered in this mission."""
+        return set(self._side_tags)
+
     def look_towards(self, object_id, where, pan, tilt, label):
         """One view with the head at (``pan``, ``tilt``) rad, without a sweep (a search view, ``label`` in the
         phases' names): :class:`Look`."""
